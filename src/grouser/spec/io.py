@@ -1,0 +1,239 @@
+"""Reading specs from YAML: library names, file paths, overrides by dotted path, and errors that
+name the field.
+
+Overrides and ``--set`` use paths rooted at the scenario: ``vehicle.hull.mass``,
+``vehicle.tracks.left.roadwheels[2].radius``, ``terrain.friction``.
+"""
+from __future__ import annotations
+
+import copy
+import re
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+from ..errors import SpecError
+
+_LIBRARY_KINDS = ("vehicles", "scenarios", "soils", "terrains")
+_FILE_KEYS = ("file",)
+
+
+def library_dir(kind: str) -> Path:
+    if kind not in _LIBRARY_KINDS:
+        raise SpecError("kind", kind, f"allowed: {', '.join(_LIBRARY_KINDS)}")
+    return Path(str(resources.files("grouser") / "library" / kind))
+
+
+def library_names(kind: str) -> list[str]:
+    d = library_dir(kind)
+    return sorted(p.stem for p in d.glob("*.yaml")) if d.is_dir() else []
+
+
+def _read_yaml(path: Path, what: str) -> dict:
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise SpecError(what, str(path), f"cannot read the file: {exc.strerror}") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        raise SpecError(what, str(path), f"not valid YAML{where}: {getattr(exc, 'problem', exc)}") from None
+    if not isinstance(data, dict):
+        raise SpecError(what, str(path), "the file must hold a mapping of keys to values")
+    return data
+
+
+def _resolve(ref: str, kind: str, what: str, base: Path | None) -> Path:
+    """A library name (``m113``) or a path (relative to ``base``)."""
+    p = Path(ref)
+    candidates = [p] if p.is_absolute() else ([base / p] if base else []) + [p]
+    for c in candidates:
+        if c.is_file():
+            return c
+    lib = library_dir(kind) / f"{ref}.yaml"
+    if lib.is_file():
+        return lib
+    names = ", ".join(library_names(kind))
+    raise SpecError(what, ref, f"not a file and not a library {kind[:-1]}; library {kind}: {names}")
+
+
+def _absolutize_files(d: Any, base: Path) -> Any:
+    # Terrain files are relative to the file that names them, wherever the run starts.
+    if isinstance(d, dict):
+        out = {}
+        for k, v in d.items():
+            if k in _FILE_KEYS and isinstance(v, str) and not Path(v).is_absolute():
+                cand = base / v
+                if not cand.exists():
+                    lib = library_dir("terrains") / v
+                    cand = lib if lib.exists() else cand
+                out[k] = str(cand)
+            else:
+                out[k] = _absolutize_files(v, base)
+        return out
+    if isinstance(d, list):
+        return [_absolutize_files(v, base) for v in d]
+    return d
+
+
+_TOKEN = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
+
+
+def _split_path(path: str) -> list[str | int]:
+    parts: list[str | int] = []
+    pos = 0
+    for m in _TOKEN.finditer(path):
+        if m.start() != pos and path[pos:m.start()] != ".":
+            raise SpecError("overrides", path, "a dotted path such as vehicle.tracks.left.roadwheels[2].radius")
+        parts.append(m.group(1) if m.group(1) is not None else int(m.group(2)))
+        pos = m.end()
+    if not parts or pos != len(path):
+        raise SpecError("overrides", path, "a dotted path such as vehicle.tracks.left.roadwheels[2].radius")
+    return parts
+
+
+def set_path(data: dict, path: str, value: Any) -> None:
+    """Set ``value`` at the dotted ``path`` inside nested dicts and lists (in place)."""
+    parts = _split_path(path)
+    node: Any = data
+    for i, key in enumerate(parts[:-1]):
+        nxt = parts[i + 1]
+        if isinstance(key, int):
+            if not isinstance(node, list) or key >= len(node):
+                raise SpecError(path, value, f"{_fmt(parts[:i + 1])} is not an existing list item")
+            node = node[key]
+        else:
+            if not isinstance(node, dict):
+                raise SpecError(path, value, f"{_fmt(parts[:i])} is not a mapping")
+            if key not in node or node[key] is None:
+                node[key] = [] if isinstance(nxt, int) else {}
+            elif isinstance(node[key], str) and key == "right" and node[key] == "mirror":
+                raise SpecError(path, value, "cannot patch a mirrored side; write it out in full")
+            node = node[key]
+    last = parts[-1]
+    if isinstance(last, int):
+        if not isinstance(node, list) or last >= len(node):
+            raise SpecError(path, value, f"{_fmt(parts)} is not an existing list item")
+        node[last] = value
+    else:
+        if not isinstance(node, dict):
+            raise SpecError(path, value, f"{_fmt(parts[:-1])} is not a mapping")
+        node[last] = value
+
+
+def _fmt(parts) -> str:
+    s = ""
+    for p in parts:
+        s += f"[{p}]" if isinstance(p, int) else (f".{p}" if s else p)
+    return s
+
+
+def parse_assignment(text: str) -> tuple[str, Any]:
+    """``key=value`` from the command line; the value is read as YAML (numbers, lists, "15 km/h")."""
+    if "=" not in text:
+        raise SpecError("--set", text, "key=value, e.g. vehicle.hull.mass=9000")
+    key, raw = text.split("=", 1)
+    try:
+        value = yaml.safe_load(raw)
+    except yaml.YAMLError:
+        value = raw
+    return key.strip(), value
+
+
+def validation_to_spec_error(exc: ValidationError, root: str = "", data: Any = None) -> SpecError:
+    problems = []
+    for err in exc.errors():
+        loc = [p for p in err["loc"] if not (isinstance(p, str) and _is_union_tag(p))]
+        path = _fmt(([root] if root else []) + list(loc))
+        msg = err["msg"].removeprefix("Value error, ")
+        ctx = err.get("ctx") or {}
+        if err["type"] == "extra_forbidden":
+            msg = "unknown field (check the spelling)"
+        elif err["type"] == "missing":
+            msg = "required field is missing"
+        elif err["type"] == "union_tag_invalid":
+            msg = f"type must be one of {ctx.get('expected_tags', '')}"
+        elif err["type"] == "literal_error":
+            msg = f"allowed: {ctx.get('expected', '')}"
+        value = err.get("input") if err["type"] not in ("missing",) else None
+        if isinstance(value, (dict, list)):
+            value = None
+        problems.append((path, value, msg))
+    path, value, allowed = problems[0]
+    return SpecError(path, value, allowed, problems=problems)
+
+
+def _is_union_tag(p: str) -> bool:
+    # pydantic inserts discriminator tags and type names into locations; users never wrote them.
+    return p in {"plane", "profile", "heightmap", "mesh", "stairs", "step", "bump", "ditch", "iso8608",
+                 "torsion_arm", "linear", "rigid", "spring", "constant_force", "slider", "arm",
+                 "sprocket_speed", "sprocket_torque", "speed", "none", "float", "Table",
+                 "function-before[<lambda>(), float]", "tagged-union[Table,float]"} or p.startswith("function-")
+
+
+def vehicle_dict(ref: str | dict, base: Path | None = None) -> dict:
+    if isinstance(ref, dict):
+        return copy.deepcopy(ref)
+    path = _resolve(ref, "vehicles", "vehicle", base)
+    return _absolutize_files(_read_yaml(path, "vehicle"), path.parent)
+
+
+def load_vehicle(ref: str | Path | dict, overrides: dict | None = None):
+    """A Vehicle from a library name, a YAML path or a dict; raises SpecError."""
+    from .vehicle import Vehicle
+
+    data = vehicle_dict(str(ref) if isinstance(ref, Path) else ref)
+    for k, v in (overrides or {}).items():
+        set_path(data, k, v)
+    try:
+        return Vehicle.model_validate(data)
+    except ValidationError as exc:
+        raise validation_to_spec_error(exc, "vehicle") from None
+
+
+def scenario_dict(ref: str | Path | dict) -> tuple[dict, Path | None]:
+    if isinstance(ref, dict):
+        return copy.deepcopy(ref), None
+    path = _resolve(str(ref), "scenarios", "scenario", None)
+    return _read_yaml(path, "scenario"), path.parent
+
+
+def load_scenario(ref: str | Path | dict, overrides: dict | None = None, **settings):
+    """A validated Scenario from a library name, a YAML path or a dict.
+
+    ``overrides`` maps dotted paths (``vehicle.hull.mass``) to values and is applied after the
+    file's own ``overrides:``; keyword ``settings`` (``track_model=``, ``duration=``, ``step=``)
+    replace top-level keys. Raises SpecError naming the field.
+    """
+    from .scenario import Scenario
+
+    data, base = scenario_dict(ref)
+    data = _absolutize_files(data, base) if base else data
+    file_overrides = data.pop("overrides", None) or {}
+    if not isinstance(file_overrides, dict):
+        raise SpecError("overrides", file_overrides, "a mapping of dotted paths to values")
+    vref = data.get("vehicle")
+    if vref is None:
+        raise SpecError("vehicle", None, "required: a library vehicle name or a path to a vehicle YAML")
+    if isinstance(vref, str):
+        data["vehicle"] = vehicle_dict(vref, base)
+    elif not isinstance(vref, dict):
+        raise SpecError("vehicle", vref, "a library vehicle name, a path, or a mapping")
+    for k, v in {**file_overrides, **(overrides or {})}.items():
+        set_path(data, k, v)
+    for k, v in settings.items():
+        if v is not None:
+            data[k] = v
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as exc:
+        raise validation_to_spec_error(exc) from None
+
+
+def dump_yaml(spec) -> str:
+    return yaml.safe_dump(spec.model_dump(mode="json", by_alias=True), sort_keys=False)

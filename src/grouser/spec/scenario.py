@@ -1,0 +1,45 @@
+"""A scenario: vehicle, terrain, driver, track model and run settings (DESIGN.md "Public contract")."""
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import Field, model_validator
+
+from .base import Spec
+from .driver import Driver, NoDriver
+from .terrain import Plane, Terrain
+from .units import Angle, Length, Speed, Time
+from .vehicle import Vehicle
+
+TRACK_MODELS = ("wheeled", "massless", "segmented")
+
+
+class Initial(Spec):
+    position: tuple[Length, Length] = Field((0.0, 0.0), description="hull reference (x, y) on the ground, m")
+    yaw: Angle = 0.0
+    speed: Speed = Field(0.0, description="initial forward speed, m/s (tracks rolling with it)")
+    settle: bool = Field(True, description="start from static equilibrium; false drops from drop_height")
+    drop_height: Annotated[Length, Field(ge=0)] = Field(0.0, description="clearance under the wheels at t=0 when settle is false, m")
+
+
+class Scenario(Spec):
+    name: str = "scenario"
+    description: str = ""
+    vehicle: Vehicle
+    track_model: Literal["wheeled", "massless", "segmented"] = "massless"
+    terrain: Terrain = Plane()
+    driver: Driver = NoDriver()
+    duration: Annotated[Time, Field(gt=0)] = 10.0
+    step: Annotated[Time, Field(gt=0)] = 0.002
+    output_step: Annotated[Time, Field(gt=0)] = 0.01
+    initial: Initial = Initial()
+    planar: bool = Field(False, description="restrict to the x-z plane (seed 000 half-vehicle)")
+    gravity: float = 9.81
+
+    @model_validator(mode="after")
+    def _steps(self):
+        if self.output_step < self.step:
+            raise ValueError(f"output_step ({self.output_step} s) must not be smaller than step ({self.step} s)")
+        if self.step > self.duration:
+            raise ValueError(f"step ({self.step} s) is longer than duration ({self.duration} s)")
+        return self

@@ -1,0 +1,128 @@
+"""Terrain descriptions. Every terrain is rigid here; soft soil (issue 4) layers on top of these.
+
+Heights are z (up) as a function of (x, y) in the world frame, except meshes, which may overhang.
+``friction`` is the track-ground coefficient; left out, the vehicle's track friction is used.
+"""
+from __future__ import annotations
+
+from typing import Annotated, Literal, Union
+
+from pydantic import Field, model_validator
+
+from .base import Spec
+from .units import Angle, Length
+
+NonNegLength = Annotated[Length, Field(ge=0)]
+PosLength = Annotated[Length, Field(gt=0)]
+
+
+class _Terrain(Spec):
+    friction: Annotated[float, Field(ge=0)] | None = None
+
+
+class Plane(_Terrain):
+    """Flat ground through the origin, rising in +x at ``slope`` and tilted in +y at ``bank``."""
+
+    type: Literal["plane"] = "plane"
+    slope: Angle = 0.0
+    bank: Angle = 0.0
+    height: Length = 0.0
+
+
+class Profile(_Terrain):
+    """A 2-D road profile z(x), extruded across y. Points from a CSV file (x, z) or inline."""
+
+    type: Literal["profile"] = "profile"
+    file: str | None = None
+    points: list[tuple[float, float]] | None = None
+
+    @model_validator(mode="after")
+    def _one_source(self):
+        if (self.file is None) == (self.points is None):
+            raise ValueError("give exactly one of file (CSV of x, z) or points")
+        if self.points is not None and len(self.points) < 2:
+            raise ValueError("a profile needs at least two points")
+        return self
+
+
+class Heightmap(_Terrain):
+    """A grid of heights: a grayscale image (black = low, white = high; Madsen et al. 2010,
+    section 4.3.1.3) spanning ``size`` with heights in ``height_range``, or an inline array."""
+
+    type: Literal["heightmap"] = "heightmap"
+    file: str | None = None
+    heights: list[list[float]] | None = Field(None, description="rows along y, columns along x, m")
+    size: tuple[PosLength, PosLength] = Field(description="extent (Lx, Ly), m")
+    origin: tuple[Length, Length] = Field((0.0, 0.0), description="world (x, y) of the first sample")
+    height_range: tuple[Length, Length] = Field((0.0, 1.0), description="heights of black and white, m")
+
+    @model_validator(mode="after")
+    def _one_source(self):
+        if (self.file is None) == (self.heights is None):
+            raise ValueError("give exactly one of file (grayscale PNG) or heights")
+        return self
+
+
+class Mesh(_Terrain):
+    """A triangle mesh (OBJ/STL), searched through a box tree (RobSim section 3.2)."""
+
+    type: Literal["mesh"] = "mesh"
+    file: str
+    scale: Annotated[float, Field(gt=0)] = 1.0
+    offset: tuple[Length, Length, Length] = (0.0, 0.0, 0.0)
+
+
+class Stairs(_Terrain):
+    type: Literal["stairs"] = "stairs"
+    start: Length = Field(2.0, description="x of the first riser, m")
+    rise: PosLength = 0.17
+    run: PosLength = 0.28
+    steps: Annotated[int, Field(ge=1)] = 6
+    landing: NonNegLength = Field(3.0, description="flat top beyond the last step, m")
+
+
+class Step(_Terrain):
+    """A curb or vertical obstacle: ground steps up (or down, negative height) at x = start."""
+
+    type: Literal["step"] = "step"
+    start: Length = 2.0
+    height: Length = 0.1
+
+
+class Bump(_Terrain):
+    """A cosine bump across the road."""
+
+    type: Literal["bump"] = "bump"
+    start: Length = 2.0
+    height: Length = 0.1
+    length: PosLength = 0.5
+
+
+class Ditch(_Terrain):
+    """A trapezoidal ditch across the road."""
+
+    type: Literal["ditch"] = "ditch"
+    start: Length = 2.0
+    depth: PosLength = 0.3
+    width: PosLength = 1.0
+    wall_slope: Angle = Field(1.0, description="wall angle from horizontal, rad")
+
+
+class ISO8608(_Terrain):
+    """Random road of ISO 8608 class A-H from its displacement PSD, seeded (reproducible)."""
+
+    type: Literal["iso8608"] = "iso8608"
+    road_class: Literal["A", "B", "C", "D", "E", "F", "G", "H"] = Field("D", alias="class")
+    length: PosLength = 200.0
+    width: PosLength = 6.0
+    start: Length = Field(-20.0, description="x where the road begins, m")
+    resolution: PosLength = Field(0.05, description="grid spacing, m")
+    seed: int = 0
+    lateral: Literal["independent", "extruded"] = Field(
+        "independent", description="independent left/right wheel tracks, or one profile across")
+
+
+Terrain = Annotated[
+    Union[Plane, Profile, Heightmap, Mesh, Stairs, Step, Bump, Ditch, ISO8608],
+    Field(discriminator="type"),
+]
