@@ -146,26 +146,51 @@ def parse_assignment(text: str) -> tuple[str, Any]:
 
 
 def validation_to_spec_error(exc: ValidationError, root: str = "", data: Any = None) -> SpecError:
+    """One SpecError for all the problems pydantic found; ``data`` is the validated input, used to
+    tell the keys the user wrote from the union tags pydantic inserts into locations."""
     problems = []
     for err in exc.errors():
-        loc = [p for p in err["loc"] if not (isinstance(p, str) and _is_union_tag(p))]
+        loc = _user_loc(err["loc"], data)
         path = _fmt(([root] if root else []) + list(loc))
         msg = err["msg"].removeprefix("Value error, ")
         ctx = err.get("ctx") or {}
+        value = err.get("input") if err["type"] not in ("missing",) else None
         if err["type"] == "extra_forbidden":
             msg = "unknown field (check the spelling)"
         elif err["type"] == "missing":
             msg = "required field is missing"
         elif err["type"] == "union_tag_invalid":
             msg = f"type must be one of {ctx.get('expected_tags', '')}"
+            value = ctx.get("tag")
+        elif err["type"] == "union_tag_not_found":
+            msg = "a `type` key is required: it selects which kind this is"
         elif err["type"] == "literal_error":
             msg = f"allowed: {ctx.get('expected', '')}"
-        value = err.get("input") if err["type"] not in ("missing",) else None
         if isinstance(value, (dict, list)):
             value = None
         problems.append((path, value, msg))
     path, value, allowed = problems[0]
     return SpecError(path, value, allowed, problems=problems)
+
+
+def _user_loc(loc, data: Any) -> list:
+    # Walk the input alongside the location: a step that is a key the user wrote is kept (a field
+    # may share its name with a union tag: `step`, `initial.speed`); one that is not, and is a tag
+    # or validator name pydantic inserted, is dropped. Without the input, only the names decide.
+    out, node, known = [], data, data is not None
+    for p in loc:
+        if isinstance(p, int):
+            out.append(p)
+            node = node[p] if isinstance(node, list) and p < len(node) else None
+        elif known and isinstance(node, dict) and p in node:
+            out.append(p)
+            node = node[p]
+        elif _is_union_tag(p):
+            continue
+        else:
+            out.append(p)
+            node = None
+    return out
 
 
 def _is_union_tag(p: str) -> bool:
@@ -193,7 +218,7 @@ def load_vehicle(ref: str | Path | dict, overrides: dict | None = None):
     try:
         return Vehicle.model_validate(data)
     except ValidationError as exc:
-        raise validation_to_spec_error(exc, "vehicle") from None
+        raise validation_to_spec_error(exc, "vehicle", data) from None
 
 
 def scenario_dict(ref: str | Path | dict) -> tuple[dict, Path | None]:
@@ -232,7 +257,7 @@ def load_scenario(ref: str | Path | dict, overrides: dict | None = None, **setti
     try:
         return Scenario.model_validate(data)
     except ValidationError as exc:
-        raise validation_to_spec_error(exc) from None
+        raise validation_to_spec_error(exc, data=data) from None
 
 
 def dump_yaml(spec) -> str:

@@ -70,6 +70,8 @@ class Mesh(_Terrain):
     file: str
     scale: Annotated[float, Field(gt=0)] = 1.0
     offset: tuple[Length, Length, Length] = (0.0, 0.0, 0.0)
+    margin: NonNegLength = Field(
+        0.5, description="ground may lie this far above the query's z hint (overhangs), m")
 
 
 class Stairs(_Terrain):
@@ -120,6 +122,14 @@ class ISO8608(_Terrain):
     seed: int = 0
     lateral: Literal["independent", "extruded"] = Field(
         "independent", description="independent left/right wheel tracks, or one profile across")
+    gauge: PosLength | None = Field(
+        None, description="distance between the independent wheel paths (default width/2), m")
+
+    @model_validator(mode="after")
+    def _gauge_fits(self):
+        if self.gauge is not None and self.gauge > self.width:
+            raise ValueError(f"gauge ({self.gauge} m) must not exceed width ({self.width} m)")
+        return self
 
 
 Terrain = Annotated[

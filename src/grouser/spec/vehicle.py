@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal, Union
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from .base import Inertia3, NonNegativeLength, PlanePoint, PositiveLength, PositiveMass, Spec, Vector3
 from .units import (Damping, Dimensionless, Force, Length, Pressure, RotDamping, RotStiffness,
@@ -168,14 +168,16 @@ class TrackAssembly(Spec):
     support_rollers: list[SupportRoller] = []
     track: Track
 
-    @model_validator(mode="after")
-    def _front_to_back(self):
-        xs = [w.position[0] for w in self.roadwheels]
+    @field_validator("roadwheels")
+    @classmethod
+    def _front_to_back(cls, wheels):
+        # A field validator, so the error names tracks.<side>.roadwheels.
+        xs = [w.position[0] for w in wheels]
         if any(a <= b for a, b in zip(xs, xs[1:])):
             raise ValueError(
                 f"roadwheels must be listed front to back (x decreasing, road wheel 1 the front "
                 f"one); got x = {xs}")
-        return self
+        return wheels
 
 
 class Tracks(Spec):
