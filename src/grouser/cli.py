@@ -1,0 +1,290 @@
+"""The ``grouser`` command (DESIGN.md "Public contract"): run, list, show, channels, plot, animate,
+bench and demo.
+
+Bad input (a SpecError, a missing file) prints its message in red and exits 2; a run that diverges
+(SimulationError) saves what it computed, says why and exits 1. Neither shows a traceback.
+Machine-readable output (``list``, ``channels``, ``show --json``, ``bench --json``) goes to stdout
+as plain text; tables, progress and errors are drawn with rich.
+"""
+from __future__ import annotations
+
+import functools
+import json
+import time
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+from rich.console import Console
+from rich.markup import escape
+from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+from rich.table import Table
+
+from .errors import SimulationError, SpecError
+
+app = typer.Typer(name="grouser", no_args_is_help=True, add_completion=False,
+                  pretty_exceptions_show_locals=False,
+                  help="Tracked-vehicle dynamics: run scenarios, inspect specs, plot and animate results.")
+console = Console(highlight=False)
+errors = Console(stderr=True, highlight=False)
+
+# A progress bar appears only for runs that last longer than this (wall time, s).
+PROGRESS_DELAY = 1.0
+
+
+def _command(name: str | None = None):
+    """app.command, turning expected errors into a red message and an exit code."""
+    def register(fn):
+        @functools.wraps(fn)
+        def wrapper(*args, **kwargs):
+            try:
+                return fn(*args, **kwargs)
+            except SpecError as exc:
+                _fail(str(exc), 2)
+            except FileNotFoundError as exc:
+                _fail(f"{exc.filename or exc}: no such file", 2)
+            except SimulationError as exc:
+                _fail(_describe(exc), 1)
+        return app.command(name)(wrapper)
+    return register
+
+
+def _fail(message: str, code: int):
+    errors.print(f"[bold red]error:[/] [red]{escape(message)}[/]", soft_wrap=True)
+    raise typer.Exit(code)
+
+
+def _describe(exc: SimulationError) -> str:
+    lines = [str(exc)]
+    if exc.body and exc.body not in lines[0]:
+        lines.append(f"body: {exc.body}")
+    if exc.cause and exc.cause not in lines[0]:
+        lines.append(f"likely cause: {exc.cause}")
+    return "\n".join(lines)
+
+
+class RunProgress:
+    """``progress(t, t_end, rtf)`` callback for grouser.simulate: a rich bar with the running
+    real-time factor, started lazily so that runs shorter than PROGRESS_DELAY print nothing."""
+
+    def __init__(self, delay: float = PROGRESS_DELAY):
+        self.delay = delay
+        self.start = time.perf_counter()
+        self.bar: Progress | None = None
+        self.task = None
+
+    def __call__(self, t: float, t_end: float, rtf: float) -> None:
+        if self.bar is None:
+            if time.perf_counter() - self.start < self.delay:
+                return
+            self.bar = Progress(TextColumn("simulating"), BarColumn(),
+                                TextColumn("{task.completed:.2f} / {task.total:.2f} s"),
+                                TextColumn("rtf {task.fields[rtf]:.3g}"), TimeRemainingColumn(),
+                                console=console, transient=True)
+            self.bar.start()
+            self.task = self.bar.add_task("run", total=t_end, rtf=rtf)
+        self.bar.update(self.task, completed=t, rtf=rtf)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        if self.bar is not None:
+            self.bar.stop()
+
+
+def _simulate_to(scenario, out_dir: Path):
+    """Simulate with a progress bar and write the run directory (the partial one on failure)."""
+    import grouser
+    from .results.io import write_run_dir
+
+    with RunProgress() as progress:
+        try:
+            result = grouser.simulate(scenario, progress=progress)
+        except SimulationError as exc:
+            if exc.result is not None:
+                write_run_dir(exc.result, out_dir)
+                errors.print(f"[yellow]what was computed up to then is saved in {out_dir}[/]", soft_wrap=True)
+            raise
+    paths = write_run_dir(result, out_dir)
+    _print_summary(result, paths)
+    return result
+
+
+def _print_summary(result, paths: dict) -> None:
+    s = result.stats
+    table = Table(show_header=False, box=None, pad_edge=False)
+    table.add_column(style="bold")
+    table.add_column()
+    for key in ("vehicle", "track_model"):
+        if key in result.meta:
+            table.add_row(key.replace("_", " "), str(result.meta[key]))
+    rows = [("simulated", "sim_time", "{:.4g} s"), ("wall time", "wall_time", "{:.4g} s"),
+            ("steps", "steps", "{:d}"), ("real-time factor", "rtf", "{:.4g}"), ("per step", "us_per_step", "{:.3g} µs")]
+    for title, key, fmt in rows:
+        if isinstance(s.get(key), (int, float)):
+            table.add_row(title, fmt.format(s[key]))
+    if isinstance(s.get("rtf"), (int, float)) and s["rtf"] > 0:
+        table.add_row("", f"({_speed(s['rtf'])})")
+    for kind, path in paths.items():
+        table.add_row(kind, str(path))
+    console.print(table)
+    for w in result.warnings:
+        console.print(f"[yellow]warning:[/] {escape(w)}", soft_wrap=True)
+
+
+def _speed(rtf: float) -> str:
+    """'83x faster than real time' for rtf = wall_time / sim_time = 0.012."""
+    return f"{1 / rtf:.3g}x faster than real time" if rtf < 1 else f"{rtf:.3g}x slower than real time"
+
+
+@_command()
+def run(scenario: Annotated[str, typer.Argument(help="scenario YAML file or library name")],
+        out: Annotated[Optional[Path], typer.Option("-o", "--out", help="output directory [default: out/<scenario>]")] = None,
+        set_: Annotated[Optional[list[str]], typer.Option("--set", help="override key=value, e.g. vehicle.hull.mass=9000 (repeatable)")] = None,
+        track_model: Annotated[Optional[str], typer.Option("--track-model", help="wheeled | massless | segmented")] = None,
+        t_end: Annotated[Optional[str], typer.Option("--t-end", help="duration, e.g. 5 or '5 s'")] = None,
+        dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '1 ms'")] = None):
+    """Run SCENARIO; write DIR/result.h5, DIR/channels.csv (time first) and DIR/summary.json."""
+    import grouser
+    from .spec.io import parse_assignment
+
+    overrides = dict(parse_assignment(s) for s in set_ or [])
+    spec = grouser.load_scenario(scenario, overrides=overrides or None, track_model=track_model,
+                                 duration=t_end, step=dt)
+    _simulate_to(spec, out or Path("out") / Path(scenario).stem)
+
+
+@_command("list")
+def list_(kind: Annotated[str, typer.Argument(help="vehicles | soils | scenarios | terrains")]):
+    """List the library's vehicles, soils or scenarios, one name a line."""
+    from .spec.io import library_names
+
+    names = library_names(kind)
+    for n in names:
+        typer.echo(n)
+    if not names:
+        errors.print(f"the library has no {kind}")
+
+
+@_command()
+def show(kind: Annotated[str, typer.Argument(help="vehicle | scenario")],
+         name: Annotated[str, typer.Argument(help="library name or YAML file")],
+         as_json: Annotated[bool, typer.Option("--json", help="JSON, with derived total_mass (kg) and cg (m)")] = False):
+    """Print a resolved vehicle or scenario spec (YAML, or JSON with --json)."""
+    import grouser
+    from .spec.io import dump_yaml
+
+    loaders = {"vehicle": grouser.load_vehicle, "scenario": grouser.load_scenario}
+    if kind not in loaders:
+        raise SpecError("show", kind, f"allowed: {', '.join(loaders)}")
+    spec = loaders[kind](name)
+    if not as_json:
+        typer.echo(dump_yaml(spec), nl=False)
+        return
+    data = spec.model_dump(mode="json", by_alias=True)
+    if kind == "vehicle":
+        from .spec.derived import mass_properties
+
+        mp = mass_properties(spec)
+        data.update(total_mass=float(mp.total_mass), cg=[float(c) for c in mp.cg])
+    typer.echo(json.dumps(data, indent=2))
+
+
+@_command()
+def channels(scenario: Annotated[str, typer.Argument(help="scenario YAML file or library name")],
+             track_model: Annotated[Optional[str], typer.Option("--track-model")] = None):
+    """List the channels a run of SCENARIO records, one name a line."""
+    import grouser
+
+    for n in grouser.channels(grouser.load_scenario(scenario, track_model=track_model)):
+        typer.echo(n)
+
+
+@_command()
+def plot(result: Annotated[Path, typer.Argument(help="result.h5 or a run directory")],
+         channel: Annotated[Optional[list[str]], typer.Argument(help="channels or globs; none: the overview")] = None,
+         out: Annotated[Optional[Path], typer.Option("-o", "--out", help="PNG file [default: beside RESULT]")] = None):
+    """Plot channels of a saved result (grouped by unit), or the overview dashboard."""
+    from .analysis.plot import plot_channels, plot_overview
+    from .results.io import load_result
+
+    res = load_result(result)
+    base = result if result.is_dir() else result.parent
+    if not channel:
+        path = plot_overview(res, out or base / "overview.png")
+    else:
+        try:
+            path = plot_channels(res, channel, out or base / "plot.png")
+        except KeyError as exc:
+            raise SpecError("channels", None, exc.args[0]) from None
+    console.print(f"wrote {path}")
+
+
+@_command()
+def animate(result: Annotated[Path, typer.Argument(help="result.h5 or a run directory")],
+            out: Annotated[Optional[Path], typer.Option("-o", "--out", help="GIF file [default: beside RESULT]")] = None,
+            fps: Annotated[int, typer.Option(min=1, help="frames per second")] = 20,
+            max_frames: Annotated[int, typer.Option(min=1, help="at most this many frames")] = 200):
+    """Animate a saved result: side and top views following the hull, as a GIF."""
+    from .analysis.animate import animate as _animate
+    from .results.io import load_result
+
+    res = load_result(result)
+    base = result if result.is_dir() else result.parent
+    path = _animate(res, out or base / "animation.gif", fps=fps, max_frames=max_frames)
+    console.print(f"wrote {path}")
+
+
+# (key, header, format): short headers keep the table inside 80 columns.
+_BENCH_COLUMNS = (("case", "case", "{}"), ("vehicle", "vehicle", "{}"), ("track_model", "model", "{}"),
+                  ("terrain", "terrain", "{}"), ("dt", "dt", "{:.3g}"), ("sim_time", "sim", "{:.3g}"),
+                  ("wall_time", "wall", "{:.3g}"), ("rtf", "rtf", "{:.3g}"), ("us_per_step", "µs/step", "{:.3g}"))
+
+
+@_command()
+def bench(case: Annotated[Optional[list[str]], typer.Argument(help="cases to run [default: all]")] = None,
+          as_json: Annotated[bool, typer.Option("--json", help="print a JSON list")] = False,
+          repeats: Annotated[int, typer.Option(min=1, help="timed runs per case (median reported)")] = 5):
+    """Time the benchmark cases; rtf = wall_time / sim_time (below 1: faster than real time)."""
+    from .bench import run_bench
+
+    rows = run_bench(case or None, repeats=repeats)
+    if as_json:
+        typer.echo(json.dumps(rows, indent=2))
+        return
+    table = Table(title="grouser bench: median of timed runs; times in s; rtf = wall / sim",
+                  box=None, padding=(0, 1, 0, 0), pad_edge=False)
+    for key, header, _ in _BENCH_COLUMNS:
+        numeric = key not in ("case", "vehicle", "track_model", "terrain")
+        # Case names stay whole; other columns give way on a narrow terminal.
+        table.add_column(header, justify="right" if numeric else "left", overflow="fold",
+                         no_wrap=key == "case")
+    for row in rows:
+        table.add_row(*[fmt.format(row[key]) if key in row else "" for key, _, fmt in _BENCH_COLUMNS])
+    console.print(table)
+
+
+@_command()
+def demo(out: Annotated[Path, typer.Option("-o", "--out", help="output directory")] = Path("out/demo")):
+    """Run the library's demo scenario; write the run files, overview.png and animation.gif."""
+    import grouser
+    from .analysis.animate import animate as _animate
+    from .analysis.plot import plot_overview
+
+    result = _simulate_to(grouser.load_scenario("demo"), out)
+    overview = plot_overview(result, out / "overview.png")
+    gif = _animate(result, out / "animation.gif")
+    console.print(f"[bold]overview[/] {overview}\n[bold]animation[/] {gif}")
+    rtf = result.stats.get("rtf")
+    if isinstance(rtf, (int, float)) and rtf > 0:
+        console.print(f"real-time factor {rtf:.3g} ({_speed(rtf)})")
+
+
+def main() -> None:
+    """Entry point for ``python -m grouser.cli``."""
+    app(prog_name="grouser")
+
+
+if __name__ == "__main__":
+    main()

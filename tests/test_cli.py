@@ -1,0 +1,179 @@
+"""The `grouser` command: exit codes, no tracebacks for bad input, files written, output formats."""
+import json
+
+import pytest
+import yaml
+from PIL import Image
+from typer.testing import CliRunner
+
+import grouser
+from grouser.cli import RunProgress, app
+from grouser.errors import SimulationError
+from grouser.results import load_result
+from grouser.results.synthetic import synthetic_result
+
+runner = CliRunner()
+
+
+def invoke(*args):
+    result = runner.invoke(app, [str(a) for a in args])
+    assert "Traceback" not in result.output
+    return result
+
+
+@pytest.fixture
+def scenario(tmp_path):
+    path = tmp_path / "flat.yaml"
+    path.write_text("vehicle: m113\ntrack_model: massless\nduration: 0.3 s\nstep: 1 ms\noutput_step: 10 ms\n")
+    return path
+
+
+@pytest.fixture(scope="module")
+def saved(tmp_path_factory):
+    d = tmp_path_factory.mktemp("run")
+    synthetic_result(duration=1.0, output_step=0.05).save(d / "result.h5")
+    return d / "result.h5"
+
+
+def test_list_vehicles():
+    r = invoke("list", "vehicles")
+    assert r.exit_code == 0 and "m113" in r.stdout.split()
+
+
+def test_list_unknown_kind_exits_2():
+    r = invoke("list", "tanks")
+    assert r.exit_code == 2 and "tanks" in r.output
+
+
+def test_show_vehicle_yaml():
+    r = invoke("show", "vehicle", "m113")
+    assert r.exit_code == 0
+    spec = yaml.safe_load(r.stdout)
+    assert spec["name"] == "m113" and spec["hull"]["mass"] == 7819.24
+
+
+def test_show_vehicle_json_with_mass_properties():
+    pytest.importorskip("grouser.spec.derived")
+    r = invoke("show", "vehicle", "m113", "--json")
+    assert r.exit_code == 0
+    data = json.loads(r.stdout)
+    # shared/data/m113.md: the Chrono M113 totals 11325 kg with its 2 x 63 shoes; 1 kg covers the
+    # rounding of the part masses in the YAML.
+    assert data["total_mass"] == pytest.approx(11325.0, abs=1.0)
+    assert len(data["cg"]) == 3 and data["hull"]["mass"] == 7819.24
+
+
+def test_bad_override_exits_2_naming_the_field(scenario, tmp_path):
+    r = invoke("run", scenario, "-o", tmp_path / "out", "--set", "vehicle.hull.mass=-5")
+    assert r.exit_code == 2
+    assert "vehicle.hull.mass" in r.output and "-5" in r.output
+    assert not (tmp_path / "out").exists()
+
+
+def test_bad_time_and_missing_file_exit_2(scenario, tmp_path):
+    r = invoke("run", scenario, "-o", tmp_path / "out", "--t-end", "5 parsecs")
+    assert r.exit_code == 2 and "duration" in r.output
+    r = invoke("run", tmp_path / "nope.yaml", "-o", tmp_path / "out")
+    assert r.exit_code == 2 and "nope.yaml" in r.output
+
+
+def test_simulation_error_saves_the_partial_result_and_exits_1(scenario, tmp_path, monkeypatch):
+    partial = synthetic_result(duration=0.5, output_step=0.05)
+    seen = []
+
+    def diverge(spec, progress=None):
+        seen.append((spec.duration, spec.step))
+        raise SimulationError("left.roadwheel3 left the ground at t = 0.5 s", time=0.5,
+                              body="left.roadwheel3", cause="step too large for the contact stiffness",
+                              result=partial)
+
+    monkeypatch.setattr(grouser, "simulate", diverge)
+    out = tmp_path / "out"
+    r = invoke("run", scenario, "-o", out, "--t-end", "250 ms", "--dt", "0.5 ms")
+    assert r.exit_code == 1
+    # --t-end and --dt are passed as strings with units; the spec converts them.
+    assert seen == [(pytest.approx(0.25), pytest.approx(0.0005))]
+    assert "left.roadwheel3" in r.output and "likely cause: step too large" in r.output
+    assert len(load_result(out)) == len(partial)
+    assert (out / "channels.csv").exists() and (out / "summary.json").exists()
+
+
+def test_run_writes_the_run_directory(scenario, tmp_path):
+    pytest.importorskip("grouser.sim.run")
+    out = tmp_path / "out"
+    r = invoke("run", scenario, "-o", out, "--set", "vehicle.hull.mass=8000")
+    assert r.exit_code == 0, r.output
+    summary = json.loads((out / "summary.json").read_text())
+    # duration 0.3 s at 1 ms steps.
+    assert summary["stats"]["sim_time"] == pytest.approx(0.3, abs=1e-9)
+    assert summary["stats"]["steps"] == 300
+    res = load_result(out)
+    assert res.time[-1] == pytest.approx(0.3, abs=1e-9) and "chassis.vel.x" in res
+    assert (out / "channels.csv").read_text().startswith("time [s],")
+
+
+def test_channels_lists_names(scenario):
+    pytest.importorskip("grouser.sim.run")
+    r = invoke("channels", scenario)
+    assert r.exit_code == 0
+    names = r.stdout.split()
+    assert "chassis.vel.x" in names and "left.roadwheel1.load" in names
+
+
+def test_plot_overview_and_channels(saved, tmp_path):
+    r = invoke("plot", saved, "-o", tmp_path / "o.png")
+    assert r.exit_code == 0
+    with Image.open(tmp_path / "o.png") as im:
+        assert im.size == (1300, 1100)
+    r = invoke("plot", saved, "left.roadwheel*.pos.z", "chassis.vel.x", "-o", tmp_path / "c.png")
+    assert r.exit_code == 0
+    with Image.open(tmp_path / "c.png") as im:
+        assert im.size == (1000, 570)  # two units: 0.9 + 2 x 2.4 in at 100 dpi
+
+
+def test_plot_errors_exit_2(saved, tmp_path):
+    r = invoke("plot", saved, "chassis.vel.q", "-o", tmp_path / "c.png")
+    assert r.exit_code == 2 and "chassis.vel.x" in r.output
+    r = invoke("plot", tmp_path / "missing.h5")
+    assert r.exit_code == 2 and "missing.h5" in r.output
+
+
+def test_animate(saved, tmp_path):
+    r = invoke("animate", saved, "-o", tmp_path / "a.gif", "--max-frames", 12, "--fps", 25)
+    assert r.exit_code == 0
+    with Image.open(tmp_path / "a.gif") as im:
+        assert (im.n_frames, im.info["duration"]) == (12, 40)
+
+
+def test_bench_json_and_table(monkeypatch):
+    bench = pytest.importorskip("grouser.bench")
+    rows = [{"case": "m113_flat", "vehicle": "m113", "track_model": "massless", "terrain": "plane",
+             "dt": 0.001, "sim_time": 10.0, "wall_time": 0.12, "rtf": 0.012, "us_per_step": 12.0}]
+    calls = []
+    monkeypatch.setattr(bench, "run_bench", lambda cases, repeats=5: calls.append((cases, repeats)) or rows)
+    r = invoke("bench", "--json", "m113_flat", "--repeats", 3)
+    assert r.exit_code == 0 and json.loads(r.stdout) == rows and calls[-1] == (["m113_flat"], 3)
+    r = invoke("bench")
+    assert r.exit_code == 0 and "m113_flat" in r.stdout and "0.012" in r.stdout and calls[-1] == (None, 5)
+
+
+def test_demo_writes_plots_and_animation(tmp_path, monkeypatch):
+    res = synthetic_result(duration=1.0, output_step=0.05)
+    monkeypatch.setattr(grouser, "load_scenario", lambda name, **kw: name)
+    monkeypatch.setattr(grouser, "simulate", lambda spec, progress=None: res)
+    r = invoke("demo", "-o", tmp_path / "demo")
+    assert r.exit_code == 0, r.output
+    names = {p.name for p in (tmp_path / "demo").iterdir()}
+    assert names == {"result.h5", "channels.csv", "summary.json", "overview.png", "animation.gif"}
+    assert "real-time factor 0.25" in r.output and "4x faster" in r.output
+
+
+def test_progress_bar_starts_only_after_the_delay():
+    quiet = RunProgress(delay=60.0)
+    quiet(0.5, 1.0, 0.1)
+    assert quiet.bar is None
+    with RunProgress(delay=0.0) as shown:
+        shown(0.25, 1.0, 0.1)
+        shown(0.5, 1.0, 0.2)
+        task = shown.bar.tasks[0]
+        assert (task.completed, task.total, task.fields["rtf"]) == (0.5, 1.0, 0.2)
