@@ -1,0 +1,357 @@
+"""Compile a Scenario into the Model, Inputs, terrain and initial state the kernels run on.
+
+Massless and wheeled track models (track/): the track's shoes are lumped into the hull at the
+belt's centroid (their weight is carried, their inertia adds to the hull and to the drive), the
+idler is held at its design position, and each road wheel on an arm or slide is one DOF.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import SpecError
+from ..spec.derived import belt_geometry
+from ..spec.driver import profile_points
+from .model import Inputs, Model, Workspace, make_workspace
+
+SIDES = ("left", "right")
+SETTLE_TIME_CONSTANT = 0.05   # s: mass-proportional damping while settling, near critical for heave
+
+
+@dataclass
+class Built:
+    model: Model
+    inputs: Inputs
+    terrain: object
+    workspace: Workspace
+    state: np.ndarray
+    wheel_names: list
+    link_names: list
+    link_of_body: list
+    body_geometry: dict
+    dt_max: float
+    notes: list = field(default_factory=list)
+
+
+def _diag(v):
+    return np.diag(np.asarray(v, float))
+
+
+class _Lump:
+    """Point masses with their own inertias, summed into one rigid body (hull frame)."""
+
+    def __init__(self):
+        self.items = []
+
+    def add(self, mass, pos, inertia=(0.0, 0.0, 0.0)):
+        if mass > 0:
+            self.items.append((float(mass), np.asarray(pos, float), _diag(inertia)))
+
+    def body(self):
+        m = sum(i[0] for i in self.items)
+        c = sum(i[0] * i[1] for i in self.items) / m
+        inertia = np.zeros((3, 3))
+        for mi, p, Ii in self.items:
+            r = p - c
+            inertia += Ii + mi * (r @ r * np.eye(3) - np.outer(r, r))
+        return m, c, inertia
+
+
+def _track_ring_inertia(mass, loop):
+    # The shoes spread round the loop: approximate by a rectangular ring over the loop's extent.
+    xs = [c.x for c in loop]
+    zs = [c.z for c in loop]
+    a = max(xs) - min(xs) + 2 * max(c.r for c in loop)
+    b = max(zs) - min(zs) + 2 * max(c.r for c in loop)
+    lam = mass / (2 * a + 2 * b)
+    iy = lam * (2 * (a ** 3 / 12 + a * (b / 2) ** 2) + 2 * (b ** 3 / 12 + b * (a / 2) ** 2))
+    ix = lam * (2 * a * (b / 2) ** 2 + 2 * b ** 3 / 12)
+    iz = lam * (2 * a ** 3 / 12 + 2 * b * (a / 2) ** 2)
+    return (ix, iy, iz)
+
+
+def compile_scenario(scenario, track) -> Built:
+    """``track`` is the track model's module (track/wheeled.py or track/massless.py)."""
+    from ..terrain import build_terrain
+
+    veh = scenario.vehicle
+    planar = scenario.planar
+    sides = [veh.tracks.left] if planar else [veh.tracks.left, veh.tracks.right]
+    scale = 0.5 if planar else 1.0  # the planar half-vehicle carries half the hull
+    terrain = build_terrain(scenario.terrain, path="terrain")
+
+    hull = _Lump()
+    h = veh.hull
+    hull.add(h.mass * scale, (h.cg[0], 0.0 if planar else h.cg[1], h.cg[2]),
+             tuple(i * scale for i in h.inertia))
+
+    wheel = dict(side=[], role=[], link=[], radius=[], c0=[], active=[], name=[])
+    link = dict(type=[], pivot=[], axis=[], S=[], mass=[], com0=[], I0=[], wheel0=[], sign=[], k=[], c=[],
+                preload=[], lo=[], hi=[], name=[], coord_unit=[], accel=[])
+    side_start, side_count = [0, 0], [0, 0]
+    side_par = {k: [0.0, 0.0] for k in ("y", "kappa", "hc", "mu", "s0", "tau", "rr", "r_eff", "J")}
+    nplane = [0, 0]
+    offsets = np.zeros((2, 8))
+    g = scenario.gravity
+    total_weight_guess = 0.0
+
+    for si, a in enumerate(sides):
+        sname = SIDES[si]
+        y = a.y
+        t = a.track
+        cp = t.massless
+        mu = scenario.terrain.friction if scenario.terrain.friction is not None else cp.friction
+        nplane[si] = track.planes(cp)
+        w = t.width
+        for j in range(nplane[si]):
+            offsets[si, j] = -w / 2 + (j + 0.5) * w / nplane[si]
+        side_par["y"][si] = y
+        side_par["kappa"][si] = cp.stiffness / nplane[si]
+        side_par["hc"][si] = cp.damping
+        side_par["mu"][si] = mu
+        side_par["s0"][si] = cp.stiction_displacement
+        # Stick-phase damping near 0.7 of critical for the whole vehicle on its anchors.
+        side_par["tau"][si] = 1.4 * math.sqrt(cp.stiction_displacement / (mu * g)) if mu > 0 else 0.0
+        side_par["rr"][si] = cp.rolling_resistance
+        r_eff = a.sprocket.radius + t.thickness
+        side_par["r_eff"][si] = r_eff
+
+        # Lumped into the hull: sprocket, idler (held), rollers, shoes.
+        sp = a.sprocket
+        hull.add(sp.mass, (sp.position[0], y, sp.position[1]), sp.inertia)
+        idl = a.idler
+        hull.add(idl.mass, (idl.position[0], y, idl.position[1]), idl.inertia)
+        mount = idl.mount
+        if mount.type == "slider":
+            hull.add(mount.carrier_mass, (idl.position[0], y, idl.position[1]))
+        else:
+            hull.add(mount.mass, ((mount.pivot[0] + idl.position[0]) / 2, y,
+                                  (mount.pivot[1] + idl.position[1]) / 2), mount.inertia)
+        for r in a.support_rollers:
+            hull.add(r.mass, (r.position[0], y, r.position[1]))
+        belt = belt_geometry(a)
+        shoes_mass = t.shoes * t.shoe_mass
+        cx, cz = belt["centroid"]
+        hull.add(shoes_mass, (cx, y, cz), _track_ring_inertia(shoes_mass, belt["loop"]))
+        J = sp.inertia[1] + idl.inertia[1] * (r_eff / idl.radius) ** 2 + shoes_mass * r_eff ** 2
+
+        # Wheels of the outline, front to back.
+        outline = [("sprocket", 0, sp.position, sp.radius, None)]
+        outline += [(f"roadwheel{i + 1}", 1, rw.position, rw.radius, rw) for i, rw in enumerate(a.roadwheels)]
+        outline += [("idler", 2, idl.position, idl.radius, None)]
+        outline.sort(key=lambda o: -o[2][0])
+        side_start[si] = len(wheel["radius"])
+        side_count[si] = len(outline)
+        for name, role, pos, radius, rw in outline:
+            c0 = (pos[0], y, pos[1])
+            wheel["side"].append(si)
+            wheel["role"].append(role)
+            wheel["radius"].append(radius)
+            wheel["c0"].append(c0)
+            wheel["active"].append(1 if track.wheel_active(role) else 0)
+            wheel["name"].append(f"{sname}.{name}")
+            li = -1
+            if rw is not None:
+                J += rw.inertia[1] * (r_eff / rw.radius) ** 2
+                sus = rw.suspension
+                if sus.type == "rigid":
+                    hull.add(rw.mass, c0, rw.inertia)
+                else:
+                    li = len(link["type"])
+                    n = name.removeprefix("roadwheel")
+                    _add_link(link, sus, rw, c0, y, sname, n)
+            wheel["link"].append(li)
+        side_par["J"][si] = J
+
+    mH, cH, IH = hull.body()
+    from ..chassis.spatial import spatial_inertia_np
+
+    hull_I = spatial_inertia_np(mH, cH, IH)
+    nl = len(link["type"])
+    nw = len(wheel["radius"])
+    total_mass = mH + sum(link["mass"])
+    weight = total_mass * g
+
+    # Joint inertias (at q = 0) set the stops, the settling damping and the step limit.
+    J_joint = np.array([_joint_inertia(link, j) for j in range(nl)])
+    n_loaded = max(1, sum(1 for k in range(nw) if wheel["active"][k] and wheel["role"][k] == 1))
+    dt_max, stiffest = np.inf, ""
+    kappa_wheel = {}
+    for si in range(len(sides)):
+        kappa_wheel[si] = side_par["kappa"][si] * nplane[si]
+    stop_k = np.zeros(nl)
+    stop_c = np.zeros(nl)
+    for j in range(nl):
+        k = [kk for kk in range(nw) if wheel["link"][kk] == j][0]
+        r = wheel["radius"][k]
+        si = wheel["side"][k]
+        f_design = 2.0 * weight / n_loaded
+        kap = kappa_wheel[si]
+        delta = (f_design / (4 / 3 * kap * math.sqrt(2 * r))) ** (2 / 3)
+        k_contact = 1.5 * f_design / delta
+        lever2 = _lever2(link, j)
+        m_eff = J_joint[j] / lever2
+        omega = math.sqrt((k_contact + link["k"][j] / lever2) / m_eff)
+        if 1.0 / omega < dt_max:
+            dt_max = 1.0 / omega
+            stiffest = (f"the {wheel['name'][k]} ground contact (about {k_contact:.3g} N/m at twice its "
+                        f"static load) on its {m_eff:.3g} kg effective unsprung mass")
+        # Stops as stiff as the contact allows, critically damped.
+        stop_k[j] = 0.5 * J_joint[j] * omega ** 2
+        stop_c[j] = 2.0 * math.sqrt(stop_k[j] * J_joint[j]) * 0.5
+    if nl == 0:
+        dt_max = 0.002
+    if scenario.step > dt_max * 1.0000001:
+        raise SpecError("step", scenario.step,
+                        f"at most {dt_max:.3g} s for this vehicle and track model: the stiffest element "
+                        f"is {stiffest}; lower step, or soften tracks.<side>.track.massless.stiffness")
+
+    max_wheels = max(side_count)
+    max_patches = 2 * max_wheels - 1
+    off_q = 7
+    off_V = off_q + nl
+    off_qd = off_V + 6
+    off_drive = off_qd + nl
+    off_ctrl = off_drive + 4
+    off_time = off_ctrl + 1
+    anchor_offset = off_time + 1
+    state_size = anchor_offset + 2 * 8 * max_patches * 2
+
+    r_min = min(r for r, act in zip(wheel["radius"], wheel["active"]) if act)
+    spacing = min(0.05, r_min / 3.0)
+    span = max((wheel["c0"][side_start[s]][0] + wheel["radius"][side_start[s]])
+               - (wheel["c0"][side_start[s] + side_count[s] - 1][0]
+                  - wheel["radius"][side_start[s] + side_count[s] - 1]) for s in range(len(sides)))
+    max_samples = int((span + 1.0) / spacing) + 8
+
+    dof_mask = np.array([0, 1, 0, 1, 0, 1] if planar else [1] * 6, np.int64)
+    settle_mask = np.array([0, 1, 0, 0, 0, 1] if planar else [1, 1, 0, 0, 0, 1], np.int64)
+    settle_damping = np.concatenate([np.diag(hull_I[:3, :3]), [mH] * 3]) / SETTLE_TIME_CONSTANT
+
+    f = lambda key: np.array(link[key], float).reshape(-1) if link[key] else np.zeros(0)
+    model = Model(
+        hull_mass=float(mH), hull_com=np.asarray(cH, float), hull_I=hull_I,
+        gravity=np.array([0.0, 0.0, -g]), dof_mask=dof_mask, settle_mask=settle_mask,
+        settle_damping=settle_damping,
+        link_type=np.array(link["type"], np.int64), link_pivot=np.array(link["pivot"], float).reshape(nl, 3),
+        link_axis=np.array(link["axis"], float).reshape(nl, 3), link_S=np.array(link["S"], float).reshape(nl, 6),
+        link_mass=f("mass"), link_com0=np.array(link["com0"], float).reshape(nl, 3),
+        link_inertia0=np.array(link["I0"], float).reshape(nl, 3, 3),
+        link_wheel0=np.array(link["wheel0"], float).reshape(nl, 3), link_lift_sign=f("sign"),
+        link_k=f("k"), link_c=f("c"), link_preload=f("preload"), link_lo=f("lo"), link_hi=f("hi"),
+        link_stop_k=stop_k, link_stop_c=stop_c, link_settle_damping=J_joint / SETTLE_TIME_CONSTANT,
+        wheel_side=np.array(wheel["side"], np.int64), wheel_role=np.array(wheel["role"], np.int64),
+        wheel_link=np.array(wheel["link"], np.int64), wheel_radius=np.array(wheel["radius"], float),
+        wheel_c0=np.array(wheel["c0"], float).reshape(nw, 3), wheel_active=np.array(wheel["active"], np.int64),
+        side_wheel_start=np.array(side_start, np.int64), side_wheel_count=np.array(side_count, np.int64),
+        side_y=np.array(side_par["y"]), side_nplane=np.array(nplane, np.int64), plane_offset=offsets,
+        side_kappa=np.array(side_par["kappa"]), side_hc=np.array(side_par["hc"]),
+        side_mu=np.array(side_par["mu"]), side_s0=np.array(side_par["s0"]) + (np.array(side_par["s0"]) == 0),
+        side_tau=np.array(side_par["tau"]), side_rr=np.array(side_par["rr"]),
+        side_r_eff=np.array(side_par["r_eff"]) + (np.array(side_par["r_eff"]) == 0),
+        side_J=np.array(side_par["J"]) + (np.array(side_par["J"]) == 0),
+        use_factitious=int(track.FACTITIOUS), sample_spacing=float(spacing), max_planes=8,
+        max_patches=int(max_patches), off_q=off_q, off_V=off_V, off_qd=off_qd, off_drive=off_drive,
+        off_ctrl=off_ctrl, off_time=off_time, anchor_offset=anchor_offset, state_size=int(state_size),
+    )
+    inputs = _inputs(scenario)
+    x = np.zeros(state_size)
+    x[3] = 1.0
+    bodies = {"chassis": {"kind": "hull", "box": _hull_box(wheel)}}
+    for k in range(nw):
+        bodies[wheel["name"][k]] = {"kind": "wheel", "radius": wheel["radius"][k],
+                                   "side": SIDES[wheel["side"][k]], "width": 0.2}
+    link_names = [(f"{nm}", unit, acc) for nm, unit, acc in zip(link["name"], link["coord_unit"], link["accel"])]
+    return Built(model=model, inputs=inputs, terrain=terrain, workspace=make_workspace(model, max_samples),
+                 state=x, wheel_names=list(wheel["name"]), link_names=link_names,
+                 link_of_body=list(wheel["link"]), body_geometry=bodies, dt_max=float(dt_max))
+
+
+def _add_link(link, sus, rw, c0, y, sname, n):
+    c0 = np.asarray(c0, float)
+    if sus.type == "torsion_arm":
+        p = np.array([sus.pivot[0], y, sus.pivot[1]])
+        arm_c = (p + c0) / 2
+        m = rw.mass + sus.mass
+        com = (rw.mass * c0 + sus.mass * arm_c) / m
+        lump = _Lump()
+        # The wheel spins freely about y, so its spin inertia belongs to the drive, not the arm.
+        lump.add(rw.mass, c0, (rw.inertia[0], 0.0, rw.inertia[2]))
+        lump.add(sus.mass, arm_c, sus.inertia)
+        _, _, I0 = lump.body()
+        link["type"].append(0)
+        link["pivot"].append(p)
+        link["axis"].append((0.0, 1.0, 0.0))
+        link["S"].append((0.0, 1.0, 0.0, -p[2], 0.0, p[0]))
+        sign = 1.0 if p[0] - c0[0] >= 0 else -1.0
+        link["name"].append(f"{sname}.arm{n}.angle")
+        link["coord_unit"].append("rad")
+        link["accel"].append(f"{sname}.arm{n}.acc.z")
+    else:
+        m = rw.mass + sus.mass
+        com = c0
+        I0 = np.diag([rw.inertia[0], 0.0, rw.inertia[2]])
+        link["type"].append(1)
+        link["pivot"].append(c0)
+        link["axis"].append((0.0, 0.0, 1.0))
+        link["S"].append((0.0, 0.0, 0.0, 0.0, 0.0, 1.0))
+        sign = 1.0
+        link["name"].append(f"{sname}.roadwheel{n}.travel")
+        link["coord_unit"].append("m")
+        link["accel"].append(f"{sname}.roadwheel{n}.acc.z")
+    link["mass"].append(m)
+    link["com0"].append(com)
+    link["I0"].append(I0)
+    link["wheel0"].append(c0)
+    link["sign"].append(sign)
+    link["k"].append(sus.stiffness)
+    link["c"].append(sus.damping)
+    link["preload"].append(sus.preload)
+    link["lo"].append(sus.travel[0])
+    link["hi"].append(sus.travel[1])
+
+
+def _joint_inertia(link, j):
+    from ..chassis.spatial import spatial_inertia_np
+
+    I = spatial_inertia_np(link["mass"][j], link["com0"][j], link["I0"][j])
+    S = np.asarray(link["S"][j], float)
+    return float(S @ I @ S)
+
+
+def _lever2(link, j):
+    if link["type"][j] == 1:
+        return 1.0
+    d = np.asarray(link["wheel0"][j]) - np.asarray(link["pivot"][j])
+    return float(d[0] ** 2 + d[2] ** 2)
+
+
+def _hull_box(wheel):
+    xs = [c[0] for c in wheel["c0"]]
+    ys = [c[1] for c in wheel["c0"]]
+    zs = [c[2] for c in wheel["c0"]]
+    return [min(xs), max(xs), min(ys), max(ys), max(zs), max(zs) + 0.6 * (max(xs) - min(xs)) / 4]
+
+
+def _inputs(scenario) -> Inputs:
+    d = scenario.driver
+    kind = {"none": 0, "sprocket_speed": 1, "sprocket_torque": 2, "speed": 3}[d.type]
+    if kind in (1, 2):
+        rows = [profile_points(d.left, d.ramp), profile_points(d.right, d.ramp)]
+        if scenario.planar:
+            rows[1] = rows[0]
+    elif kind == 3:
+        rows = [profile_points(d.target, d.ramp)] * 2
+    else:
+        rows = [[(0.0, 0.0)], [(0.0, 0.0)]]
+    m = max(len(r) for r in rows)
+    t = np.zeros((2, m))
+    v = np.zeros((2, m))
+    for s, r in enumerate(rows):
+        t[s, :len(r)] = [p[0] for p in r]
+        v[s, :len(r)] = [p[1] for p in r]
+    return Inputs(kind=kind, t=t, v=v, n=np.array([len(rows[0]), len(rows[1])], np.int64),
+                  kp=float(getattr(d, "gain", 0.0)), ki=float(getattr(d, "integral_gain", 0.0)),
+                  integral_limit=5.0, yaw_rate=float(getattr(d, "yaw_rate", 0.0)))

@@ -1,0 +1,40 @@
+"""Regularized Coulomb friction with an elastic stick phase (an anchor, or bristle).
+
+Each contact patch keeps a 2-D tangential displacement s (longitudinal, lateral) between the
+track material and the ground. While |s + tau v| < s0 the patch sticks elastically, so a vehicle
+parked on a slope gentler than its friction holds with no creep; beyond it the anchor slides and
+the force is mu N (Coulomb). s0 plays the part of the Janosi-Hanamoto shear modulus K on rigid
+ground (Madsen et al. 2010, eq. 4.3); tau adds damping to the stick phase.
+"""
+from __future__ import annotations
+
+import math
+
+from .._jit import njit
+
+
+@njit
+def anchor_friction(s, k, mu_n, vt, vl, dt, s0, tau):
+    """Advance anchor s[k:k+2] by the slip velocity (vt, vl) over dt; return the force (ft, fl).
+
+    The force opposes the slip of the track on the ground and is bounded by mu_n.
+    """
+    if mu_n <= 0.0:
+        s[k] = 0.0
+        s[k + 1] = 0.0
+        return 0.0, 0.0
+    st = s[k] + vt * dt
+    sl = s[k + 1] + vl * dt
+    et = (st + tau * vt) / s0
+    el = (sl + tau * vl) / s0
+    mag = math.sqrt(et * et + el * el)
+    if mag > 1.0:
+        et /= mag
+        el /= mag
+        # Sliding: the anchor is dragged along so its spring alone sits on the friction limit;
+        # the damping part is dropped so the force cannot flip when the slip stops.
+        st = s0 * et
+        sl = s0 * el
+    s[k] = st
+    s[k + 1] = sl
+    return -mu_n * et, -mu_n * el

@@ -1,0 +1,99 @@
+"""Sprocket drive: speed profiles (kinematic), torque profiles (a drive degree of freedom per side
+with the track's effective inertia) and a vehicle-speed PI controller.
+
+The ground's tangential pull on the track is reacted at the sprocket, so the sprocket torque is
+r_eff * (pull) + internal rolling resistance + J * d(omega)/dt, with r_eff = r_sprocket + track
+thickness (the farming-vehicle paper, eq. 9, defines the theoretical speed with the same radius).
+"""
+from __future__ import annotations
+
+import math
+
+from .._jit import njit
+
+NONE, SPEED, TORQUE, SPEED_CONTROL = 0, 1, 2, 3
+
+
+@njit
+def profile_value(t_tab, v_tab, n, t):
+    """Linear interpolation in a (time, value) table, held constant beyond its ends."""
+    if n == 1 or t <= t_tab[0]:
+        return v_tab[0]
+    if t >= t_tab[n - 1]:
+        return v_tab[n - 1]
+    lo, hi = 0, n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if t_tab[mid] <= t:
+            lo = mid
+        else:
+            hi = mid
+    span = t_tab[hi] - t_tab[lo]
+    if span <= 0.0:
+        return v_tab[hi]
+    return v_tab[lo] + (v_tab[hi] - v_tab[lo]) * (t - t_tab[lo]) / span
+
+
+@njit
+def forward_speed(model, ws, x):
+    """Horizontal speed of the hull's centre of mass along its heading."""
+    R = ws.Rh
+    V = x[model.off_V:model.off_V + 6]
+    c = model.hull_com
+    vbx = V[3] + V[1] * c[2] - V[2] * c[1]
+    vby = V[4] + V[2] * c[0] - V[0] * c[2]
+    vbz = V[5] + V[0] * c[1] - V[1] * c[0]
+    vwx = R[0, 0] * vbx + R[0, 1] * vby + R[0, 2] * vbz
+    vwy = R[1, 0] * vbx + R[1, 1] * vby + R[1, 2] * vbz
+    hx, hy = R[0, 0], R[1, 0]
+    hn = math.sqrt(hx * hx + hy * hy)
+    return (vwx * hx + vwy * hy) / hn
+
+
+@njit
+def drive_speeds(model, inputs, ws, x, settle):
+    """Sprocket speeds for this step; track speed v_t = omega * r_eff per side into ws.side_vt."""
+    t = x[model.off_time]
+    od = model.off_drive
+    kind = inputs.kind
+    for s in range(2):
+        ws.side_omega_prev[s] = x[od + 2 + s]
+    if settle or kind == NONE:
+        x[od + 2] = 0.0
+        x[od + 3] = 0.0
+    elif kind == SPEED:
+        for s in range(2):
+            x[od + 2 + s] = profile_value(inputs.t[s], inputs.v[s], inputs.n[s], t)
+    elif kind == SPEED_CONTROL:
+        target = profile_value(inputs.t[0], inputs.v[0], inputs.n[0], t)
+        err = target - forward_speed(model, ws, x)
+        cmd = target + inputs.kp * err + inputs.ki * x[model.off_ctrl]
+        for s in range(2):
+            x[od + 2 + s] = (cmd - inputs.yaw_rate * model.side_y[s]) / model.side_r_eff[s]
+    for s in range(2):
+        ws.side_vt[s] = x[od + 2 + s] * model.side_r_eff[s]
+
+
+@njit
+def drive_torques(model, inputs, ws, x, dt, settle):
+    """Sprocket torques; for torque drive, advance the sprocket speed (semi-implicit)."""
+    od = model.off_drive
+    t = x[model.off_time]
+    for s in range(2):
+        omega = x[od + 2 + s]
+        r = model.side_r_eff[s]
+        pull = -r * ws.side_track_force[s]
+        resist = model.side_rr[s] * ws.side_normal[s] * r * math.tanh(omega / 0.05)
+        if inputs.kind == TORQUE and not settle:
+            applied = profile_value(inputs.t[s], inputs.v[s], inputs.n[s], t)
+            x[od + 2 + s] = omega + (applied - pull - resist) / model.side_J[s] * dt
+            ws.side_torque[s] = applied
+        else:
+            ws.side_torque[s] = pull + resist + model.side_J[s] * (omega - ws.side_omega_prev[s]) / dt
+    if inputs.kind == SPEED_CONTROL and not settle:
+        target = profile_value(inputs.t[0], inputs.v[0], inputs.n[0], t)
+        err = target - forward_speed(model, ws, x)
+        # Clamp the integral so a stalled vehicle does not wind the controller up without bound.
+        acc = x[model.off_ctrl] + err * dt
+        lim = inputs.integral_limit
+        x[model.off_ctrl] = min(lim, max(-lim, acc))

@@ -1,0 +1,232 @@
+"""Run a scenario: build, place on the ground, settle to static equilibrium, step in chunks (so a
+progress bar can show the running real-time factor), and return a Result.
+
+A run that diverges raises SimulationError naming the time, the body and the likely cause; its
+``result`` holds everything recorded up to then.
+"""
+from __future__ import annotations
+
+import math
+import time as _time
+import warnings as _warnings
+
+import numpy as np
+
+from .. import __version__
+from ..errors import SimulationError, SpecError
+from ..spec.scenario import Scenario
+
+SETTLE_MAX = 6.0        # s of simulated settling before giving up
+SETTLE_TOL = 2e-3       # m/s and rad/s: at rest
+CHUNK_WALL = 0.25       # s of wall time between progress reports
+
+
+def _as_scenario(scenario) -> Scenario:
+    if isinstance(scenario, Scenario):
+        return scenario
+    from ..spec.io import load_scenario
+
+    return load_scenario(scenario)
+
+
+def build(scenario):
+    from ..build.compile import compile_scenario
+    from ..track.registry import track_model
+
+    scenario = _as_scenario(scenario)
+    return compile_scenario(scenario, track_model(scenario.track_model))
+
+
+def channel_names(scenario) -> list[str]:
+    from .recorder import channel_layout
+
+    b = build(scenario)
+    return [n for n, _ in channel_layout(b.wheel_names, b.link_names)]
+
+
+def _place(b, scenario):
+    """Hull pose at t = 0: on the ground at the initial (x, y, yaw), wheels just touching (or
+    ``drop_height`` clear of it), every suspension at its design position."""
+    from ..chassis.rotation import euler_to_quat
+    from ..terrain.query import terrain_height
+
+    m, x = b.model, b.state
+    ini = scenario.initial
+    x[0], x[1] = ini.position
+    x[3:7] = euler_to_quat(0.0, 0.0, ini.yaw)
+    c, s = math.cos(ini.yaw), math.sin(ini.yaw)
+    lift = -np.inf
+    for k in range(m.wheel_radius.shape[0]):
+        if not m.wheel_active[k]:
+            continue
+        j = m.wheel_link[k]
+        cx, cy, cz = m.link_wheel0[j] if j >= 0 else m.wheel_c0[k]
+        wx, wy = x[0] + c * cx - s * cy, x[1] + s * cx + c * cy
+        h = terrain_height(b.terrain, wx, wy, 1e6)
+        lift = max(lift, h + m.wheel_radius[k] - cz)
+    x[2] = lift + (0.0 if ini.settle else ini.drop_height)
+
+
+def _run_chunk(b, settle, nsteps, out, poses, rec_index, rec_every, dt):
+    from .step import run_steps
+
+    return run_steps(b.model, b.terrain, b.inputs, b.workspace, b.state, dt, nsteps, rec_every, rec_index,
+                     out, poses, settle)
+
+
+def _settle(b, dt):
+    """Dynamic relaxation with the hull free only in heave, pitch and roll and friction off."""
+    m, x = b.model, b.state
+    scratch = np.zeros((1, _nchannels(b)))
+    pscratch = np.zeros((1, 1 + m.wheel_radius.shape[0], 7))
+    n = max(1, int(round(0.1 / dt)))
+    t = 0.0
+    while t < SETTLE_MAX:
+        status, done, _, body = _run_chunk(b, True, n, scratch, pscratch, 1, 1 << 30, dt)
+        t += done * dt
+        if status != 0:
+            raise SimulationError(f"the vehicle did not settle: {_body_name(b, body)} diverged at "
+                                  f"t = {t:.3f} s of settling; {_cause(b, dt)}", time=0.0,
+                                  body=_body_name(b, body), cause="settling diverged")
+        v = np.concatenate([x[m.off_V:m.off_V + 6], x[m.off_qd:m.off_qd + m.link_type.shape[0]]])
+        if t >= 0.3 and np.max(np.abs(v)) < SETTLE_TOL:
+            break
+    else:
+        _warnings.warn(f"settling stopped after {SETTLE_MAX} s with residual velocity "
+                       f"{np.max(np.abs(v)):.2g}")
+    x[m.off_V:m.off_V + 6] = 0.0
+    x[m.off_qd:m.off_qd + m.link_type.shape[0]] = 0.0
+    x[m.anchor_offset:] = 0.0
+    x[m.off_time] = 0.0
+    x[m.off_ctrl] = 0.0
+    return t
+
+
+def _nchannels(b):
+    from .recorder import channel_layout
+
+    return len(channel_layout(b.wheel_names, b.link_names))
+
+
+def _body_name(b, body: int) -> str:
+    if body < 0:
+        return "chassis"
+    names = [b.wheel_names[k] for k, j in enumerate(b.link_of_body) if j == body]
+    return names[0].replace("roadwheel", "arm") if names else f"link {body}"
+
+
+def _cause(b, dt) -> str:
+    return (f"likely cause: the step {dt:g} s is too large for the contact stiffness (largest "
+            f"stable estimate {b.dt_max:.3g} s) or the vehicle left the terrain")
+
+
+def simulate(scenario, progress=None):
+    from .recorder import channel_layout
+
+    scenario = _as_scenario(scenario)
+    wall0 = _time.perf_counter()
+    b = build(scenario)
+    m, x = b.model, b.state
+    dt = scenario.step
+    _place(b, scenario)
+    settle_time = _settle(b, dt) if scenario.initial.settle else 0.0
+    if scenario.initial.speed:
+        # Rolling start: hull and tracks at the initial speed along the heading.
+        x[m.off_V + 3] = scenario.initial.speed
+        x[m.off_drive + 2:m.off_drive + 4] = scenario.initial.speed / m.side_r_eff
+    b.workspace.counter[0] = 0
+    layout = channel_layout(b.wheel_names, b.link_names)
+    rec_every = max(1, int(round(scenario.output_step / dt)))
+    nsteps = int(round(scenario.duration / dt))
+    nrec = nsteps // rec_every + 1
+    out = np.full((nrec, len(layout)), np.nan)
+    poses = np.full((nrec, 1 + m.wheel_radius.shape[0], 7), np.nan)
+    # A first short chunk compiles (cached after the first process) and times the kernel.
+    done = 0
+    rec = 0
+    chunk = min(nsteps, 50)
+    run_wall = 0.0
+    error = None
+    while done < nsteps:
+        t0 = _time.perf_counter()
+        status, n, rec, body = _run_chunk(b, False, chunk, out, poses, rec, rec_every, dt)
+        elapsed = _time.perf_counter() - t0
+        run_wall += elapsed
+        done += n
+        if status != 0:
+            t_fail = done * dt
+            error = SimulationError(
+                f"the simulation diverged at t = {t_fail:.4f} s in {_body_name(b, body)}; {_cause(b, dt)}",
+                time=t_fail, body=_body_name(b, body), cause="divergence")
+            break
+        if progress is not None:
+            progress(done * dt, nsteps * dt, run_wall / max(done * dt, 1e-12))
+        per_step = elapsed / max(n, 1)
+        chunk = int(min(nsteps - done, max(50, CHUNK_WALL / max(per_step, 1e-9))))
+    if error is None and rec < nrec:
+        # The last sample, at t = duration, after the final step.
+        from .step import run_steps  # noqa: F401  (kernels already compiled)
+
+        _record_final(b, out, poses, rec, dt)
+        rec += 1
+    wall = _time.perf_counter() - wall0
+    result = _result(b, scenario, layout, out[:rec], poses[:rec], rec_every * dt, done, dt, run_wall,
+                     wall, settle_time)
+    if error is not None:
+        error.result = result
+        raise error
+    return result
+
+
+def _record_final(b, out, poses, rec, dt):
+    from .step import run_steps
+
+    # Zero steps cannot record; take one recording-only pass by running 0 steps then sampling.
+    scratch_counter = b.workspace.counter[0]
+    b.workspace.counter[0] = 0
+    saved = b.state.copy()
+    run_steps(b.model, b.terrain, b.inputs, b.workspace, b.state, dt, 1, 1, rec, out, poses, False)
+    b.state[:] = saved
+    b.workspace.counter[0] = scratch_counter
+
+
+def _result(b, scenario, layout, out, poses, out_dt, steps, dt, run_wall, wall, settle_time):
+    from ..results.result import Result
+
+    t = np.arange(out.shape[0]) * out_dt
+    data = {}
+    units = {}
+    for i, (name, unit) in enumerate(layout):
+        col = out[:, i].copy()
+        if name == "chassis.yaw":
+            col = np.unwrap(col) if col.size else col
+        data[name] = col
+        units[name] = unit
+    pose = {"chassis": poses[:, 0]}
+    for k, name in enumerate(b.wheel_names):
+        pose[name] = poses[:, 1 + k]
+    sim_time = steps * dt
+    stats = {"wall_time": wall, "run_wall_time": run_wall, "sim_time": sim_time, "steps": int(steps),
+             "rtf": run_wall / sim_time if sim_time > 0 else float("nan"),
+             "us_per_step": 1e6 * run_wall / max(steps, 1), "settle_time": settle_time}
+    meta = {"grouser": __version__, "track_model": scenario.track_model, "step": dt,
+            "output_step": out_dt, "vehicle": scenario.vehicle.name, "scenario": scenario.name,
+            "created": _time.strftime("%Y-%m-%dT%H:%M:%S%z"), "planar": scenario.planar}
+    ground = _ground(b, data)
+    return Result(t, data, units=units, poses=pose, bodies=b.body_geometry,
+                  scenario=scenario.model_dump(mode="json", by_alias=True), meta=meta, stats=stats,
+                  warnings=[], ground=ground)
+
+
+def _ground(b, data):
+    from ..terrain.query import terrain_height
+
+    if not data["chassis.pos.x"].size:
+        return None
+    x = data["chassis.pos.x"]
+    y = data["chassis.pos.y"]
+    lo, hi = np.nanmin(x) - 5.0, np.nanmax(x) + 5.0
+    gx = np.linspace(lo, hi, 400)
+    gy = np.interp(gx, np.sort(x), y[np.argsort(x)]) if x.size > 1 else np.full_like(gx, y[0])
+    gz = np.array([terrain_height(b.terrain, a, c, 1e6) for a, c in zip(gx, gy)])
+    return {"x": gx, "z": gz}
