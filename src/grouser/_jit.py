@@ -11,7 +11,27 @@ was most of a step's cost. Build-time code that allocates uses ``njit(alloc=True
 """
 from __future__ import annotations
 
-import numba
+import hashlib
+import os
+from pathlib import Path
+
+
+def _cache_dir() -> str:
+    # Numba invalidates a cached kernel only when its own file changes, not when a kernel it
+    # calls in another module does; keying the cache on every source file of the package makes
+    # a stale kernel impossible (after an upgrade or an edit) at the cost of one recompile.
+    root = Path(__file__).parent
+    h = hashlib.sha1()
+    for f in sorted(root.rglob("*.py")):
+        h.update(f.read_bytes())
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return os.path.join(base, "grouser", "numba-" + h.hexdigest()[:12])
+
+
+if not os.environ.get("NUMBA_CACHE_DIR"):
+    os.environ["NUMBA_CACHE_DIR"] = _cache_dir()
+
+import numba  # noqa: E402  (after NUMBA_CACHE_DIR is set)
 
 OPTIONS = dict(cache=True, nogil=True, fastmath=False, error_model="numpy", boundscheck=False, _nrt=False)
 

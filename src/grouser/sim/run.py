@@ -45,25 +45,42 @@ def channel_names(scenario) -> list[str]:
 
 
 def _place(b, scenario):
-    """Hull pose at t = 0: on the ground at the initial (x, y, yaw), wheels just touching (or
-    ``drop_height`` clear of it), every suspension at its design position."""
-    from ..chassis.rotation import euler_to_quat
+    """Hull pose at t = 0: at the initial (x, y, yaw), pitched and rolled to the plane that best
+    fits the ground under the wheels, wheels just touching (or ``drop_height`` clear of it),
+    every suspension at its design position. Settling then only has to take up the springs."""
+    from ..chassis.rotation import quat_to_matrix
+    from ..results.frames import quat_from_euler
     from ..terrain.query import terrain_height
 
     m, x = b.model, b.state
     ini = scenario.initial
     x[0], x[1] = ini.position
-    x[3:7] = euler_to_quat(0.0, 0.0, ini.yaw)
     c, s = math.cos(ini.yaw), math.sin(ini.yaw)
-    lift = -np.inf
+    centres = []
     for k in range(m.wheel_radius.shape[0]):
-        if not m.wheel_active[k]:
-            continue
-        j = m.wheel_link[k]
-        cx, cy, cz = m.link_wheel0[j] if j >= 0 else m.wheel_c0[k]
+        if m.wheel_active[k]:
+            j = m.wheel_link[k]
+            centres.append((k, m.link_wheel0[j] if j >= 0 else m.wheel_c0[k]))
+    # Ground plane z = a + b*u + c*v in the heading frame (u forward, v left), least squares.
+    rows, hs = [], []
+    for k, (cx, cy, cz) in centres:
         wx, wy = x[0] + c * cx - s * cy, x[1] + s * cx + c * cy
-        h = terrain_height(b.terrain, wx, wy, 1e6)
-        lift = max(lift, h + m.wheel_radius[k] - cz)
+        rows.append((1.0, cx, cy))
+        hs.append(terrain_height(b.terrain, wx, wy, 1e6))
+    coef = np.linalg.lstsq(np.array(rows), np.array(hs), rcond=None)[0]
+    pitch = -math.atan(coef[1])
+    roll = math.atan(coef[2] * math.cos(pitch))
+    if scenario.planar:
+        roll = 0.0
+    x[3:7] = quat_from_euler(roll, pitch, ini.yaw)
+    R = np.eye(3)
+    quat_to_matrix(x[3:7], R)
+    lift = -np.inf
+    for k, cen in centres:
+        w = R @ np.asarray(cen)
+        h = terrain_height(b.terrain, x[0] + w[0], x[1] + w[1], 1e6)
+        # Lowest point of the wheel's circle in its tilted plane: centre minus r along hull z.
+        lift = max(lift, h + m.wheel_radius[k] / max(R[2, 2], 1e-6) - w[2])
     x[2] = lift + (0.0 if ini.settle else ini.drop_height)
 
 

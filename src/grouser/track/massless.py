@@ -24,7 +24,7 @@ from .._jit import njit
 from ..chassis.spatial import add_point_force
 from ..contact.area_law import flat_force, segment_area
 from ..contact.friction import anchor_friction
-from ..terrain.query import terrain_height
+from ..terrain.query import terrain_height_normal
 
 ROLE_SPROCKET, ROLE_ROADWHEEL, ROLE_IDLER = 0, 1, 2
 
@@ -44,17 +44,18 @@ def _sample_plane(terrain, wc, radius, first, last, spacing, ug, wg, seg, yp, po
     rz = R[2, 2]
     for i in range(n):
         u = u0 - i * h
-        # Guess the ground at the bottom of the nearest wheel, then correct along the plane's
-        # vertical: one terrain query per sample, exact for level ground, second order in tilt.
+        # Guess the ground at the bottom of the nearest wheel, then one Newton step along the
+        # plane's vertical (hull z) with the terrain's gradient: exact on planar ground whatever
+        # the hull's tilt, second order in the guess's error elsewhere.
         while k < last and abs(wc[k + 1, 0] - u) < abs(wc[k, 0] - u):
             k += 1
         w = wc[k, 2] - radius[k]
         px = pos[0] + R[0, 0] * u + R[0, 1] * yp + R[0, 2] * w
         py = pos[1] + R[1, 0] * u + R[1, 1] * yp + R[1, 2] * w
         pz = pos[2] + R[2, 0] * u + R[2, 1] * yp + R[2, 2] * w
-        hz = terrain_height(terrain, px, py, pz)
+        hz, nx, ny, nz = terrain_height_normal(terrain, px, py, pz)
         ug[i] = u
-        wg[i] = w + (hz - pz) / rz
+        wg[i] = w + (hz - pz) / (rz + (nx * R[0, 2] + ny * R[1, 2]) / nz)
     for i in range(n - 1):
         tx, tz = ug[i + 1] - ug[i], wg[i + 1] - wg[i]
         length = math.sqrt(tx * tx + tz * tz)
