@@ -8,12 +8,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 
 import numpy as np
 
 from ..errors import SpecError
 from ..spec.derived import belt_geometry
 from ..spec.driver import profile_points
+from . import layout as L
 from .model import Inputs, Model, Workspace, make_workspace
 
 SIDES = ("left", "right")
@@ -32,6 +34,7 @@ class Built:
     link_of_body: list
     body_geometry: dict
     dt_max: float
+    off: SimpleNamespace = None
     notes: list = field(default_factory=list)
 
 
@@ -220,7 +223,9 @@ def compile_scenario(scenario, track) -> Built:
     state_size = anchor_offset + 2 * 8 * max_patches * 2
 
     r_min = min(r for r, act in zip(wheel["radius"], wheel["active"]) if act)
-    spacing = min(0.05, r_min / 3.0)
+    # Terrain detail finer than half a shoe is bridged by the shoe; a third of the smallest wheel
+    # radius keeps several segments under every wheel's chord.
+    spacing = min(min(a.track.pitch for a in sides) / 2.0, r_min / 3.0)
     span = max((wheel["c0"][side_start[s]][0] + wheel["radius"][side_start[s]])
                - (wheel["c0"][side_start[s] + side_count[s] - 1][0]
                   - wheel["radius"][side_start[s] + side_count[s] - 1]) for s in range(len(sides)))
@@ -230,32 +235,69 @@ def compile_scenario(scenario, track) -> Built:
     settle_mask = np.array([0, 1, 0, 0, 0, 1] if planar else [1, 1, 0, 0, 0, 1], np.int64)
     settle_damping = np.concatenate([np.diag(hull_I[:3, :3]), [mH] * 3]) / SETTLE_TIME_CONSTANT
 
-    f = lambda key: np.array(link[key], float).reshape(-1) if link[key] else np.zeros(0)
-    model = Model(
-        hull_mass=float(mH), hull_com=np.asarray(cH, float), hull_I=hull_I,
-        gravity=np.array([0.0, 0.0, -g]), dof_mask=dof_mask, settle_mask=settle_mask,
-        settle_damping=settle_damping,
-        link_type=np.array(link["type"], np.int64), link_pivot=np.array(link["pivot"], float).reshape(nl, 3),
-        link_axis=np.array(link["axis"], float).reshape(nl, 3), link_S=np.array(link["S"], float).reshape(nl, 6),
-        link_mass=f("mass"), link_com0=np.array(link["com0"], float).reshape(nl, 3),
-        link_inertia0=np.array(link["I0"], float).reshape(nl, 3, 3),
-        link_wheel0=np.array(link["wheel0"], float).reshape(nl, 3), link_lift_sign=f("sign"),
-        link_k=f("k"), link_c=f("c"), link_preload=f("preload"), link_lo=f("lo"), link_hi=f("hi"),
-        link_stop_k=stop_k, link_stop_c=stop_c, link_settle_damping=J_joint / SETTLE_TIME_CONSTANT,
-        wheel_side=np.array(wheel["side"], np.int64), wheel_role=np.array(wheel["role"], np.int64),
-        wheel_link=np.array(wheel["link"], np.int64), wheel_radius=np.array(wheel["radius"], float),
-        wheel_c0=np.array(wheel["c0"], float).reshape(nw, 3), wheel_active=np.array(wheel["active"], np.int64),
-        side_wheel_start=np.array(side_start, np.int64), side_wheel_count=np.array(side_count, np.int64),
-        side_y=np.array(side_par["y"]), side_nplane=np.array(nplane, np.int64), plane_offset=offsets,
-        side_kappa=np.array(side_par["kappa"]), side_hc=np.array(side_par["hc"]),
-        side_mu=np.array(side_par["mu"]), side_s0=np.array(side_par["s0"]) + (np.array(side_par["s0"]) == 0),
-        side_tau=np.array(side_par["tau"]), side_rr=np.array(side_par["rr"]),
-        side_r_eff=np.array(side_par["r_eff"]) + (np.array(side_par["r_eff"]) == 0),
-        side_J=np.array(side_par["J"]) + (np.array(side_par["J"]) == 0),
-        use_factitious=int(track.FACTITIOUS), sample_spacing=float(spacing), max_planes=8,
-        max_patches=int(max_patches), off_q=off_q, off_V=off_V, off_qd=off_qd, off_drive=off_drive,
-        off_ctrl=off_ctrl, off_time=off_time, anchor_offset=anchor_offset, state_size=int(state_size),
-    )
+    link_arr = np.zeros((nl, L.NLINK))
+    for j in range(nl):
+        row = link_arr[j]
+        row[L.L_TYPE] = link["type"][j]
+        row[L.L_PIVOT:L.L_PIVOT + 3] = link["pivot"][j]
+        row[L.L_AXIS:L.L_AXIS + 3] = link["axis"][j]
+        row[L.L_S:L.L_S + 6] = link["S"][j]
+        row[L.L_MASS] = link["mass"][j]
+        row[L.L_COM0:L.L_COM0 + 3] = link["com0"][j]
+        row[L.L_WHEEL0:L.L_WHEEL0 + 3] = link["wheel0"][j]
+        row[L.L_SIGN] = link["sign"][j]
+        row[L.L_K] = link["k"][j]
+        row[L.L_C] = link["c"][j]
+        row[L.L_PRELOAD] = link["preload"][j]
+        row[L.L_LO] = link["lo"][j]
+        row[L.L_HI] = link["hi"][j]
+        row[L.L_STOP_K] = stop_k[j]
+        row[L.L_STOP_C] = stop_c[j]
+        row[L.L_SETTLE] = J_joint[j] / SETTLE_TIME_CONSTANT
+    wheel_arr = np.zeros((nw, L.NWHEEL))
+    for k in range(nw):
+        row = wheel_arr[k]
+        row[L.W_SIDE] = wheel["side"][k]
+        row[L.W_ROLE] = wheel["role"][k]
+        row[L.W_LINK] = wheel["link"][k]
+        row[L.W_RADIUS] = wheel["radius"][k]
+        row[L.W_C0:L.W_C0 + 3] = wheel["c0"][k]
+        row[L.W_ACTIVE] = wheel["active"][k]
+    side_arr = np.zeros((2, L.NSIDE))
+    for si in range(2):
+        row = side_arr[si]
+        row[L.S_Y] = side_par["y"][si]
+        row[L.S_NPLANE] = nplane[si]
+        row[L.S_KAPPA] = side_par["kappa"][si]
+        row[L.S_HC] = side_par["hc"][si]
+        row[L.S_MU] = side_par["mu"][si]
+        row[L.S_S0] = side_par["s0"][si] or 1.0
+        row[L.S_TAU] = side_par["tau"][si]
+        row[L.S_RR] = side_par["rr"][si]
+        row[L.S_REFF] = side_par["r_eff"][si] or 1.0
+        row[L.S_J] = side_par["J"][si] or 1.0
+        row[L.S_START] = side_start[si]
+        row[L.S_COUNT] = side_count[si]
+    layout = np.zeros(L.NLAYOUT, np.int64)
+    layout[L.I_NLINK] = nl
+    layout[L.I_NWHEEL] = nw
+    layout[L.I_Q] = off_q
+    layout[L.I_V] = off_V
+    layout[L.I_QD] = off_qd
+    layout[L.I_DRIVE] = off_drive
+    layout[L.I_CTRL] = off_ctrl
+    layout[L.I_TIME] = off_time
+    layout[L.I_ANCHOR] = anchor_offset
+    layout[L.I_SIZE] = state_size
+    layout[L.I_FACTITIOUS] = int(track.FACTITIOUS)
+    layout[L.I_MAXPLANES] = 8
+    layout[L.I_MAXPATCHES] = max_patches
+    model = Model(hull_mass=float(mH), hull_com=np.asarray(cH, float), hull_I=hull_I,
+                  gravity=np.array([0.0, 0.0, -g]),
+                  dof=np.array([dof_mask, settle_mask, settle_damping], float),
+                  link=link_arr, link_inertia0=np.array(link["I0"], float).reshape(nl, 3, 3),
+                  wheel=wheel_arr, side=side_arr, plane_offset=offsets, layout=layout,
+                  sample_spacing=float(spacing))
     inputs = _inputs(scenario)
     x = np.zeros(state_size)
     x[3] = 1.0
@@ -264,9 +306,11 @@ def compile_scenario(scenario, track) -> Built:
         bodies[wheel["name"][k]] = {"kind": "wheel", "radius": wheel["radius"][k],
                                    "side": SIDES[wheel["side"][k]], "width": 0.2}
     link_names = [(f"{nm}", unit, acc) for nm, unit, acc in zip(link["name"], link["coord_unit"], link["accel"])]
-    return Built(model=model, inputs=inputs, terrain=terrain, workspace=make_workspace(model, max_samples),
+    return Built(model=model, inputs=inputs, terrain=terrain, workspace=make_workspace(nl, nw, max_samples),
                  state=x, wheel_names=list(wheel["name"]), link_names=link_names,
-                 link_of_body=list(wheel["link"]), body_geometry=bodies, dt_max=float(dt_max))
+                 link_of_body=list(wheel["link"]), body_geometry=bodies, dt_max=float(dt_max),
+                 off=SimpleNamespace(nlink=nl, nwheel=nw, q=off_q, V=off_V, qd=off_qd, drive=off_drive,
+                                     ctrl=off_ctrl, time=off_time, anchor=anchor_offset))
 
 
 def _add_link(link, sus, rw, c0, y, sname, n):

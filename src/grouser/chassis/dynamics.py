@@ -15,14 +15,17 @@ from __future__ import annotations
 import math
 
 from .._jit import njit
+from ..build.layout import (K_C, K_COM, K_D, K_F, K_QDD, K_TAU, K_U, K_WHEEL, K_u, L_COM0, L_MASS,
+                            L_PIVOT, L_S, L_TYPE, L_WHEEL0, L_AXIS, M_IA, M_L, R_I, R_LINK, V_AHULL,
+                            V_FHULL, V_PA, V_T1, V_T2, V_T3, V_Y)
 from .spatial import crf, crm, spatial_inertia
 
 
 @njit
-def link_pose(model, j, qj, com_out, rot_out, wheel_out):
-    """Centre of mass, rotation (about y for arms) and wheel centre of link ``j`` at coordinate qj."""
-    px, py, pz = model.link_pivot[j, 0], model.link_pivot[j, 1], model.link_pivot[j, 2]
-    if model.link_type[j] == 0:
+def link_pose(row, qj, com_out, rot_out, wheel_out):
+    """Centre of mass, rotation (about y for arms) and wheel centre of the link ``row`` at qj."""
+    px, pz = row[L_PIVOT], row[L_PIVOT + 2]
+    if row[L_TYPE] == 0.0:
         c, s = math.cos(qj), math.sin(qj)
         rot_out[0, 0] = c
         rot_out[0, 1] = 0.0
@@ -33,21 +36,21 @@ def link_pose(model, j, qj, com_out, rot_out, wheel_out):
         rot_out[2, 0] = -s
         rot_out[2, 1] = 0.0
         rot_out[2, 2] = c
-        rx, rz = model.link_com0[j, 0] - px, model.link_com0[j, 2] - pz
+        rx, rz = row[L_COM0] - px, row[L_COM0 + 2] - pz
         com_out[0] = px + c * rx + s * rz
-        com_out[1] = model.link_com0[j, 1]
+        com_out[1] = row[L_COM0 + 1]
         com_out[2] = pz - s * rx + c * rz
-        wx, wz = model.link_wheel0[j, 0] - px, model.link_wheel0[j, 2] - pz
+        wx, wz = row[L_WHEEL0] - px, row[L_WHEEL0 + 2] - pz
         wheel_out[0] = px + c * wx + s * wz
-        wheel_out[1] = model.link_wheel0[j, 1]
+        wheel_out[1] = row[L_WHEEL0 + 1]
         wheel_out[2] = pz - s * wx + c * wz
     else:
         for k in range(3):
             for m in range(3):
                 rot_out[k, m] = 1.0 if k == m else 0.0
-            d = model.link_axis[j, k] * qj
-            com_out[k] = model.link_com0[j, k] + d
-            wheel_out[k] = model.link_wheel0[j, k] + d
+            d = row[L_AXIS + k] * qj
+            com_out[k] = row[L_COM0 + k] + d
+            wheel_out[k] = row[L_WHEEL0 + k] + d
 
 
 @njit
@@ -56,7 +59,7 @@ def _solve_masked(A, b, mask, L, x, free, y):
     ``free`` (int, 6) and ``y`` (6) are scratch."""
     n = 0
     for i in range(6):
-        if mask[i]:
+        if mask[i] != 0.0:
             free[n] = i
             n += 1
     for i in range(n):
@@ -84,95 +87,98 @@ def _solve_masked(A, b, mask, L, x, free, y):
 
 
 @njit
-def articulated_accelerations(model, ws, V, qd, f_hull, f_link, tau, mask, a_hull, qdd):
-    """Hull spatial acceleration and link joint accelerations (Featherstone 2008, Table 7.1).
+def articulated_accelerations(hull_I, link, link_I, wl, m6, v6, i6, V, qd, mask):
+    """Hull spatial acceleration (into v6[V_AHULL]) and joint accelerations (wl[:, K_QDD])
+    (Featherstone 2008, Table 7.1, for a floating base whose children are all leaves).
 
-    V (6,) hull velocity; qd (nlink,); f_hull (6,) and f_link (nlink, 6) external spatial forces
-    about O in the hull frame; tau (nlink,) joint forces; mask (6,) free hull DOFs.
-    Uses ws.link_I (nlink, 6, 6), already filled for the current configuration.
+    V (6,) hull velocity; qd (nlink,); external spatial forces about O, hull frame, in
+    v6[V_FHULL] and wl[:, K_F]; joint forces in wl[:, K_TAU]; link_I (nlink, 6, 6) already
+    filled for the current configuration; mask (6,) free hull DOFs.
     """
-    IA = ws.IA
-    pA = ws.pA
+    IA = m6[M_IA]
+    pA = v6[V_PA]
+    Iv = v6[V_T1]
+    bias = v6[V_T2]
+    tmp = v6[V_T3]
+    f_hull = v6[V_FHULL]
     for i in range(6):
         for k in range(6):
-            IA[i, k] = model.hull_I[i, k]
+            IA[i, k] = hull_I[i, k]
     # Hull bias force: velocity-product term minus external forces.
-    Iv = ws.tmp6a
     for i in range(6):
         s = 0.0
         for k in range(6):
-            s += model.hull_I[i, k] * V[k]
+            s += hull_I[i, k] * V[k]
         Iv[i] = s
-    crf(V, Iv, ws.tmp6b)
+    crf(V, Iv, bias)
     for i in range(6):
-        pA[i] = ws.tmp6b[i] - f_hull[i]
+        pA[i] = bias[i] - f_hull[i]
 
-    nl = model.link_type.shape[0]
-    Vi = ws.tmp6c
-    for j in range(nl):
-        S = model.link_S[j]
-        I = ws.link_I[j]
-        for i in range(6):
-            Vi[i] = V[i] + S[i] * qd[j]
+    for j in range(link.shape[0]):
+        S = link[j, L_S:L_S + 6]
+        I = link_I[j]
+        w = wl[j]
         # c_j = V x (S qd): the joint axis is fixed in the hull, so this is its only bias term.
         for i in range(6):
-            ws.tmp6a[i] = S[i] * qd[j]
-        crm(V, ws.tmp6a, ws.link_c[j])
+            tmp[i] = S[i] * qd[j]
+        crm(V, tmp, w[K_C:K_C + 6])
+        for i in range(6):
+            tmp[i] += V[i]
         for i in range(6):
             s = 0.0
             for k in range(6):
-                s += I[i, k] * Vi[k]
+                s += I[i, k] * tmp[k]
             Iv[i] = s
-        crf(Vi, Iv, ws.tmp6b)
-        U = ws.link_U[j]
+        crf(tmp, Iv, bias)
         D = 0.0
         for i in range(6):
             s = 0.0
             for k in range(6):
                 s += I[i, k] * S[k]
-            U[i] = s
+            w[K_U + i] = s
             D += S[i] * s
-        uj = tau[j]
+        uj = w[K_TAU]
         for i in range(6):
-            uj -= S[i] * (ws.tmp6b[i] - f_link[j, i])
-        ws.link_D[j] = D
-        ws.link_u[j] = uj
-        cj = ws.link_c[j]
+            uj -= S[i] * (bias[i] - w[K_F + i])
+        w[K_D] = D
+        w[K_u] = uj
         for i in range(6):
             s = 0.0
             for k in range(6):
-                ia = I[i, k] - U[i] * U[k] / D
+                ia = I[i, k] - w[K_U + i] * w[K_U + k] / D
                 IA[i, k] += ia
-                s += ia * cj[k]
-            pA[i] += ws.tmp6b[i] - f_link[j, i] + s + U[i] * uj / D
+                s += ia * w[K_C + k]
+            pA[i] += bias[i] - w[K_F + i] + s + w[K_U + i] * uj / D
 
     for i in range(6):
-        ws.tmp6a[i] = -pA[i]
-    _solve_masked(IA, ws.tmp6a, mask, ws.L6, a_hull, ws.free6, ws.y6)
+        tmp[i] = -pA[i]
+    a_hull = v6[V_AHULL]
+    _solve_masked(IA, tmp, mask, m6[M_L], a_hull, i6, v6[V_Y])
 
-    for j in range(nl):
-        U = ws.link_U[j]
-        cj = ws.link_c[j]
+    for j in range(link.shape[0]):
+        w = wl[j]
         s = 0.0
         for i in range(6):
-            s += U[i] * (a_hull[i] + cj[i])
-        qdd[j] = (ws.link_u[j] - s) / ws.link_D[j]
+            s += w[K_U + i] * (a_hull[i] + w[K_C + i])
+        w[K_QDD] = (w[K_u] - s) / w[K_D]
 
 
 @njit
-def update_link_inertias(model, ws, q_links):
-    """Spatial inertia of every link about O at its current coordinate (into ws.link_I)."""
-    nl = model.link_type.shape[0]
-    for j in range(nl):
-        link_pose(model, j, q_links[j], ws.link_com[j], ws.R3, ws.link_wheel[j])
+def update_link_inertias(link, link_inertia0, link_I, wl, m3, q_links):
+    """Spatial inertia of every link about O at its current coordinate (into link_I), and its
+    centre of mass and wheel centre (wl[:, K_COM], wl[:, K_WHEEL])."""
+    R = m3[R_LINK]
+    I3 = m3[R_I]
+    for j in range(link.shape[0]):
+        w = wl[j]
+        link_pose(link[j], q_links[j], w[K_COM:K_COM + 3], R, w[K_WHEEL:K_WHEEL + 3])
         # Rotate the link's inertia with the arm: R I0 R^T.
-        R = ws.R3
-        I0 = model.link_inertia0[j]
+        I0 = link_inertia0[j]
         for a in range(3):
             for b in range(3):
                 s = 0.0
                 for k in range(3):
                     for m in range(3):
                         s += R[a, k] * I0[k, m] * R[b, m]
-                ws.I3[a, b] = s
-        spatial_inertia(model.link_mass[j], ws.link_com[j], ws.I3, ws.link_I[j])
+                I3[a, b] = s
+        spatial_inertia(link[j, L_MASS], w[K_COM:K_COM + 3], I3, link_I[j])

@@ -8,18 +8,20 @@ and leading arms alike. Stops are stiff one-sided springs with damping beyond th
 from __future__ import annotations
 
 from .._jit import njit
+from ..build.layout import (K_TAU, L_C, L_HI, L_K, L_LO, L_PRELOAD, L_SIGN, L_STOP_C, L_STOP_K)
 
 
 @njit
-def suspension_forces(model, q_links, qd_links, tau):
-    """Joint forces of the springs, dampers and stops into ``tau`` (nlink,)."""
-    for j in range(model.link_type.shape[0]):
-        s = model.link_lift_sign[j]
+def suspension_forces(link, wl, q_links, qd_links):
+    """Joint forces of the springs, dampers and stops into wl[:, K_TAU]."""
+    for j in range(link.shape[0]):
+        row = link[j]
+        s = row[L_SIGN]
         lift = s * q_links[j]
         rate = s * qd_links[j]
-        f = -(model.link_preload[j] + model.link_k[j] * lift) - model.link_c[j] * rate
-        if lift > model.link_hi[j]:
-            f -= model.link_stop_k[j] * (lift - model.link_hi[j]) + model.link_stop_c[j] * rate
-        elif lift < model.link_lo[j]:
-            f -= model.link_stop_k[j] * (lift - model.link_lo[j]) + model.link_stop_c[j] * rate
-        tau[j] = s * f
+        f = -(row[L_PRELOAD] + row[L_K] * lift) - row[L_C] * rate
+        if lift > row[L_HI]:
+            f -= row[L_STOP_K] * (lift - row[L_HI]) + row[L_STOP_C] * rate
+        elif lift < row[L_LO]:
+            f -= row[L_STOP_K] * (lift - row[L_LO]) + row[L_STOP_C] * rate
+        wl[j, K_TAU] = s * f

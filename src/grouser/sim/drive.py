@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 
 from .._jit import njit
+from ..build.layout import (I_CTRL, I_DRIVE, I_TIME, I_V, R_HULL, S_J, S_REFF, S_RR, S_Y, Y_NORMAL,
+                            Y_OMEGA_PREV, Y_PULL, Y_TORQUE, Y_VT)
 
 NONE, SPEED, TORQUE, SPEED_CONTROL = 0, 1, 2, 3
 
@@ -35,29 +37,26 @@ def profile_value(t_tab, v_tab, n, t):
 
 
 @njit
-def forward_speed(model, ws, x):
-    """Horizontal speed of the hull's centre of mass along its heading."""
-    R = ws.Rh
-    V = x[model.off_V:model.off_V + 6]
-    c = model.hull_com
+def forward_speed(R, V, c):
+    """Horizontal speed of the hull point c (hull frame) along the heading; V = (w; v_O)."""
     vbx = V[3] + V[1] * c[2] - V[2] * c[1]
     vby = V[4] + V[2] * c[0] - V[0] * c[2]
     vbz = V[5] + V[0] * c[1] - V[1] * c[0]
     vwx = R[0, 0] * vbx + R[0, 1] * vby + R[0, 2] * vbz
     vwy = R[1, 0] * vbx + R[1, 1] * vby + R[1, 2] * vbz
     hx, hy = R[0, 0], R[1, 0]
-    hn = math.sqrt(hx * hx + hy * hy)
-    return (vwx * hx + vwy * hy) / hn
+    return (vwx * hx + vwy * hy) / math.sqrt(hx * hx + hy * hy)
 
 
 @njit
 def drive_speeds(model, inputs, ws, x, settle):
-    """Sprocket speeds for this step; track speed v_t = omega * r_eff per side into ws.side_vt."""
-    t = x[model.off_time]
-    od = model.off_drive
+    """Sprocket speeds for this step; track speed v_t = omega * r_eff per side into ws.side."""
+    lay = model.layout
+    t = x[lay[I_TIME]]
+    od = lay[I_DRIVE]
     kind = inputs.kind
     for s in range(2):
-        ws.side_omega_prev[s] = x[od + 2 + s]
+        ws.side[s, Y_OMEGA_PREV] = x[od + 2 + s]
     if settle or kind == NONE:
         x[od + 2] = 0.0
         x[od + 3] = 0.0
@@ -66,34 +65,35 @@ def drive_speeds(model, inputs, ws, x, settle):
             x[od + 2 + s] = profile_value(inputs.t[s], inputs.v[s], inputs.n[s], t)
     elif kind == SPEED_CONTROL:
         target = profile_value(inputs.t[0], inputs.v[0], inputs.n[0], t)
-        err = target - forward_speed(model, ws, x)
-        cmd = target + inputs.kp * err + inputs.ki * x[model.off_ctrl]
+        v = forward_speed(ws.m3[R_HULL], x[lay[I_V]:lay[I_V] + 6], model.hull_com)
+        cmd = target + inputs.kp * (target - v) + inputs.ki * x[lay[I_CTRL]]
         for s in range(2):
-            x[od + 2 + s] = (cmd - inputs.yaw_rate * model.side_y[s]) / model.side_r_eff[s]
+            x[od + 2 + s] = (cmd - inputs.yaw_rate * model.side[s, S_Y]) / model.side[s, S_REFF]
     for s in range(2):
-        ws.side_vt[s] = x[od + 2 + s] * model.side_r_eff[s]
+        ws.side[s, Y_VT] = x[od + 2 + s] * model.side[s, S_REFF]
 
 
 @njit
 def drive_torques(model, inputs, ws, x, dt, settle):
     """Sprocket torques; for torque drive, advance the sprocket speed (semi-implicit)."""
-    od = model.off_drive
-    t = x[model.off_time]
+    lay = model.layout
+    od = lay[I_DRIVE]
+    t = x[lay[I_TIME]]
     for s in range(2):
         omega = x[od + 2 + s]
-        r = model.side_r_eff[s]
-        pull = -r * ws.side_track_force[s]
-        resist = model.side_rr[s] * ws.side_normal[s] * r * math.tanh(omega / 0.05)
+        r = model.side[s, S_REFF]
+        pull = -r * ws.side[s, Y_PULL]
+        resist = model.side[s, S_RR] * ws.side[s, Y_NORMAL] * r * math.tanh(omega / 0.05)
+        J = model.side[s, S_J]
         if inputs.kind == TORQUE and not settle:
             applied = profile_value(inputs.t[s], inputs.v[s], inputs.n[s], t)
-            x[od + 2 + s] = omega + (applied - pull - resist) / model.side_J[s] * dt
-            ws.side_torque[s] = applied
+            x[od + 2 + s] = omega + (applied - pull - resist) / J * dt
+            ws.side[s, Y_TORQUE] = applied
         else:
-            ws.side_torque[s] = pull + resist + model.side_J[s] * (omega - ws.side_omega_prev[s]) / dt
+            ws.side[s, Y_TORQUE] = pull + resist + J * (omega - ws.side[s, Y_OMEGA_PREV]) / dt
     if inputs.kind == SPEED_CONTROL and not settle:
         target = profile_value(inputs.t[0], inputs.v[0], inputs.n[0], t)
-        err = target - forward_speed(model, ws, x)
+        err = target - forward_speed(ws.m3[R_HULL], x[lay[I_V]:lay[I_V] + 6], model.hull_com)
         # Clamp the integral so a stalled vehicle does not wind the controller up without bound.
-        acc = x[model.off_ctrl] + err * dt
         lim = inputs.integral_limit
-        x[model.off_ctrl] = min(lim, max(-lim, acc))
+        x[lay[I_CTRL]] = min(lim, max(-lim, x[lay[I_CTRL]] + err * dt))

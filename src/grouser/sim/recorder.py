@@ -11,7 +11,11 @@ import math
 
 from .._jit import njit
 from ..chassis.rotation import matrix_to_euler
+from ..build.layout import (I_DRIVE, I_NLINK, I_Q, I_QD, I_V, K_C, K_QDD, K_WHEEL, L_S, L_SIGN, R_HULL,
+                            S_Y, V_AHULL, V_T1, V_T2, X_C, X_LOAD, Y_NORMAL, Y_TORQUE, Y_VT)
 from .drive import forward_speed
+
+SLIP_MIN_SPEED = 0.1   # m/s of track speed below which slip is reported as 0 (0/0 at rest)
 
 SIDES = ("left", "right")
 CHASSIS = [
@@ -59,8 +63,9 @@ def _point_accel(A, V, px, py, pz):
 
 @njit
 def record(model, ws, x, row, poses):
-    R = ws.Rh
-    V = x[model.off_V:model.off_V + 6]
+    lay = model.layout
+    R = ws.m3[R_HULL]
+    V = x[lay[I_V]:lay[I_V] + 6]
     c = model.hull_com
     px, py, pz = _world(R, c[0], c[1], c[2])
     row[0] = x[0] + px
@@ -75,7 +80,8 @@ def record(model, ws, x, row, poses):
     row[3] = ch * vx + sh * vy
     row[4] = -sh * vx + ch * vy
     row[5] = vz
-    ax, ay, az = _point_accel(ws.a_hull, V, c[0], c[1], c[2])
+    a_hull = ws.v6[V_AHULL]
+    ax, ay, az = _point_accel(a_hull, V, c[0], c[1], c[2])
     ax, ay, az = _world(R, ax, ay, az)
     row[6] = ch * ax + sh * ay
     row[7] = -sh * ax + ch * ay
@@ -88,41 +94,41 @@ def record(model, ws, x, row, poses):
     row[14] = V[2]
     row[15] = math.sqrt(vx * vx + vy * vy)
     i = 16
-    od = model.off_drive
-    v_fwd = forward_speed(model, ws, x)
+    od = lay[I_DRIVE]
+    v_fwd = forward_speed(R, V, c)
     _, _, yaw_rate = _world(R, V[0], V[1], V[2])
     for s in range(2):
-        omega = x[od + 2 + s]
-        vt = ws.side_vt[s]
-        row[i] = omega
-        row[i + 1] = ws.side_torque[s]
+        vt = ws.side[s, Y_VT]
+        row[i] = x[od + 2 + s]
+        row[i + 1] = ws.side[s, Y_TORQUE]
         row[i + 2] = vt
-        v_side = v_fwd - yaw_rate * model.side_y[s]
-        row[i + 3] = 1.0 - v_side / vt if abs(vt) > 1e-3 else 0.0
-        row[i + 4] = ws.side_normal[s]
+        v_side = v_fwd - yaw_rate * model.side[s, S_Y]
+        # Slip i = 1 - v / v_t (farming-vehicle paper, eq. 10), read only once the track moves.
+        row[i + 3] = 1.0 - v_side / vt if abs(vt) > SLIP_MIN_SPEED else 0.0
+        row[i + 4] = ws.side[s, Y_NORMAL]
         i += 5
-    for k in range(model.wheel_radius.shape[0]):
-        wx, wy, wz = _world(R, ws.wheel_c[k, 0], ws.wheel_c[k, 1], ws.wheel_c[k, 2])
+    ww = ws.wheel
+    for k in range(model.wheel.shape[0]):
+        wx, wy, wz = _world(R, ww[k, X_C], ww[k, X_C + 1], ww[k, X_C + 2])
         row[i] = x[2] + wz
-        row[i + 1] = ws.wheel_load[k]
+        row[i + 1] = ww[k, X_LOAD]
         i += 2
         poses[1 + k, 0] = x[0] + wx
         poses[1 + k, 1] = x[1] + wy
         poses[1 + k, 2] = x[2] + wz
         for m in range(4):
             poses[1 + k, 3 + m] = x[3 + m]
-    nl = model.link_type.shape[0]
-    Aj = ws.tmp6a
-    Vj = ws.tmp6b
-    for j in range(nl):
-        row[i] = model.link_lift_sign[j] * x[model.off_q + j]
-        S = model.link_S[j]
-        qd = x[model.off_qd + j]
+    Aj = ws.v6[V_T1]
+    Vj = ws.v6[V_T2]
+    wl = ws.link
+    for j in range(lay[I_NLINK]):
+        row[i] = model.link[j, L_SIGN] * x[lay[I_Q] + j]
+        qd = x[lay[I_QD] + j]
         for m in range(6):
-            Aj[m] = ws.a_hull[m] + S[m] * ws.qdd[j] + ws.link_c[j, m]
-            Vj[m] = V[m] + S[m] * qd
-        w = ws.link_wheel[j]
-        ax, ay, az = _point_accel(Aj, Vj, w[0], w[1], w[2])
+            Sm = model.link[j, L_S + m]
+            Aj[m] = a_hull[m] + Sm * wl[j, K_QDD] + wl[j, K_C + m]
+            Vj[m] = V[m] + Sm * qd
+        ax, ay, az = _point_accel(Aj, Vj, wl[j, K_WHEEL], wl[j, K_WHEEL + 1], wl[j, K_WHEEL + 2])
         _, _, azw = _world(R, ax, ay, az)
         row[i + 1] = azw
         i += 2

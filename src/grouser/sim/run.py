@@ -14,6 +14,7 @@ import numpy as np
 
 from .. import __version__
 from ..errors import SimulationError, SpecError
+from ..build import layout as L
 from ..spec.scenario import Scenario
 
 SETTLE_MAX = 6.0        # s of simulated settling before giving up
@@ -57,10 +58,10 @@ def _place(b, scenario):
     x[0], x[1] = ini.position
     c, s = math.cos(ini.yaw), math.sin(ini.yaw)
     centres = []
-    for k in range(m.wheel_radius.shape[0]):
-        if m.wheel_active[k]:
-            j = m.wheel_link[k]
-            centres.append((k, m.link_wheel0[j] if j >= 0 else m.wheel_c0[k]))
+    for k, row in enumerate(m.wheel):
+        if row[L.W_ACTIVE]:
+            j = int(row[L.W_LINK])
+            centres.append((k, m.link[j, L.L_WHEEL0:L.L_WHEEL0 + 3] if j >= 0 else row[L.W_C0:L.W_C0 + 3]))
     # Ground plane z = a + b*u + c*v in the heading frame (u forward, v left), least squares.
     rows, hs = [], []
     for k, (cx, cy, cz) in centres:
@@ -80,7 +81,7 @@ def _place(b, scenario):
         w = R @ np.asarray(cen)
         h = terrain_height(b.terrain, x[0] + w[0], x[1] + w[1], 1e6)
         # Lowest point of the wheel's circle in its tilted plane: centre minus r along hull z.
-        lift = max(lift, h + m.wheel_radius[k] / max(R[2, 2], 1e-6) - w[2])
+        lift = max(lift, h + m.wheel[k, L.W_RADIUS] / max(R[2, 2], 1e-6) - w[2])
     x[2] = lift + (0.0 if ini.settle else ini.drop_height)
 
 
@@ -93,9 +94,9 @@ def _run_chunk(b, settle, nsteps, out, poses, rec_index, rec_every, dt):
 
 def _settle(b, dt):
     """Dynamic relaxation with the hull free only in heave, pitch and roll and friction off."""
-    m, x = b.model, b.state
+    o, x = b.off, b.state
     scratch = np.zeros((1, _nchannels(b)))
-    pscratch = np.zeros((1, 1 + m.wheel_radius.shape[0], 7))
+    pscratch = np.zeros((1, 1 + o.nwheel, 7))
     n = max(1, int(round(0.1 / dt)))
     t = 0.0
     while t < SETTLE_MAX:
@@ -105,17 +106,17 @@ def _settle(b, dt):
             raise SimulationError(f"the vehicle did not settle: {_body_name(b, body)} diverged at "
                                   f"t = {t:.3f} s of settling; {_cause(b, dt)}", time=0.0,
                                   body=_body_name(b, body), cause="settling diverged")
-        v = np.concatenate([x[m.off_V:m.off_V + 6], x[m.off_qd:m.off_qd + m.link_type.shape[0]]])
+        v = np.concatenate([x[o.V:o.V + 6], x[o.qd:o.qd + o.nlink]])
         if t >= 0.3 and np.max(np.abs(v)) < SETTLE_TOL:
             break
     else:
         _warnings.warn(f"settling stopped after {SETTLE_MAX} s with residual velocity "
                        f"{np.max(np.abs(v)):.2g}")
-    x[m.off_V:m.off_V + 6] = 0.0
-    x[m.off_qd:m.off_qd + m.link_type.shape[0]] = 0.0
-    x[m.anchor_offset:] = 0.0
-    x[m.off_time] = 0.0
-    x[m.off_ctrl] = 0.0
+    x[o.V:o.V + 6] = 0.0
+    x[o.qd:o.qd + o.nlink] = 0.0
+    x[o.anchor:] = 0.0
+    x[o.time] = 0.0
+    x[o.ctrl] = 0.0
     return t
 
 
@@ -143,21 +144,21 @@ def simulate(scenario, progress=None):
     scenario = _as_scenario(scenario)
     wall0 = _time.perf_counter()
     b = build(scenario)
-    m, x = b.model, b.state
+    o, x = b.off, b.state
     dt = scenario.step
     _place(b, scenario)
     settle_time = _settle(b, dt) if scenario.initial.settle else 0.0
     if scenario.initial.speed:
         # Rolling start: hull and tracks at the initial speed along the heading.
-        x[m.off_V + 3] = scenario.initial.speed
-        x[m.off_drive + 2:m.off_drive + 4] = scenario.initial.speed / m.side_r_eff
+        x[o.V + 3] = scenario.initial.speed
+        x[o.drive + 2:o.drive + 4] = scenario.initial.speed / b.model.side[:, L.S_REFF]
     b.workspace.counter[0] = 0
     layout = channel_layout(b.wheel_names, b.link_names)
     rec_every = max(1, int(round(scenario.output_step / dt)))
     nsteps = int(round(scenario.duration / dt))
     nrec = nsteps // rec_every + 1
     out = np.full((nrec, len(layout)), np.nan)
-    poses = np.full((nrec, 1 + m.wheel_radius.shape[0], 7), np.nan)
+    poses = np.full((nrec, 1 + o.nwheel, 7), np.nan)
     # A first short chunk compiles (cached after the first process) and times the kernel.
     done = 0
     rec = 0

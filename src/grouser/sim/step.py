@@ -8,9 +8,10 @@ undamped system keeps its energy bounded rather than gaining it. Nothing here al
 """
 from __future__ import annotations
 
-import math
-
 from .._jit import njit
+from ..build.layout import (D_DAMP, D_RUN, D_SETTLE, I_DRIVE, I_NLINK, I_Q, I_QD, I_TIME, I_V, K_F,
+                            K_COM, K_QDD, K_TAU, K_WHEEL, L_MASS, L_S, L_SETTLE, R_HULL, V_AHULL, V_FHULL, W_C0, W_LINK,
+                            X_C, X_F, X_V)
 from ..chassis.dynamics import articulated_accelerations, update_link_inertias
 from ..chassis.rotation import quat_integrate, quat_to_matrix
 from ..chassis.spatial import add_point_force
@@ -25,105 +26,112 @@ OK, DIVERGED = 0, 1
 @njit
 def kinematics(model, ws, x):
     """Hull rotation, link poses and inertias, wheel centres and their velocities (hull frame)."""
-    nl = model.link_type.shape[0]
-    quat_to_matrix(x[3:7], ws.Rh)
-    update_link_inertias(model, ws, x[model.off_q:model.off_q + nl])
-    V = x[model.off_V:model.off_V + 6]
-    wx, wy, wz, vx, vy, vz = V[0], V[1], V[2], V[3], V[4], V[5]
-    for k in range(model.wheel_radius.shape[0]):
-        j = model.wheel_link[k]
+    lay = model.layout
+    nl = lay[I_NLINK]
+    quat_to_matrix(x[3:7], ws.m3[R_HULL])
+    update_link_inertias(model.link, model.link_inertia0, ws.link_I, ws.link, ws.m3,
+                         x[lay[I_Q]:lay[I_Q] + nl])
+    ov, oqd = lay[I_V], lay[I_QD]
+    wx, wy, wz, vx, vy, vz = x[ov], x[ov + 1], x[ov + 2], x[ov + 3], x[ov + 4], x[ov + 5]
+    wheel, ww, wl, link = model.wheel, ws.wheel, ws.link, model.link
+    for k in range(wheel.shape[0]):
+        j = int(wheel[k, W_LINK])
         if j >= 0:
-            cx, cy, cz = ws.link_wheel[j, 0], ws.link_wheel[j, 1], ws.link_wheel[j, 2]
+            cx, cy, cz = wl[j, K_WHEEL], wl[j, K_WHEEL + 1], wl[j, K_WHEEL + 2]
         else:
-            cx, cy, cz = model.wheel_c0[k, 0], model.wheel_c0[k, 1], model.wheel_c0[k, 2]
-        ws.wheel_c[k, 0] = cx
-        ws.wheel_c[k, 1] = cy
-        ws.wheel_c[k, 2] = cz
-        ws.wheel_v[k, 0] = vx + wy * cz - wz * cy
-        ws.wheel_v[k, 1] = vy + wz * cx - wx * cz
-        ws.wheel_v[k, 2] = vz + wx * cy - wy * cx
+            cx, cy, cz = wheel[k, W_C0], wheel[k, W_C0 + 1], wheel[k, W_C0 + 2]
+        ww[k, X_C] = cx
+        ww[k, X_C + 1] = cy
+        ww[k, X_C + 2] = cz
+        ww[k, X_V] = vx + wy * cz - wz * cy
+        ww[k, X_V + 1] = vy + wz * cx - wx * cz
+        ww[k, X_V + 2] = vz + wx * cy - wy * cx
         if j >= 0:
-            qd = x[model.off_qd + j]
-            S = model.link_S[j]
+            qd = x[oqd + j]
+            S = link[j, L_S:L_S + 6]
             # The joint's own motion S*qd seen at the wheel centre.
-            ws.wheel_v[k, 0] += qd * (S[1] * cz - S[2] * cy + S[3])
-            ws.wheel_v[k, 1] += qd * (S[2] * cx - S[0] * cz + S[4])
-            ws.wheel_v[k, 2] += qd * (S[0] * cy - S[1] * cx + S[5])
+            ww[k, X_V] += qd * (S[1] * cz - S[2] * cy + S[3])
+            ww[k, X_V + 1] += qd * (S[2] * cx - S[0] * cz + S[4])
+            ww[k, X_V + 2] += qd * (S[0] * cy - S[1] * cx + S[5])
 
 
 @njit
 def running_gear_forces(model, ws, x, settle):
-    """Gravity, wheel normal forces and suspension joint forces into f_hull, f_link, tau."""
-    nl = model.link_type.shape[0]
-    R = ws.Rh
+    """Gravity, wheel normal forces and suspension joint forces (ws.v6[V_FHULL], ws.link)."""
+    lay = model.layout
+    nl = lay[I_NLINK]
+    R = ws.m3[R_HULL]
     g = model.gravity
+    f_hull = ws.v6[V_FHULL]
+    wl = ws.link
     # Gravity in hull coordinates: R^T g.
     gbx = R[0, 0] * g[0] + R[1, 0] * g[1] + R[2, 0] * g[2]
     gby = R[0, 1] * g[0] + R[1, 1] * g[1] + R[2, 1] * g[2]
     gbz = R[0, 2] * g[0] + R[1, 2] * g[1] + R[2, 2] * g[2]
     m = model.hull_mass
     c = model.hull_com
-    add_point_force(ws.f_hull, c[0], c[1], c[2], m * gbx, m * gby, m * gbz)
+    add_point_force(f_hull, c[0], c[1], c[2], m * gbx, m * gby, m * gbz)
     for j in range(nl):
+        f = wl[j, K_F:K_F + 6]
         for i in range(6):
-            ws.f_link[j, i] = 0.0
-        m = model.link_mass[j]
-        c = ws.link_com[j]
-        add_point_force(ws.f_link[j], c[0], c[1], c[2], m * gbx, m * gby, m * gbz)
-    for k in range(model.wheel_radius.shape[0]):
-        j = model.wheel_link[k]
-        fx, fy, fz = ws.wheel_force[k, 0], ws.wheel_force[k, 1], ws.wheel_force[k, 2]
-        cx, cy, cz = ws.wheel_c[k, 0], ws.wheel_c[k, 1], ws.wheel_c[k, 2]
+            f[i] = 0.0
+        m = model.link[j, L_MASS]
+        add_point_force(f, wl[j, K_COM], wl[j, K_COM + 1], wl[j, K_COM + 2], m * gbx, m * gby, m * gbz)
+    ww = ws.wheel
+    for k in range(model.wheel.shape[0]):
+        j = int(model.wheel[k, W_LINK])
+        cx, cy, cz = ww[k, X_C], ww[k, X_C + 1], ww[k, X_C + 2]
+        fx, fy, fz = ww[k, X_F], ww[k, X_F + 1], ww[k, X_F + 2]
         if j >= 0:
-            add_point_force(ws.f_link[j], cx, cy, cz, fx, fy, fz)
+            add_point_force(wl[j, K_F:K_F + 6], cx, cy, cz, fx, fy, fz)
         else:
-            add_point_force(ws.f_hull, cx, cy, cz, fx, fy, fz)
-    q = x[model.off_q:model.off_q + nl]
-    qd = x[model.off_qd:model.off_qd + nl]
-    suspension_forces(model, q, qd, ws.tau)
+            add_point_force(f_hull, cx, cy, cz, fx, fy, fz)
+    q = x[lay[I_Q]:lay[I_Q] + nl]
+    qd = x[lay[I_QD]:lay[I_QD] + nl]
+    suspension_forces(model.link, wl, q, qd)
     if settle:
         # Dynamic relaxation towards static equilibrium: mass-proportional damping on every DOF.
-        V = x[model.off_V:model.off_V + 6]
+        ov = lay[I_V]
         for i in range(6):
-            ws.f_hull[i] -= model.settle_damping[i] * V[i]
+            f_hull[i] -= model.dof[D_DAMP, i] * x[ov + i]
         for j in range(nl):
-            ws.tau[j] -= model.link_settle_damping[j] * qd[j]
+            wl[j, K_TAU] -= model.link[j, L_SETTLE] * qd[j]
 
 
 @njit
 def integrate(model, ws, x, dt, mask):
     """Semi-implicit Euler: v += a dt, then q += v dt with the new v; quaternion on the group."""
-    nl = model.link_type.shape[0]
-    ov, oq, oqd = model.off_V, model.off_q, model.off_qd
+    lay = model.layout
+    nl = lay[I_NLINK]
+    ov, oq, oqd = lay[I_V], lay[I_Q], lay[I_QD]
+    a = ws.v6[V_AHULL]
     for i in range(6):
-        if mask[i]:
-            x[ov + i] += ws.a_hull[i] * dt
+        if mask[i] != 0.0:
+            x[ov + i] += a[i] * dt
         else:
             x[ov + i] = 0.0
     for j in range(nl):
-        x[oqd + j] += ws.qdd[j] * dt
+        x[oqd + j] += ws.link[j, K_QDD] * dt
         x[oq + j] += x[oqd + j] * dt
-    R = ws.Rh
+    R = ws.m3[R_HULL]
     vx, vy, vz = x[ov + 3], x[ov + 4], x[ov + 5]
     for i in range(3):
         x[i] += (R[i, 0] * vx + R[i, 1] * vy + R[i, 2] * vz) * dt
     quat_integrate(x[3:7], x[ov], x[ov + 1], x[ov + 2], dt)
-    od = model.off_drive
+    od = lay[I_DRIVE]
     for s in range(2):
         x[od + s] += x[od + 2 + s] * dt
-    x[model.off_time] += dt
+    x[lay[I_TIME]] += dt
 
 
 @njit
-def _diverged(model, x):
+def _diverged(lay, x):
     """-2 if fine, -1 for the hull, j for link j, when a velocity is not finite or absurd."""
     for i in range(6):
-        v = x[model.off_V + i]
-        if not (abs(v) < 1e3):
+        if not (abs(x[lay[I_V] + i]) < 1e3):
             return -1
-    for j in range(model.link_type.shape[0]):
-        v = x[model.off_qd + j]
-        if not (abs(v) < 1e3):
+    for j in range(lay[I_NLINK]):
+        if not (abs(x[lay[I_QD] + j]) < 1e3):
             return j
     return -2
 
@@ -134,27 +142,27 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
 
     Returns (status, steps_done, next_rec_index, body) with body -1 for the hull or a link index.
     """
-    nl = model.link_type.shape[0]
-    mask = model.settle_mask if settle else model.dof_mask
+    lay = model.layout
+    nl = lay[I_NLINK]
+    mask = model.dof[D_SETTLE] if settle else model.dof[D_RUN]
     ws.mu_scale[0] = 0.0 if settle else 1.0
+    f_hull = ws.v6[V_FHULL]
     for n in range(nsteps):
         for i in range(6):
-            ws.f_hull[i] = 0.0
+            f_hull[i] = 0.0
         kinematics(model, ws, x)
         drive_speeds(model, inputs, ws, x, settle)
-        massless_forces(model, terrain, ws, x, x[0:3], ws.Rh, x[model.off_V:model.off_V + 6], dt,
-                        ws.f_hull)
+        massless_forces(model, terrain, ws, x, dt)
         running_gear_forces(model, ws, x, settle)
-        articulated_accelerations(model, ws, x[model.off_V:model.off_V + 6],
-                                  x[model.off_qd:model.off_qd + nl], ws.f_hull, ws.f_link, ws.tau,
-                                  mask, ws.a_hull, ws.qdd)
+        articulated_accelerations(model.hull_I, model.link, ws.link_I, ws.link, ws.m6, ws.v6, ws.i6,
+                                  x[lay[I_V]:lay[I_V] + 6], x[lay[I_QD]:lay[I_QD] + nl], mask)
         drive_torques(model, inputs, ws, x, dt, settle)
         if (ws.counter[0] % rec_every) == 0 and rec_index < out.shape[0]:
             record(model, ws, x, out[rec_index], poses[rec_index])
             rec_index += 1
         integrate(model, ws, x, dt, mask)
         ws.counter[0] += 1
-        bad = _diverged(model, x)
+        bad = _diverged(lay, x)
         if bad > -2:
             return DIVERGED, n + 1, rec_index, bad
     return OK, nsteps, rec_index, -2

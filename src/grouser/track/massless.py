@@ -24,44 +24,54 @@ from .._jit import njit
 from ..chassis.spatial import add_point_force
 from ..contact.area_law import flat_force, segment_area
 from ..contact.friction import anchor_friction
-from ..terrain.query import terrain_height_normal
+from ..build.layout import (I_ANCHOR, I_FACTITIOUS, I_MAXPATCHES, I_MAXPLANES, I_V, P_LEN, P_QGX, P_QGY,
+                            P_QH, P_QX, P_QY, P_QZ, P_TX, P_TZ, P_U, P_W, R_HULL, S_COUNT, S_HC, S_KAPPA,
+                            S_MU, S_NPLANE, S_S0, S_START, S_TAU, S_Y, V_FHULL, W_ACTIVE, W_RADIUS,
+                            X_C, X_DELTA, X_F, X_LOAD, X_V, Y_NORMAL, Y_PULL, Y_VT)
+from ..terrain.query import heights_slopes
 
 ROLE_SPROCKET, ROLE_ROADWHEEL, ROLE_IDLER = 0, 1, 2
 
 
 @njit
-def _sample_plane(terrain, wc, radius, first, last, spacing, ug, wg, seg, yp, pos, R):
+def _sample_plane(terrain, ww, radius, first, last, spacing, smp, yp, pos, R):
     """Ground polyline (u, w) in the plane y = yp, hull frame, under the bottom run of the wheels
-    first..last (centres wc, hull frame), at u = u0 - i*h; seg[i] = (tx, tz, length) of segment
-    i -> i+1. Returns (n, u0, h)."""
-    u0 = wc[first, 0] + radius[first]
-    u1 = wc[last, 0] - radius[last]
+    first..last (rows of ww, hull frame), at u = u0 - i*h, into smp[P_U], smp[P_W], with each
+    segment's unit tangent and length in smp[P_TX], smp[P_TZ], smp[P_LEN]. Returns (n, u0, h)."""
+    ug, wg = smp[P_U], smp[P_W]
+    qx, qy, qz = smp[P_QX], smp[P_QY], smp[P_QZ]
+    u0 = ww[first, X_C] + radius[first]
+    u1 = ww[last, X_C] - radius[last]
     n = int((u0 - u1) / spacing) + 2
     if n > ug.shape[0]:
         n = ug.shape[0]
     h = (u0 - u1) / (n - 1)
     k = first
-    rz = R[2, 2]
     for i in range(n):
         u = u0 - i * h
-        # Guess the ground at the bottom of the nearest wheel, then one Newton step along the
-        # plane's vertical (hull z) with the terrain's gradient: exact on planar ground whatever
-        # the hull's tilt, second order in the guess's error elsewhere.
-        while k < last and abs(wc[k + 1, 0] - u) < abs(wc[k, 0] - u):
+        # Guess the ground at the bottom of the nearest wheel ...
+        while k < last and abs(ww[k + 1, X_C] - u) < abs(ww[k, X_C] - u):
             k += 1
-        w = wc[k, 2] - radius[k]
-        px = pos[0] + R[0, 0] * u + R[0, 1] * yp + R[0, 2] * w
-        py = pos[1] + R[1, 0] * u + R[1, 1] * yp + R[1, 2] * w
-        pz = pos[2] + R[2, 0] * u + R[2, 1] * yp + R[2, 2] * w
-        hz, nx, ny, nz = terrain_height_normal(terrain, px, py, pz)
+        w = ww[k, X_C + 2] - radius[k]
         ug[i] = u
-        wg[i] = w + (hz - pz) / (rz + (nx * R[0, 2] + ny * R[1, 2]) / nz)
+        wg[i] = w
+        qx[i] = pos[0] + R[0, 0] * u + R[0, 1] * yp + R[0, 2] * w
+        qy[i] = pos[1] + R[1, 0] * u + R[1, 1] * yp + R[1, 2] * w
+        qz[i] = pos[2] + R[2, 0] * u + R[2, 1] * yp + R[2, 2] * w
+    qh, qgx, qgy = smp[P_QH], smp[P_QGX], smp[P_QGY]
+    heights_slopes(terrain, qx, qy, qz, n, qh, qgx, qgy)
+    # ... then one Newton step along the plane's vertical (hull z) with the terrain's slope: exact
+    # on planar ground whatever the hull's tilt, second order in the guess's error elsewhere.
+    rz, rxz, ryz = R[2, 2], R[0, 2], R[1, 2]
+    for i in range(n):
+        wg[i] += (qh[i] - qz[i]) / (rz - qgx[i] * rxz - qgy[i] * ryz)
+    tx_, tz_, ln_ = smp[P_TX], smp[P_TZ], smp[P_LEN]
     for i in range(n - 1):
         tx, tz = ug[i + 1] - ug[i], wg[i + 1] - wg[i]
         length = math.sqrt(tx * tx + tz * tz)
-        seg[i, 0] = tx / length
-        seg[i, 1] = tz / length
-        seg[i, 2] = length
+        tx_[i] = tx / length
+        tz_[i] = tz / length
+        ln_[i] = length
     return n, u0, h
 
 
@@ -79,49 +89,54 @@ def _patch(state, aidx, n_force, nx, nz, px, pz, vx, vy, vz, yp, mu, dt, s0, tau
 
 
 @njit
-def massless_forces(model, terrain, ws, state, pos, R, V, dt, f_hull):
-    """Normal forces on the wheels (wheel_force, hull frame) and traction on the hull (f_hull)."""
-    # Arrays into locals once: reading a tuple's array field inside a loop costs reference counting.
-    wheel_force, wheel_load, wheel_c, wheel_v = ws.wheel_force, ws.wheel_load, ws.wheel_c, ws.wheel_v
-    wheel_delta, ug, wg, seg = ws.wheel_delta, ws.ug, ws.wg, ws.seg
-    side_normal, side_track_force = ws.side_normal, ws.side_track_force
-    wheel_radius, wheel_active, plane_offset, side_y = (model.wheel_radius, model.wheel_active,
-                                                        model.plane_offset, model.side_y)
+def massless_forces(model, terrain, ws, state, dt):
+    """Normal forces on the wheels (ws.wheel[:, X_F], hull frame) and traction on the hull
+    (ws.v6[V_FHULL]); per side the ground's pull along the track and the total normal load."""
+    lay = model.layout
+    R = ws.m3[R_HULL]
+    pos = state[0:3]
+    f_hull = ws.v6[V_FHULL]
+    ww = ws.wheel
+    smp = ws.samples
+    ug, wg, seg_tx, seg_tz, seg_len = smp[P_U], smp[P_W], smp[P_TX], smp[P_TZ], smp[P_LEN]
+    wheel_radius = model.wheel[:, W_RADIUS]
     spacing = model.sample_spacing
-    nwheel = wheel_radius.shape[0]
-    for k in range(nwheel):
-        wheel_force[k, 0] = 0.0
-        wheel_force[k, 1] = 0.0
-        wheel_force[k, 2] = 0.0
-        wheel_load[k] = 0.0
-    wx, wy, wz = V[0], V[1], V[2]
+    for k in range(ww.shape[0]):
+        ww[k, X_F] = 0.0
+        ww[k, X_F + 1] = 0.0
+        ww[k, X_F + 2] = 0.0
+        ww[k, X_LOAD] = 0.0
+    ov = lay[I_V]
+    wx, wy, wz = state[ov], state[ov + 1], state[ov + 2]
     for side in range(2):
-        side_track_force[side] = 0.0
-        side_normal[side] = 0.0
-        mu = model.side_mu[side] * ws.mu_scale[0]
-        kappa = model.side_kappa[side]
-        hc = model.side_hc[side]
-        first = model.side_wheel_start[side]
-        count = model.side_wheel_count[side]
+        sp = model.side[side]
+        mu = sp[S_MU] * ws.mu_scale[0]
+        kappa = sp[S_KAPPA]
+        hc = sp[S_HC]
+        first = int(sp[S_START])
+        count = int(sp[S_COUNT])
+        ws.side[side, Y_NORMAL] = 0.0
+        ws.side[side, Y_PULL] = 0.0
         if count == 0:
             continue
-        s0 = model.side_s0[side]
-        tau = model.side_tau[side]
-        vt = ws.side_vt[side]
+        s0 = sp[S_S0]
+        tau = sp[S_TAU]
+        vt = ws.side[side, Y_VT]
         pull = 0.0
-        for plane in range(model.side_nplane[side]):
-            yp = side_y[side] + plane_offset[side, plane]
-            n, u0, h = _sample_plane(terrain, wheel_c, wheel_radius, first, first + count - 1, spacing,
-                                     ug, wg, seg, yp, pos, R)
-            abase = model.anchor_offset + ((side * model.max_planes + plane) * model.max_patches) * 2
+        normal = 0.0
+        for plane in range(int(sp[S_NPLANE])):
+            yp = sp[S_Y] + model.plane_offset[side, plane]
+            n, u0, h = _sample_plane(terrain, ww, wheel_radius, first, first + count - 1, spacing, smp, yp,
+                                     pos, R)
+            abase = lay[I_ANCHOR] + ((side * lay[I_MAXPLANES] + plane) * lay[I_MAXPATCHES]) * 2
             # Direct wheel-terrain contacts.
             for kk in range(count):
                 k = first + kk
-                wheel_delta[k] = 0.0
-                if not wheel_active[k]:
+                ww[k, X_DELTA] = 0.0
+                if model.wheel[k, W_ACTIVE] == 0.0:
                     continue
                 r = wheel_radius[k]
-                cx, cz = wheel_c[k, 0], wheel_c[k, 2]
+                cx, cz = ww[k, X_C], ww[k, X_C + 2]
                 sx = 0.0
                 sz = 0.0
                 dmax = 0.0
@@ -129,28 +144,28 @@ def massless_forces(model, terrain, ws, state, pos, R, V, dt, f_hull):
                 i0 = max(0, int((u0 - (cx + r)) / h) - 1)
                 i1 = min(n - 1, int((u0 - (cx - r)) / h) + 1)
                 for i in range(i0, i1):
-                    tx, tz = seg[i, 0], seg[i, 1]
-                    area, delta = segment_area(ug[i], wg[i], tx, tz, seg[i, 2], cx, cz, r)
+                    tx, tz = seg_tx[i], seg_tz[i]
+                    area, delta = segment_area(ug[i], wg[i], tx, tz, seg_len[i], cx, cz, r)
                     if area > 0.0:
                         nx, nz = tz, -tx
                         sx += area * nx
                         sz += area * nz
                         if delta > dmax:
                             dmax = delta
-                wheel_delta[k] = dmax
+                ww[k, X_DELTA] = dmax
                 smag = math.sqrt(sx * sx + sz * sz)
                 if smag <= 0.0:
                     continue
                 nx, nz = sx / smag, sz / smag
-                vx, vy, vz = wheel_v[k, 0], wheel_v[k, 1], wheel_v[k, 2]
+                vx, vy, vz = ww[k, X_V], ww[k, X_V + 1], ww[k, X_V + 2]
                 rate = -(vx * nx + vz * nz)
                 fn = kappa * smag * (1.0 + hc * rate)
                 if fn <= 0.0:
                     continue
-                wheel_force[k, 0] += fn * nx
-                wheel_force[k, 2] += fn * nz
-                wheel_load[k] += fn
-                side_normal[side] += fn
+                ww[k, X_F] += fn * nx
+                ww[k, X_F + 2] += fn * nz
+                ww[k, X_LOAD] += fn
+                normal += fn
                 # Patch at the wheel's lowest point along the normal; its velocity on the hull side.
                 px, pz = cx - r * nx, cz - r * nz
                 pvx = vx + wy * (pz - cz)
@@ -158,7 +173,7 @@ def massless_forces(model, terrain, ws, state, pos, R, V, dt, f_hull):
                 pvz = vz - wy * (px - cx)
                 pull += _patch(state, abase + 2 * kk, fn, nx, nz, px, pz, pvx, pvy, pvz, yp, mu, dt,
                                s0, tau, vt, f_hull)
-            if not model.use_factitious:
+            if lay[I_FACTITIOUS] == 0:
                 continue
             # Factitious irregularities between adjacent wheels (RobSim Fig. 8).
             for kk in range(count - 1):
@@ -166,8 +181,8 @@ def massless_forces(model, terrain, ws, state, pos, R, V, dt, f_hull):
                 k1 = first + kk
                 k2 = k1 + 1
                 r1, r2 = wheel_radius[k1], wheel_radius[k2]
-                c1x, c1z = wheel_c[k1, 0], wheel_c[k1, 2]
-                c2x, c2z = wheel_c[k2, 0], wheel_c[k2, 2]
+                c1x, c1z = ww[k1, X_C], ww[k1, X_C + 2]
+                c2x, c2z = ww[k2, X_C], ww[k2, X_C + 2]
                 ex, ez = c2x - c1x, c2z - c1z
                 dist = math.sqrt(ex * ex + ez * ez)
                 ex /= dist
@@ -189,7 +204,7 @@ def massless_forces(model, terrain, ws, state, pos, R, V, dt, f_hull):
                     continue
                 lx /= span
                 lz /= span
-                d1, d2 = wheel_delta[k1], wheel_delta[k2]
+                d1, d2 = ww[k1, X_DELTA], ww[k2, X_DELTA]
                 umax = max(t1x, t2x)
                 umin = min(t1x, t2x)
                 dsum = 0.0
@@ -223,8 +238,8 @@ def massless_forces(model, terrain, ws, state, pos, R, V, dt, f_hull):
                     continue
                 depth = dsum / cnt
                 xi = xsum / cnt / span
-                v1x, v1y, v1z = wheel_v[k1, 0], wheel_v[k1, 1], wheel_v[k1, 2]
-                v2x, v2y, v2z = wheel_v[k2, 0], wheel_v[k2, 1], wheel_v[k2, 2]
+                v1x, v1y, v1z = ww[k1, X_V], ww[k1, X_V + 1], ww[k1, X_V + 2]
+                v2x, v2y, v2z = ww[k2, X_V], ww[k2, X_V + 1], ww[k2, X_V + 2]
                 pvx = (1.0 - xi) * v1x + xi * v2x
                 pvy = (1.0 - xi) * v1y + xi * v2y
                 pvz = (1.0 - xi) * v1z + xi * v2z
@@ -233,15 +248,16 @@ def massless_forces(model, terrain, ws, state, pos, R, V, dt, f_hull):
                     continue
                 f1 = flat_force(kappa * (1.0 - xi), r1, depth) * damp
                 f2 = flat_force(kappa * xi, r2, depth) * damp
-                wheel_force[k1, 0] += f1 * nx
-                wheel_force[k1, 2] += f1 * nz
-                wheel_force[k2, 0] += f2 * nx
-                wheel_force[k2, 2] += f2 * nz
-                wheel_load[k1] += f1
-                wheel_load[k2] += f2
-                side_normal[side] += f1 + f2
+                ww[k1, X_F] += f1 * nx
+                ww[k1, X_F + 2] += f1 * nz
+                ww[k2, X_F] += f2 * nx
+                ww[k2, X_F + 2] += f2 * nz
+                ww[k1, X_LOAD] += f1
+                ww[k2, X_LOAD] += f2
+                normal += f1 + f2
                 px = t1x + xi * span * lx
                 pz = t1z + xi * span * lz
                 pull += _patch(state, aidx, f1 + f2, nx, nz, px, pz, pvx, pvy, pvz, yp, mu, dt, s0, tau,
                                vt, f_hull)
-        side_track_force[side] = pull
+        ws.side[side, Y_PULL] = pull
+        ws.side[side, Y_NORMAL] = normal
