@@ -239,17 +239,22 @@ def animate(result: Annotated[Path, typer.Argument(help="result.h5 or a run dire
 # (key, header, format): short headers keep the table inside 80 columns.
 _BENCH_COLUMNS = (("case", "case", "{}"), ("vehicle", "vehicle", "{}"), ("track_model", "model", "{}"),
                   ("terrain", "terrain", "{}"), ("dt", "dt", "{:.3g}"), ("sim_time", "sim", "{:.3g}"),
-                  ("wall_time", "wall", "{:.3g}"), ("rtf", "rtf", "{:.3g}"), ("us_per_step", "µs/step", "{:.3g}"))
+                  ("wall_time", "wall", "{:.3g}"), ("rtf", "rtf", "{:.3g}"), ("us_per_step", "µs/step", "{:.3g}"),
+                  ("setup_time", "setup", "{:.2g}"), ("cold_start", "cold", "{:.3g}"))
 
 
 @_command()
 def bench(case: Annotated[Optional[list[str]], typer.Argument(help="cases to run [default: all]")] = None,
           as_json: Annotated[bool, typer.Option("--json", help="print a JSON list")] = False,
-          repeats: Annotated[int, typer.Option(min=1, help="timed runs per case (median reported)")] = 5):
-    """Time the benchmark cases; rtf = wall_time / sim_time (below 1: faster than real time)."""
+          repeats: Annotated[int, typer.Option(min=1, help="timed runs per case (median reported)")] = 5,
+          cold: Annotated[bool, typer.Option("--cold", help="also time a first run with an empty kernel cache")] = False):
+    """Time the benchmark cases; rtf = wall_time / sim_time (below 1: faster than real time).
+
+    wall is the stepping's wall time after JIT warm-up (median); setup (build, placing on the
+    ground, settling) is paid once per run; cold is a fresh process compiling everything."""
     from .bench import run_bench
 
-    rows = run_bench(case or None, repeats=repeats)
+    rows = run_bench(case or None, repeats=repeats, cold=cold)
     if as_json:
         typer.echo(json.dumps(rows, indent=2))
         return

@@ -210,24 +210,28 @@ def massless_forces(model, terrain, ws, state, dt):
                 dsum = 0.0
                 xsum = 0.0
                 cnt = 0
+                inv_span = 1.0 / span
+                h1 = 0.5 / r1
+                h2 = 0.5 / r2
                 for i in range(max(0, int((u0 - umax) / h)), min(n, int((u0 - umin) / h) + 1)):
                     u = ug[i]
                     if u >= umax or u <= umin:
                         continue
                     gx, gz = u - t1x, wg[i] - t1z
-                    x = gx * lx + gz * lz
-                    if x <= 0.0 or x >= span:
-                        continue
-                    xi = x / span
                     # Depth above the track line, less the wheels' own sinkage so that a track lying
-                    # on flat ground between two loaded wheels carries nothing extra.
-                    d = gx * nx + gz * nz - ((1.0 - xi) * d1 + xi * d2)
-                    g1 = x * x / (2.0 * r1)
-                    g2 = (span - x) * (span - x) / (2.0 * r2)
-                    if g1 < d:
-                        d = g1
-                    if g2 < d:
-                        d = g2
+                    # on flat ground between two loaded wheels carries nothing extra; it can be
+                    # no deeper than the gap between the line and either wheel (parabolic).
+                    x = gx * lx + gz * lz
+                    xi = x * inv_span
+                    d = gx * nx + gz * nz - (d1 + xi * (d2 - d1))
+                    if d <= 0.0 or x <= 0.0 or x >= span:
+                        continue
+                    g = h1 * x * x
+                    if g < d:
+                        d = g
+                    g = h2 * (span - x) * (span - x)
+                    if g < d:
+                        d = g
                     if d > 0.0:
                         dsum += d
                         xsum += x

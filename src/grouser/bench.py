@@ -1,0 +1,105 @@
+"""Performance cases behind ``grouser bench`` and ``make bench``.
+
+Each case is a scenario; a case is run once short to warm the JIT up (kernels are cached on disk
+after the first process), then ``repeats`` times in full. Reported per case (DESIGN.md):
+``wall_time`` the median wall time of the stepping, ``rtf`` = wall_time / sim_time and
+``us_per_step``; ``setup_time`` (build, placing and settling) is reported beside it since it is
+paid once per run whatever the duration. ``cold_start`` runs a case in a fresh process with an
+empty kernel cache: the first-run cost a new user sees, compilation included.
+"""
+from __future__ import annotations
+
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ISO_D_15KMH = {"type": "speed", "target": "15 km/h", "ramp": "2 s"}
+
+#: name -> scenario dict. Steps are the largest the build allows with margin, checked converged
+#: by tests/sim/test_convergence.py (halving the step changes mean speed and rms pitch < 1 %).
+CASES: dict[str, dict] = {
+    "m113_iso_d_massless": {
+        "vehicle": "m113", "track_model": "massless",
+        "terrain": {"type": "iso8608", "class": "D", "seed": 1},
+        "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.004, "output_step": 0.02},
+    "m113_iso_d_wheeled": {
+        "vehicle": "m113", "track_model": "wheeled",
+        "terrain": {"type": "iso8608", "class": "D", "seed": 1},
+        "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.004, "output_step": 0.02},
+    "m113_flat_massless": {
+        "vehicle": "m113", "track_model": "massless", "terrain": {"type": "plane"},
+        "driver": {"type": "sprocket_speed", "left": "270 deg/s", "right": "270 deg/s", "ramp": "1 s"},
+        "duration": 10.0, "step": 0.004, "output_step": 0.02},
+    "hsv50_iso_d_massless": {
+        "vehicle": "hsv50", "track_model": "massless",
+        "terrain": {"type": "iso8608", "class": "D", "seed": 1},
+        "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.004, "output_step": 0.02},
+    "robot_stairs_massless": {
+        "vehicle": "robot", "track_model": "massless",
+        "terrain": {"type": "stairs", "start": 1.0, "steps": 4},
+        "driver": {"type": "speed", "target": "0.5 m/s", "ramp": "1 s"},
+        "duration": 10.0, "step": 0.001, "output_step": 0.01},
+}
+
+
+def _scenario(name: str, **settings):
+    from .errors import SpecError
+    from .spec.io import load_scenario
+
+    if name not in CASES:
+        raise SpecError("bench case", name, f"allowed: {', '.join(CASES)}")
+    return load_scenario(dict(CASES[name]), **settings)
+
+
+def run_case(name: str, repeats: int = 5) -> dict:
+    from .sim.run import simulate
+
+    sc = _scenario(name)
+    simulate(_scenario(name, duration=min(1.0, sc.duration)))  # warm-up: compile or load kernels
+    walls, setups, steps = [], [], 0
+    for _ in range(max(1, repeats)):
+        t0 = time.perf_counter()
+        r = simulate(sc)
+        total = time.perf_counter() - t0
+        walls.append(r.stats["run_wall_time"])
+        setups.append(total - r.stats["run_wall_time"])
+        steps = r.stats["steps"]
+    wall = statistics.median(walls)
+    sim_time = steps * sc.step
+    terrain = sc.terrain.type + (f" class {sc.terrain.road_class}" if sc.terrain.type == "iso8608" else "")
+    return {"case": name, "vehicle": sc.vehicle.name, "track_model": sc.track_model, "terrain": terrain,
+            "dt": sc.step, "sim_time": sim_time, "wall_time": wall, "rtf": wall / sim_time,
+            "us_per_step": 1e6 * wall / steps, "setup_time": statistics.median(setups),
+            "repeats": len(walls)}
+
+
+def cold_start(name: str) -> float:
+    """Seconds for a fresh process with an empty kernel cache to import grouser and run ``name``."""
+    code = ("import time; t0 = time.perf_counter(); import grouser.bench as b; from grouser.sim.run "
+            f"import simulate; simulate(b._scenario({name!r})); print(time.perf_counter() - t0)")
+    with tempfile.TemporaryDirectory() as cache:
+        env = {**os.environ, "NUMBA_CACHE_DIR": cache}
+        out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    return float(out.stdout.strip().splitlines()[-1])
+
+
+def run_bench(cases: list[str] | None = None, repeats: int = 5, cold: bool = False) -> list[dict]:
+    """Run the named cases (all when None); with ``cold`` add each case's ``cold_start`` (s)."""
+    names = list(cases) if cases else list(CASES)
+    for n in names:
+        _scenario(n)  # validate every name before spending time
+    rows = []
+    for n in names:
+        row = run_case(n, repeats)
+        if cold:
+            row["cold_start"] = cold_start(n)
+        rows.append(row)
+    return rows
+
+
+if __name__ == "__main__":
+    print(json.dumps(run_bench(sys.argv[1:] or None), indent=2))
