@@ -74,7 +74,10 @@ tracks:
         # Representative: kappa = 1e6 Pa puts ~3 mm of penetration under the ~56 N wheel load
         # (RobSim eq. 3, R = 0.045 m); 2 planes at the track's edges (RobSim Fig. 11).
         stiffness: 1.0e6
-        damping: 0.5
+        # Hunt-Crossley alpha ~ 3 (1 - e) / (2 v): restitution e ~ 0.4 for rubber on a stair nose
+        # at impact speeds ~0.3 m/s gives ~3 s/m (representative). At 0.5 s/m the light robot
+        # chatters on the noses and loses traction.
+        damping: 3.0
         planes: 2
         friction: 0.8
         stiction_displacement: 0.005
