@@ -150,7 +150,7 @@ def test_bench_json_and_table(monkeypatch):
     rows = [{"case": "m113_flat", "vehicle": "m113", "track_model": "massless", "terrain": "plane",
              "dt": 0.001, "sim_time": 10.0, "wall_time": 0.12, "rtf": 0.012, "us_per_step": 12.0}]
     calls = []
-    monkeypatch.setattr(bench, "run_bench", lambda cases, repeats=5: calls.append((cases, repeats)) or rows)
+    monkeypatch.setattr(bench, "run_bench", lambda cases, repeats=5, cold=False: calls.append((cases, repeats)) or rows)
     r = invoke("bench", "--json", "m113_flat", "--repeats", 3)
     assert r.exit_code == 0 and json.loads(r.stdout) == rows and calls[-1] == (["m113_flat"], 3)
     r = invoke("bench")

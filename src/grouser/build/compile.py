@@ -102,7 +102,7 @@ def compile_scenario(scenario, track) -> Built:
 
     for si, a in enumerate(sides):
         sname = SIDES[si]
-        y = a.y
+        y = 0.0 if planar else a.y  # the planar half-vehicle runs in the x-z plane
         t = a.track
         cp = t.massless
         mu = scenario.terrain.friction if scenario.terrain.friction is not None else cp.friction
@@ -204,8 +204,19 @@ def compile_scenario(scenario, track) -> Built:
         # Stops as stiff as the contact allows, critically damped.
         stop_k[j] = 0.5 * J_joint[j] * omega ** 2
         stop_c[j] = 2.0 * math.sqrt(stop_k[j] * J_joint[j]) * 0.5
-    if nl == 0:
-        dt_max = 0.002
+    rigid = [k for k in range(nw) if wheel["active"][k] and wheel["role"][k] == 1 and wheel["link"][k] < 0]
+    if rigid:
+        # Wheels fixed to the hull: their contacts act in parallel on the whole vehicle.
+        k = rigid[0]
+        r = wheel["radius"][k]
+        f_design = 2.0 * weight / n_loaded
+        delta = (f_design / (4 / 3 * kappa_wheel[wheel["side"][k]] * math.sqrt(2 * r))) ** (2 / 3)
+        k_contact = 1.5 * f_design / delta
+        omega = math.sqrt(len(rigid) * k_contact / total_mass)
+        if 1.0 / omega < dt_max:
+            dt_max = 1.0 / omega
+            stiffest = (f"the ground contacts of the {len(rigid)} road wheels fixed to the hull (about "
+                        f"{k_contact:.3g} N/m each at twice the static load) on the {total_mass:.3g} kg vehicle")
     if scenario.step > dt_max * 1.0000001:
         raise SpecError("step", scenario.step,
                         f"at most {dt_max:.3g} s for this vehicle and track model: the stiffest element "

@@ -92,16 +92,13 @@ KWHEEL = 11
 # Workspace.samples (KSAMP, max_samples): the terrain polyline of one track plane.
 P_U = 0
 P_W = 1
-P_TX = 2
-P_TZ = 3
-P_LEN = 4
-P_QX = 5
-P_QY = 6
-P_QZ = 7
-P_QH = 8
-P_QGX = 9
-P_QGY = 10
-KSAMP = 11
+P_QX = 2              # 3: world points of the terrain query
+P_QY = 3
+P_QZ = 4
+P_QH = 5              # 3: heights and slopes there
+P_QGX = 6
+P_QGY = 7
+KSAMP = 8
 
 # Workspace.side (2, KSIDE)
 Y_VT = 0              # track speed

@@ -165,9 +165,12 @@ def simulate(scenario, progress=None):
     chunk = min(nsteps, 50)
     run_wall = 0.0
     error = None
+    run_cpu = 0.0
     while done < nsteps:
         t0 = _time.perf_counter()
+        c0 = _time.thread_time()
         status, n, rec, body = _run_chunk(b, False, chunk, out, poses, rec, rec_every, dt)
+        run_cpu += _time.thread_time() - c0
         elapsed = _time.perf_counter() - t0
         run_wall += elapsed
         done += n
@@ -189,7 +192,7 @@ def simulate(scenario, progress=None):
         rec += 1
     wall = _time.perf_counter() - wall0
     result = _result(b, scenario, layout, out[:rec], poses[:rec], rec_every * dt, done, dt, run_wall,
-                     wall, settle_time)
+                     wall, settle_time, run_cpu)
     if error is not None:
         error.result = result
         raise error
@@ -208,7 +211,7 @@ def _record_final(b, out, poses, rec, dt):
     b.workspace.counter[0] = scratch_counter
 
 
-def _result(b, scenario, layout, out, poses, out_dt, steps, dt, run_wall, wall, settle_time):
+def _result(b, scenario, layout, out, poses, out_dt, steps, dt, run_wall, wall, settle_time, run_cpu):
     from ..results.result import Result
 
     t = np.arange(out.shape[0]) * out_dt
@@ -226,7 +229,10 @@ def _result(b, scenario, layout, out, poses, out_dt, steps, dt, run_wall, wall, 
     sim_time = steps * dt
     stats = {"wall_time": wall, "run_wall_time": run_wall, "sim_time": sim_time, "steps": int(steps),
              "rtf": run_wall / sim_time if sim_time > 0 else float("nan"),
-             "us_per_step": 1e6 * run_wall / max(steps, 1), "settle_time": settle_time}
+             "us_per_step": 1e6 * run_wall / max(steps, 1), "settle_time": settle_time,
+             # CPU time of the stepping thread: what the stepping costs when it has the core to
+             # itself, whatever else the machine runs.
+             "run_cpu_time": run_cpu, "cpu_us_per_step": 1e6 * run_cpu / max(steps, 1)}
     meta = {"grouser": __version__, "track_model": scenario.track_model, "step": dt,
             "output_step": out_dt, "vehicle": scenario.vehicle.name, "scenario": scenario.name,
             "created": _time.strftime("%Y-%m-%dT%H:%M:%S%z"), "planar": scenario.planar}

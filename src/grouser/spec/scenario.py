@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator
 
 from .base import Spec
 from .driver import Driver, NoDriver
@@ -36,10 +36,18 @@ class Scenario(Spec):
     planar: bool = Field(False, description="restrict to the x-z plane (seed 000 half-vehicle)")
     gravity: float = 9.81
 
-    @model_validator(mode="after")
-    def _steps(self):
-        if self.output_step < self.step:
-            raise ValueError(f"output_step ({self.output_step} s) must not be smaller than step ({self.step} s)")
-        if self.step > self.duration:
-            raise ValueError(f"step ({self.step} s) is longer than duration ({self.duration} s)")
-        return self
+    @field_validator("step")
+    @classmethod
+    def _step_within_duration(cls, v, info):
+        duration = info.data.get("duration")
+        if duration is not None and v > duration:
+            raise ValueError(f"step ({v} s) is longer than duration ({duration} s)")
+        return v
+
+    @field_validator("output_step")
+    @classmethod
+    def _output_not_finer_than_step(cls, v, info):
+        step = info.data.get("step")
+        if step is not None and v < step:
+            raise ValueError(f"output_step ({v} s) must not be smaller than step ({step} s)")
+        return v

@@ -64,11 +64,12 @@ def _profile(px, pz, x):
 
 
 @njit(inline="always")
-def _grid(g, x0, y0, dx, dy, x, y):
-    """(z, dz/dx, dz/dy) of the bilinear grid g (ny, nx) at (x, y)."""
+def _grid(g, x0, y0, idx, idy, x, y):
+    """(z, dz/dx, dz/dy) of the bilinear grid g (ny, nx) at (x, y); idx, idy are the reciprocal
+    spacings (multiplying is several times cheaper than dividing in this hot loop)."""
     ny, nx = g.shape
-    u = (x - x0) / dx
-    v = (y - y0) / dy
+    u = (x - x0) * idx
+    v = (y - y0) * idy
     sx = 1.0
     sy = 1.0
     if u < 0.0:
@@ -87,8 +88,8 @@ def _grid(g, x0, y0, dx, dy, x, y):
     z01, z11 = g[j + 1, i], g[j + 1, i + 1]
     a = z00 + fu * (z10 - z00)
     b = z01 + fu * (z11 - z01)
-    dzdx = sx * ((z10 - z00) + fv * (z11 - z01 - z10 + z00)) / dx
-    return a + fv * (b - a), dzdx, sy * (b - a) / dy
+    dzdx = sx * ((z10 - z00) + fv * (z11 - z01 - z10 + z00)) * idx
+    return a + fv * (b - a), dzdx, sy * (b - a) * idy
 
 
 @njit
@@ -114,7 +115,7 @@ def _other(k, px, pz, g, gx0, gy0, gdx, gdy, box, skip, first, count, geom, zlim
         if normal:
             nx, ny, nz = _unit_up(dzdx, 0.0)
     elif k == GRID:
-        z, dzdx, dzdy = _grid(g, gx0, gy0, gdx, gdy, x, y)
+        z, dzdx, dzdy = _grid(g, gx0, gy0, 1.0 / gdx, 1.0 / gdy, x, y)
         if normal:
             nx, ny, nz = _unit_up(dzdx, dzdy)
     else:
@@ -201,9 +202,9 @@ def heights_slopes(t, x, y, z_hint, n, h, dhdx, dhdy):
             h[i], dhdx[i] = _profile(px, pz, x[i])
             dhdy[i] = 0.0
     elif k == GRID:
-        g, x0, y0, dx, dy = t.grid_z, t.grid_x0, t.grid_y0, t.grid_dx, t.grid_dy
+        g, x0, y0, idx, idy = t.grid_z, t.grid_x0, t.grid_y0, 1.0 / t.grid_dx, 1.0 / t.grid_dy
         for i in range(n):
-            h[i], dhdx[i], dhdy[i] = _grid(g, x0, y0, dx, dy, x[i], y[i])
+            h[i], dhdx[i], dhdy[i] = _grid(g, x0, y0, idx, idy, x[i], y[i])
     else:
         box, skip, first, count = t.tree_box, t.tree_skip, t.tree_first, t.tree_count
         geom = t.mesh_geom

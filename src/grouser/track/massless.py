@@ -22,10 +22,10 @@ import math
 
 from .._jit import njit
 from ..chassis.spatial import add_point_force
-from ..contact.area_law import flat_force, segment_area
+from ..contact.area_law import flat_force, segment_overlap
 from ..contact.friction import anchor_friction
-from ..build.layout import (I_ANCHOR, I_FACTITIOUS, I_MAXPATCHES, I_MAXPLANES, I_V, P_LEN, P_QGX, P_QGY,
-                            P_QH, P_QX, P_QY, P_QZ, P_TX, P_TZ, P_U, P_W, R_HULL, S_COUNT, S_HC, S_KAPPA,
+from ..build.layout import (I_ANCHOR, I_FACTITIOUS, I_MAXPATCHES, I_MAXPLANES, I_V, P_QGX, P_QGY,
+                            P_QH, P_QX, P_QY, P_QZ, P_U, P_W, R_HULL, S_COUNT, S_HC, S_KAPPA,
                             S_MU, S_NPLANE, S_S0, S_START, S_TAU, S_Y, V_FHULL, W_ACTIVE, W_RADIUS,
                             X_C, X_DELTA, X_F, X_LOAD, X_V, Y_NORMAL, Y_PULL, Y_VT)
 from ..terrain.query import heights_slopes
@@ -36,16 +36,22 @@ ROLE_SPROCKET, ROLE_ROADWHEEL, ROLE_IDLER = 0, 1, 2
 @njit
 def _sample_plane(terrain, ww, radius, first, last, spacing, smp, yp, pos, R):
     """Ground polyline (u, w) in the plane y = yp, hull frame, under the bottom run of the wheels
-    first..last (rows of ww, hull frame), at u = u0 - i*h, into smp[P_U], smp[P_W], with each
-    segment's unit tangent and length in smp[P_TX], smp[P_TZ], smp[P_LEN]. Returns (n, u0, h)."""
+    first..last (rows of ww, hull frame), at u = u0 - i*h, into smp[P_U], smp[P_W].
+    Returns (n, u0, h)."""
     ug, wg = smp[P_U], smp[P_W]
     qx, qy, qz = smp[P_QX], smp[P_QY], smp[P_QZ]
-    u0 = ww[first, X_C] + radius[first]
-    u1 = ww[last, X_C] - radius[last]
-    n = int((u0 - u1) / spacing) + 2
+    front = ww[first, X_C] + radius[first]
+    rear = ww[last, X_C] - radius[last]
+    # Samples on a lattice fixed in the world along the heading, so the polyline a wheel meets
+    # stays put as the vehicle moves and a sharp edge does not flicker between samples.
+    ex, ey = R[0, 0], R[1, 0]
+    cu = math.sqrt(ex * ex + ey * ey)
+    s0 = (pos[0] + R[0, 1] * yp) * ex / cu + (pos[1] + R[1, 1] * yp) * ey / cu
+    h = spacing / cu
+    u0 = (math.ceil((s0 + cu * front) / spacing) * spacing - s0) / cu
+    n = int((u0 - rear) / h) + 2
     if n > ug.shape[0]:
         n = ug.shape[0]
-    h = (u0 - u1) / (n - 1)
     k = first
     for i in range(n):
         u = u0 - i * h
@@ -65,13 +71,6 @@ def _sample_plane(terrain, ww, radius, first, last, spacing, smp, yp, pos, R):
     rz, rxz, ryz = R[2, 2], R[0, 2], R[1, 2]
     for i in range(n):
         wg[i] += (qh[i] - qz[i]) / (rz - qgx[i] * rxz - qgy[i] * ryz)
-    tx_, tz_, ln_ = smp[P_TX], smp[P_TZ], smp[P_LEN]
-    for i in range(n - 1):
-        tx, tz = ug[i + 1] - ug[i], wg[i + 1] - wg[i]
-        length = math.sqrt(tx * tx + tz * tz)
-        tx_[i] = tx / length
-        tz_[i] = tz / length
-        ln_[i] = length
     return n, u0, h
 
 
@@ -98,7 +97,7 @@ def massless_forces(model, terrain, ws, state, dt):
     f_hull = ws.v6[V_FHULL]
     ww = ws.wheel
     smp = ws.samples
-    ug, wg, seg_tx, seg_tz, seg_len = smp[P_U], smp[P_W], smp[P_TX], smp[P_TZ], smp[P_LEN]
+    ug, wg = smp[P_U], smp[P_W]
     wheel_radius = model.wheel[:, W_RADIUS]
     spacing = model.sample_spacing
     for k in range(ww.shape[0]):
@@ -137,6 +136,7 @@ def massless_forces(model, terrain, ws, state, dt):
                     continue
                 r = wheel_radius[k]
                 cx, cz = ww[k, X_C], ww[k, X_C + 2]
+                area = 0.0
                 sx = 0.0
                 sz = 0.0
                 dmax = 0.0
@@ -144,22 +144,24 @@ def massless_forces(model, terrain, ws, state, dt):
                 i0 = max(0, int((u0 - (cx + r)) / h) - 1)
                 i1 = min(n - 1, int((u0 - (cx - r)) / h) + 1)
                 for i in range(i0, i1):
-                    tx, tz = seg_tx[i], seg_tz[i]
-                    area, delta = segment_area(ug[i], wg[i], tx, tz, seg_len[i], cx, cz, r)
-                    if area > 0.0:
-                        nx, nz = tz, -tx
-                        sx += area * nx
-                        sz += area * nz
+                    a, length, nx, nz = segment_overlap(ug[i], wg[i], ug[i + 1], wg[i + 1], cx, cz, r)
+                    if a > 0.0:
+                        area += a
+                        sx += length * nx
+                        sz += length * nz
+                        # Depth of the centre's circle below this segment's line, for the
+                        # factitious irregularities beside the wheel.
+                        delta = r - ((cx - ug[i]) * nx + (cz - wg[i]) * nz)
                         if delta > dmax:
                             dmax = delta
                 ww[k, X_DELTA] = dmax
-                smag = math.sqrt(sx * sx + sz * sz)
-                if smag <= 0.0:
+                if area <= 0.0:
                     continue
-                nx, nz = sx / smag, sz / smag
+                smag = math.sqrt(sx * sx + sz * sz)
+                nx, nz = (sx / smag, sz / smag) if smag > 0.0 else (0.0, 1.0)
                 vx, vy, vz = ww[k, X_V], ww[k, X_V + 1], ww[k, X_V + 2]
                 rate = -(vx * nx + vz * nz)
-                fn = kappa * smag * (1.0 + hc * rate)
+                fn = kappa * area * (1.0 + hc * rate)
                 if fn <= 0.0:
                     continue
                 ww[k, X_F] += fn * nx
@@ -208,8 +210,8 @@ def massless_forces(model, terrain, ws, state, dt):
                 umax = max(t1x, t2x)
                 umin = min(t1x, t2x)
                 dsum = 0.0
+                d2sum = 0.0
                 xsum = 0.0
-                cnt = 0
                 inv_span = 1.0 / span
                 h1 = 0.5 / r1
                 h2 = 0.5 / r2
@@ -234,14 +236,16 @@ def massless_forces(model, terrain, ws, state, dt):
                         d = g
                     if d > 0.0:
                         dsum += d
-                        xsum += x
-                        cnt += 1
-                if cnt == 0:
+                        d2sum += d * d
+                        xsum += d * x
+                if dsum <= 0.0:
                     state[aidx] = 0.0
                     state[aidx + 1] = 0.0
                     continue
-                depth = dsum / cnt
-                xi = xsum / cnt / span
+                # RobSim's mean depth, weighted by depth so that a point just touching the line
+                # adds nothing: continuous as sample points start and stop piercing the line.
+                depth = d2sum / dsum
+                xi = xsum / dsum / span
                 v1x, v1y, v1z = ww[k1, X_V], ww[k1, X_V + 1], ww[k1, X_V + 2]
                 v2x, v2y, v2z = ww[k2, X_V], ww[k2, X_V + 1], ww[k2, X_V + 2]
                 pvx = (1.0 - xi) * v1x + xi * v2x
