@@ -3,7 +3,8 @@
 Each case is a scenario; a case is run once short to warm the JIT up (kernels are cached on disk
 after the first process), then ``repeats`` times in full. Reported per case (DESIGN.md):
 ``wall_time`` the median wall time of the stepping, ``rtf`` = wall_time / sim_time and
-``us_per_step``; ``setup_time`` (build, placing and settling) is reported beside it since it is
+``us_per_step``; ``cpu_rtf`` the same from the stepping thread's CPU time (what it costs with a
+core to itself, when the machine is shared) and ``load`` the 1-minute load average; ``setup_time`` (build, placing and settling) is reported beside it since it is
 paid once per run whatever the duration. ``cold_start`` runs a case in a fresh process with an
 empty kernel cache: the first-run cost a new user sees, compilation included.
 """
@@ -60,12 +61,13 @@ def run_case(name: str, repeats: int = 5) -> dict:
 
     sc = _scenario(name)
     simulate(_scenario(name, duration=min(1.0, sc.duration)))  # warm-up: compile or load kernels
-    walls, setups, steps = [], [], 0
+    walls, cpus, setups, steps = [], [], [], 0
     for _ in range(max(1, repeats)):
         t0 = time.perf_counter()
         r = simulate(sc)
         total = time.perf_counter() - t0
         walls.append(r.stats["run_wall_time"])
+        cpus.append(r.stats["run_cpu_time"])
         setups.append(total - r.stats["run_wall_time"])
         steps = r.stats["steps"]
     wall = statistics.median(walls)
@@ -74,6 +76,7 @@ def run_case(name: str, repeats: int = 5) -> dict:
     return {"case": name, "vehicle": sc.vehicle.name, "track_model": sc.track_model, "terrain": terrain,
             "dt": sc.step, "sim_time": sim_time, "wall_time": wall, "rtf": wall / sim_time,
             "us_per_step": 1e6 * wall / steps, "setup_time": statistics.median(setups),
+            "cpu_rtf": statistics.median(cpus) / sim_time, "load": os.getloadavg()[0],
             "repeats": len(walls)}
 
 
