@@ -6,8 +6,10 @@ bit-for-bit reproducibility that studies compare against.
 
 Kernels run with Numba's reference counting off (``_nrt=False``). The step kernels never
 allocate, and with counting on every call into a function that takes the Model or Workspace
-tuples increments and decrements each of their ~100 arrays: measured at ~17 ns an array, that
-was most of a step's cost. Build-time code that allocates uses ``njit(alloc=True)``.
+tuples increments and decrements each of their arrays: ~6 us of a ~19 us step on the M113.
+Code that allocates uses ``njit(alloc=True)``, and so do the entry points Python calls
+(``run_steps_entry``, the terrain's ``height``): they own the arrays Python hands in and pass
+them on to the kernels.
 """
 from __future__ import annotations
 

@@ -162,5 +162,9 @@ def test_every_kind_has_one_numba_type_and_no_reference_counting():
     assert models[0].kind == PLANE
     kernels = [getattr(query, name) for name in dir(query)] + [mesh_hit]
     kernels = [k for k in kernels if isinstance(k, numba.core.registry.CPUDispatcher)]
+    # Entry points called from Python keep reference counting: they own what Python hands in.
+    entries = [k for k in kernels if k.py_func.__name__.endswith("_entry")]
+    kernels = [k for k in kernels if k not in entries]
     assert len(kernels) >= 10
     assert all(k.targetoptions.get("_nrt") is False for k in kernels)
+    assert entries and all(k.targetoptions.get("_nrt") is True for k in entries)

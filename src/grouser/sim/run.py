@@ -51,7 +51,7 @@ def _place(b, scenario):
     every suspension at its design position. Settling then only has to take up the springs."""
     from ..chassis.rotation import quat_to_matrix
     from ..results.frames import quat_from_euler
-    from ..terrain.query import terrain_height
+    from ..terrain.query import height
 
     m, x = b.model, b.state
     ini = scenario.initial
@@ -67,7 +67,7 @@ def _place(b, scenario):
     for k, (cx, cy, cz) in centres:
         wx, wy = x[0] + c * cx - s * cy, x[1] + s * cx + c * cy
         rows.append((1.0, cx, cy))
-        hs.append(terrain_height(b.terrain, wx, wy, 1e6))
+        hs.append(float(height(b.terrain, wx, wy, 1e6)))
     coef = np.linalg.lstsq(np.array(rows), np.array(hs), rcond=None)[0]
     pitch = -math.atan(coef[1])
     roll = math.atan(coef[2] * math.cos(pitch))
@@ -79,16 +79,16 @@ def _place(b, scenario):
     lift = -np.inf
     for k, cen in centres:
         w = R @ np.asarray(cen)
-        h = terrain_height(b.terrain, x[0] + w[0], x[1] + w[1], 1e6)
+        h = float(height(b.terrain, x[0] + w[0], x[1] + w[1], 1e6))
         # Lowest point of the wheel's circle in its tilted plane: centre minus r along hull z.
         lift = max(lift, h + m.wheel[k, L.W_RADIUS] / max(R[2, 2], 1e-6) - w[2])
     x[2] = lift + (0.0 if ini.settle else ini.drop_height)
 
 
 def _run_chunk(b, settle, nsteps, out, poses, rec_index, rec_every, dt):
-    from .step import run_steps
+    from .step import run_steps_entry
 
-    return run_steps(b.model, b.terrain, b.inputs, b.workspace, b.state, dt, nsteps, rec_every, rec_index,
+    return run_steps_entry(b.model, b.terrain, b.inputs, b.workspace, b.state, dt, nsteps, rec_every, rec_index,
                      out, poses, settle)
 
 
@@ -186,8 +186,6 @@ def simulate(scenario, progress=None):
         chunk = int(min(nsteps - done, max(50, CHUNK_WALL / max(per_step, 1e-9))))
     if error is None and rec < nrec:
         # The last sample, at t = duration, after the final step.
-        from .step import run_steps  # noqa: F401  (kernels already compiled)
-
         _record_final(b, out, poses, rec, dt)
         rec += 1
     wall = _time.perf_counter() - wall0
@@ -200,7 +198,7 @@ def simulate(scenario, progress=None):
 
 
 def _record_final(b, out, poses, rec, dt):
-    from .step import run_steps
+    from .step import run_steps_entry as run_steps
 
     # Zero steps cannot record; take one recording-only pass by running 0 steps then sampling.
     scratch_counter = b.workspace.counter[0]
@@ -243,7 +241,7 @@ def _result(b, scenario, layout, out, poses, out_dt, steps, dt, run_wall, wall, 
 
 
 def _ground(b, data):
-    from ..terrain.query import terrain_height
+    from ..terrain.query import height
 
     if not data["chassis.pos.x"].size:
         return None
@@ -252,5 +250,5 @@ def _ground(b, data):
     lo, hi = np.nanmin(x) - 5.0, np.nanmax(x) + 5.0
     gx = np.linspace(lo, hi, 400)
     gy = np.interp(gx, np.sort(x), y[np.argsort(x)]) if x.size > 1 else np.full_like(gx, y[0])
-    gz = np.array([terrain_height(b.terrain, a, c, 1e6) for a, c in zip(gx, gy)])
+    gz = height(b.terrain, gx, gy, 1e6)
     return {"x": gx, "z": gz}

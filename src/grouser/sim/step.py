@@ -166,3 +166,10 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
         if bad > -2:
             return DIVERGED, n + 1, rec_index, bad
     return OK, nsteps, rec_index, -2
+
+
+@njit(alloc=True)
+def run_steps_entry(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle):
+    """run_steps for callers in Python. Kernels run without reference counting and must only be
+    called from other kernels; this entry point, with it, owns the arrays Python passes in."""
+    return run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle)

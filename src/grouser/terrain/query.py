@@ -176,7 +176,7 @@ def height_normal(model, x, y, z_hint=np.inf):
                                   np.asarray(z_hint, float))
     xs, ys, zs = (np.ascontiguousarray(a.ravel()) for a in (x, y, z))
     h, dhdx, dhdy = np.empty(xs.size), np.empty(xs.size), np.empty(xs.size)
-    heights_slopes(model, xs, ys, zs, xs.size, h, dhdx, dhdy)
+    _heights_slopes_entry(model, xs, ys, zs, xs.size, h, dhdx, dhdy)
     normal = np.stack([-dhdx, -dhdy, np.ones_like(h)], axis=-1)
     normal /= np.linalg.norm(normal, axis=-1, keepdims=True)
     return h.reshape(x.shape), normal.reshape(x.shape + (3,))
@@ -219,3 +219,10 @@ def heights_slopes(t, x, y, z_hint, n, h, dhdx, dhdy):
             else:
                 dhdx[i] = 0.0
                 dhdy[i] = 0.0
+
+
+@njit(alloc=True)
+def _heights_slopes_entry(t, x, y, z_hint, n, h, dhdx, dhdy):
+    """heights_slopes for callers in Python: kernels compiled without reference counting must
+    only be called from other kernels (see grouser/_jit.py)."""
+    heights_slopes(t, x, y, z_hint, n, h, dhdx, dhdy)
