@@ -165,3 +165,20 @@ def test_flat_force_exponent_is_hertzian():
 def test_flat_force_zero_without_penetration():
     assert flat_force(1e7, R, 0.0) == 0.0
     assert flat_force(1e7, R, -0.01) == 0.0
+
+
+def test_polyline_overlap_equals_the_sum_of_its_segments():
+    # polyline_overlap merges the arc integrals of consecutive segments; merging is exact
+    # algebra, so it must agree with segment-by-segment sums to rounding (1e-12 relative).
+    from grouser.contact.area_law import polyline_overlap
+
+    rng = np.random.default_rng(7)
+    for _ in range(200):
+        u = np.linspace(0.4, -0.4, 12)
+        w = rng.normal(0.0, 0.05, 12) - 0.25 + 0.1 * rng.random()
+        cx, R = rng.normal(0.0, 0.05), 0.3
+        area, sx, sz, _ = polyline_overlap(u, w, 0, 11, cx, 0.0, R)
+        parts = [segment_overlap(u[i], w[i], u[i + 1], w[i + 1], cx, 0.0, R) for i in range(11)]
+        assert area == pytest.approx(sum(p[0] for p in parts), rel=1e-12, abs=1e-15)
+        assert sx == pytest.approx(sum(p[1] * p[2] for p in parts), abs=1e-12)
+        assert sz == pytest.approx(sum(p[1] * p[3] for p in parts), abs=1e-12)

@@ -31,49 +31,116 @@ def _arc(X, R):
 
 
 @njit
+def segment_pieces(ua, wa, ub, wb, cx, cz, R):
+    """The overlap under segment a-b split into a polynomial part and arc integrals.
+
+    Returns (poly, length, nx, nz, l0, l1, i0, i1, h0, h1): the overlap area is
+    poly + 2 (arc(l1) - arc(l0)) + (arc(i1) - arc(i0)) + 2 (arc(h1) - arc(h0)), with
+    arc(X) = integral of sqrt(R^2 - X^2) from 0 to X and X = u - cx; empty intervals have
+    end <= start. [l0, l1] and [h0, h1] are where the segment passes above the whole circle
+    (every height buried), [i0, i1] where it runs through it. ``length`` is the length of the
+    segment inside the circle, (nx, nz) its upward unit normal. Kept apart from the arcs so a
+    wheel's consecutive segments can share them: arcsines are the dear part.
+    """
+    if ub < ua:
+        ua, wa, ub, wb = ub, wb, ua, wa
+    du = ub - ua
+    x1 = max(ua - cx, -R)
+    x2 = min(ub - cx, R)
+    if du <= 0.0 or x1 >= x2:
+        return 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    m = (wb - wa) / du
+    # Line relative to the centre: W(X) = p + m X.
+    p = wa + m * (cx - ua) - cz
+    disc = R * R * (1.0 + m * m) - p * p
+    if disc <= 0.0 and p <= 0.0:
+        return 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    inv = 1.0 / math.sqrt(1.0 + m * m)
+    nx, nz = -m * inv, inv
+    if disc <= 0.0:
+        return 0.0, 0.0, nx, nz, x1, x2, 0.0, 0.0, 0.0, 0.0
+    root = math.sqrt(disc)
+    r1 = (-p * m - root) / (1.0 + m * m)
+    r2 = (-p * m + root) / (1.0 + m * m)
+    # Inside the chord the line runs through the circle: overlap = W(X) + s(X).
+    a, b = max(x1, r1), min(x2, r2)
+    poly = 0.0
+    if b > a:
+        poly = p * (b - a) + 0.5 * m * (b * b - a * a)
+    length = max(0.0, b - a) / inv
+    # Beyond the chord the line is outside the circle: above it (all buried) or below (none).
+    l0 = l1 = h0 = h1 = 0.0
+    if x1 < r1 and p + m * r1 > 0.0:
+        l0, l1 = x1, min(x2, r1)
+    if x2 > r2 and p + m * r2 > 0.0:
+        h0, h1 = max(x1, r2), x2
+    return poly, length, nx, nz, l0, l1, a, b, h0, h1
+
+
+@njit
 def segment_overlap(ua, wa, ub, wb, cx, cz, R):
     """Overlap of the circle (centre (cx, cz), radius R) with the ground below the segment a-b.
 
     Points are (u, w) in a track plane; the segment may run either way along u. Returns
     (area, length inside the circle, unit upward normal nx, nz).
     """
-    if ub < ua:
-        ua, wa, ub, wb = ub, wb, ua, wa
-    du = ub - ua
-    if du <= 0.0:
-        return 0.0, 0.0, 0.0, 1.0
-    m = (wb - wa) / du
-    inv = 1.0 / math.sqrt(1.0 + m * m)
-    nx, nz = -m * inv, inv
-    x1 = max(ua - cx, -R)
-    x2 = min(ub - cx, R)
-    if x1 >= x2:
-        return 0.0, 0.0, nx, nz
-    # Line relative to the centre: W(X) = p + m X.
-    p = wa + m * (cx - ua) - cz
-    disc = R * R * (1.0 + m * m) - p * p
-    if disc <= 0.0:
-        if p <= 0.0:
-            return 0.0, 0.0, nx, nz
-        # The line passes above the whole circle: the full height is buried.
-        return 2.0 * (_arc(x2, R) - _arc(x1, R)), 0.0, nx, nz
-    root = math.sqrt(disc)
-    r1 = (-p * m - root) / (1.0 + m * m)
-    r2 = (-p * m + root) / (1.0 + m * m)
-    area = 0.0
-    # Inside the chord the line runs through the circle: overlap = W(X) + s(X).
-    a, b = max(x1, r1), min(x2, r2)
-    if b > a:
-        area += p * (b - a) + 0.5 * m * (b * b - a * a) + _arc(b, R) - _arc(a, R)
-    length = max(0.0, b - a) / inv
-    # Beyond the chord the line is outside the circle: above it (all buried) or below (none).
-    if x1 < r1 and p + m * r1 > 0.0:
-        e = min(x2, r1)
-        area += 2.0 * (_arc(e, R) - _arc(x1, R))
-    if x2 > r2 and p + m * r2 > 0.0:
-        s = max(x1, r2)
-        area += 2.0 * (_arc(x2, R) - _arc(s, R))
+    poly, length, nx, nz, l0, l1, i0, i1, h0, h1 = segment_pieces(ua, wa, ub, wb, cx, cz, R)
+    area = poly
+    if l1 > l0:
+        area += 2.0 * (_arc(l1, R) - _arc(l0, R))
+    if i1 > i0:
+        area += _arc(i1, R) - _arc(i0, R)
+    if h1 > h0:
+        area += 2.0 * (_arc(h1, R) - _arc(h0, R))
     return area, length, nx, nz
+
+
+@njit
+def polyline_overlap(ug, wg, i0, i1, cx, cz, R):
+    """Overlap of the circle with the ground below the polyline points i0..i1 (u decreasing).
+
+    Returns (area, sx, sz, delta): the area, the length-weighted sum of the ground normals
+    inside the circle (the force direction) and the deepest penetration of the circle below a
+    segment's line. Arc integrals of consecutive segments are merged into runs, so a wheel on
+    a dip costs two arcsines, not two a segment.
+    """
+    area = 0.0
+    sx = 0.0
+    sz = 0.0
+    dmax = 0.0
+    run_a = 0.0
+    run_b = 0.0
+    run_f = 0.0
+    for i in range(i0, i1):
+        poly, length, nx, nz, l0, l1, a0, a1, h0, h1 = segment_pieces(ug[i], wg[i], ug[i + 1], wg[i + 1],
+                                                                      cx, cz, R)
+        if l1 <= l0 and a1 <= a0 and h1 <= h0:
+            continue
+        area += poly
+        sx += length * nx
+        sz += length * nz
+        delta = R - ((cx - ug[i]) * nx + (cz - wg[i]) * nz)
+        if delta > dmax:
+            dmax = delta
+        # Pieces in decreasing X (the segments run front to back), merged while contiguous.
+        for k in range(3):
+            if k == 0:
+                lo, hi, f = h0, h1, 2.0
+            elif k == 1:
+                lo, hi, f = a0, a1, 1.0
+            else:
+                lo, hi, f = l0, l1, 2.0
+            if hi <= lo:
+                continue
+            if f == run_f and abs(hi - run_a) <= 1e-12 * R:
+                run_a = lo
+            else:
+                if run_f > 0.0:
+                    area += run_f * (_arc(run_b, R) - _arc(run_a, R))
+                run_a, run_b, run_f = lo, hi, f
+    if run_f > 0.0:
+        area += run_f * (_arc(run_b, R) - _arc(run_a, R))
+    return area, sx, sz, dmax
 
 
 @njit

@@ -22,7 +22,7 @@ import math
 
 from .._jit import njit
 from ..chassis.spatial import add_point_force
-from ..contact.area_law import flat_force, segment_overlap
+from ..contact.area_law import flat_force, polyline_overlap
 from ..contact.friction import anchor_friction
 from ..build.layout import (I_ANCHOR, I_FACTITIOUS, I_MAXPATCHES, I_MAXPLANES, I_V, P_QGX, P_QGY,
                             P_QH, P_QX, P_QY, P_QZ, P_U, P_W, R_HULL, S_COUNT, S_HC, S_KAPPA,
@@ -136,24 +136,15 @@ def massless_forces(model, terrain, ws, state, dt):
                     continue
                 r = wheel_radius[k]
                 cx, cz = ww[k, X_C], ww[k, X_C + 2]
-                area = 0.0
-                sx = 0.0
-                sz = 0.0
-                dmax = 0.0
                 # Only the segments under the wheel's chord: samples are evenly spaced in u.
                 i0 = max(0, int((u0 - (cx + r)) / h) - 1)
                 i1 = min(n - 1, int((u0 - (cx - r)) / h) + 1)
-                for i in range(i0, i1):
-                    a, length, nx, nz = segment_overlap(ug[i], wg[i], ug[i + 1], wg[i + 1], cx, cz, r)
-                    if a > 0.0:
-                        area += a
-                        sx += length * nx
-                        sz += length * nz
-                        # Depth of the centre's circle below this segment's line, for the
-                        # factitious irregularities beside the wheel.
-                        delta = r - ((cx - ug[i]) * nx + (cz - wg[i]) * nz)
-                        if delta > dmax:
-                            dmax = delta
+                top = -1e300
+                for i in range(i0, i1 + 1):
+                    top = max(top, wg[i])
+                if top <= cz - r:
+                    continue
+                area, sx, sz, dmax = polyline_overlap(ug, wg, i0, i1, cx, cz, r)
                 ww[k, X_DELTA] = dmax
                 if area <= 0.0:
                     continue
