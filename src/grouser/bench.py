@@ -20,17 +20,18 @@ import time
 
 ISO_D_15KMH = {"type": "speed", "target": "15 km/h", "ramp": "2 s"}
 
-#: name -> scenario dict. Steps are the largest the build allows with margin, checked converged
-#: by tests/sim/test_convergence.py (halving the step changes mean speed and rms pitch < 1 %).
+#: name -> scenario dict. The M113 ride cases run at 6 ms, inside the build's stability limit
+#: (7.9 ms) and checked converged by tests/sim/test_convergence.py (halving the step changes
+#: mean speed and rms pitch by under 1 %).
 CASES: dict[str, dict] = {
     "m113_iso_d_massless": {
         "vehicle": "m113", "track_model": "massless",
         "terrain": {"type": "iso8608", "class": "D", "seed": 1},
-        "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.004, "output_step": 0.02},
+        "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.006, "output_step": 0.02},
     "m113_iso_d_wheeled": {
         "vehicle": "m113", "track_model": "wheeled",
         "terrain": {"type": "iso8608", "class": "D", "seed": 1},
-        "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.004, "output_step": 0.02},
+        "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.006, "output_step": 0.02},
     "m113_flat_massless": {
         "vehicle": "m113", "track_model": "massless", "terrain": {"type": "plane"},
         "driver": {"type": "sprocket_speed", "left": "270 deg/s", "right": "270 deg/s", "ramp": "1 s"},

@@ -1,26 +1,26 @@
 """Step-size convergence on the benchmark ride: the M113 holding 15 km/h over an ISO 8608 class D
 road (seed 000's constant-speed rough-road ride), at the benchmark step and at half of it.
 
-The benchmark step is the library ride scenario's (m113_iso_d: 1 ms). Halving it must change
-the ride statistics by under 1 %: mean speed after the 2 s ramp, and the rms pitch (about its
-mean) over the same window. Observed: ~1e-4 and ~0.4 %; between 2 ms and 1 ms the pitch changes
-0.75 %, so 1 % does catch a step too coarse for the suspension's dynamics.
+The scenario and step are the benchmark case's (grouser.bench.CASES["m113_iso_d_massless"],
+issue 2's speed target is measured there). Halving the step must change the ride statistics by
+under 1 %: mean speed after the 2 s ramp, and the rms pitch (about its mean) over the same
+window. Observed at 6 ms: ~2e-5 and ~0.2 %; at 7.5 ms the pitch already moves 2 %, so 1 % does
+catch a step too coarse for the suspension's dynamics.
 """
 import numpy as np
 import pytest
 
 import grouser
+from grouser.bench import CASES
 
 RAMP = 2.0
 
 
+CASE = CASES["m113_iso_d_massless"]
+
+
 def _ride(step):
-    sc = grouser.load_scenario({
-        "vehicle": "m113", "track_model": "massless",
-        "terrain": {"type": "iso8608", "class": "D", "seed": 1},
-        "driver": {"type": "speed", "target": "15 km/h", "ramp": f"{RAMP} s"},
-        "duration": 10.0, "step": step, "output_step": 0.01})
-    r = grouser.simulate(sc)
+    r = grouser.simulate(grouser.load_scenario(dict(CASE), step=step))
     keep = r.time >= RAMP
     pitch = r["chassis.pitch"][keep]
     return np.mean(r["chassis.vel.x"][keep]), np.sqrt(np.mean((pitch - pitch.mean()) ** 2))
@@ -28,8 +28,7 @@ def _ride(step):
 
 @pytest.fixture(scope="module")
 def rides():
-    step = grouser.load_scenario("m113_iso_d").step
-    return _ride(step), _ride(step / 2)
+    return _ride(CASE["step"]), _ride(CASE["step"] / 2)
 
 
 def test_mean_speed_converges(rides):

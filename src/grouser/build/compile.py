@@ -20,6 +20,10 @@ from .model import Inputs, Model, Workspace, make_workspace
 
 SIDES = ("left", "right")
 SETTLE_TIME_CONSTANT = 0.05   # s: mass-proportional damping while settling, near critical for heave
+# Largest omega*dt allowed for the stiffest mode. Semi-implicit Euler is stable below 2 for an
+# undamped oscillator; contact damping and the stiffening at twice the static load, where omega
+# is evaluated, take the rest of the margin.
+STABLE_OMEGA_DT = 1.5
 
 
 @dataclass
@@ -197,8 +201,8 @@ def compile_scenario(scenario, track) -> Built:
         lever2 = _lever2(link, j)
         m_eff = J_joint[j] / lever2
         omega = math.sqrt((k_contact + link["k"][j] / lever2) / m_eff)
-        if 1.0 / omega < dt_max:
-            dt_max = 1.0 / omega
+        if STABLE_OMEGA_DT / omega < dt_max:
+            dt_max = STABLE_OMEGA_DT / omega
             stiffest = (f"the {wheel['name'][k]} ground contact (about {k_contact:.3g} N/m at twice its "
                         f"static load) on its {m_eff:.3g} kg effective unsprung mass")
         # Stops as stiff as the contact allows, critically damped.
@@ -213,8 +217,8 @@ def compile_scenario(scenario, track) -> Built:
         delta = (f_design / (4 / 3 * kappa_wheel[wheel["side"][k]] * math.sqrt(2 * r))) ** (2 / 3)
         k_contact = 1.5 * f_design / delta
         omega = math.sqrt(len(rigid) * k_contact / total_mass)
-        if 1.0 / omega < dt_max:
-            dt_max = 1.0 / omega
+        if STABLE_OMEGA_DT / omega < dt_max:
+            dt_max = STABLE_OMEGA_DT / omega
             stiffest = (f"the ground contacts of the {len(rigid)} road wheels fixed to the hull (about "
                         f"{k_contact:.3g} N/m each at twice the static load) on the {total_mass:.3g} kg vehicle")
     if scenario.step > dt_max * 1.0000001:
@@ -234,9 +238,10 @@ def compile_scenario(scenario, track) -> Built:
     state_size = anchor_offset + 2 * 8 * max_patches * 2
 
     r_min = min(r for r, act in zip(wheel["radius"], wheel["active"]) if act)
-    # Terrain detail finer than half a shoe is bridged by the shoe; a third of the smallest wheel
-    # radius keeps several segments under every wheel's chord.
-    spacing = min(min(a.track.pitch for a in sides) / 2.0, r_min / 3.0)
+    # Half a shoe pitch: a shoe bridges shorter detail, and two samples a shoe keep a bump of a
+    # shoe's length from flickering in and out between samples; the overlap is exact on the
+    # sampled polyline whatever the spacing.
+    spacing = min(min(a.track.massless.sample_spacing or a.track.pitch / 2.0 for a in sides), r_min / 2.0)
     span = max((wheel["c0"][side_start[s]][0] + wheel["radius"][side_start[s]])
                - (wheel["c0"][side_start[s] + side_count[s] - 1][0]
                   - wheel["radius"][side_start[s] + side_count[s] - 1]) for s in range(len(sides)))

@@ -87,7 +87,8 @@ X_V = 3               # 3: velocity (world, in hull axes)
 X_F = 6               # 3: normal force from the ground, hull frame
 X_LOAD = 9
 X_DELTA = 10
-KWHEEL = 11
+X_PAIR = 11           # 7: lower common tangent to the next wheel (nx, nz, t1x, t1z, lx, lz, span)
+KWHEEL = 18
 
 # Workspace.samples (KSAMP, max_samples): the terrain polyline of one track plane.
 P_U = 0
@@ -123,4 +124,5 @@ KM6 = 2
 R_HULL = 0
 R_LINK = 1
 R_I = 2
-KM3 = 3
+R_TMP = 3
+KM3 = 4

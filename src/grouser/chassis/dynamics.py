@@ -16,7 +16,7 @@ import math
 
 from .._jit import njit
 from ..build.layout import (K_C, K_COM, K_D, K_F, K_QDD, K_TAU, K_U, K_WHEEL, K_u, L_COM0, L_MASS,
-                            L_PIVOT, L_S, L_TYPE, L_WHEEL0, L_AXIS, M_IA, M_L, R_I, R_LINK, V_AHULL,
+                            L_PIVOT, L_S, L_TYPE, L_WHEEL0, L_AXIS, M_IA, M_L, R_I, R_LINK, R_TMP, V_AHULL,
                             V_FHULL, V_PA, V_T1, V_T2, V_T3, V_Y)
 from .spatial import crf, crm, spatial_inertia
 
@@ -130,13 +130,17 @@ def articulated_accelerations(hull_I, link, link_I, wl, m6, v6, i6, V, qd, mask)
                 s += I[i, k] * tmp[k]
             Iv[i] = s
         crf(tmp, Iv, bias)
+        # U = I S over S's non-zero entries only (three for an arm, one for a slide).
+        for i in range(6):
+            w[K_U + i] = 0.0
+        for k in range(6):
+            sk = S[k]
+            if sk != 0.0:
+                for i in range(6):
+                    w[K_U + i] += I[i, k] * sk
         D = 0.0
         for i in range(6):
-            s = 0.0
-            for k in range(6):
-                s += I[i, k] * S[k]
-            w[K_U + i] = s
-            D += S[i] * s
+            D += S[i] * w[K_U + i]
         uj = w[K_TAU]
         for i in range(6):
             uj -= S[i] * (bias[i] - w[K_F + i])
@@ -172,13 +176,13 @@ def update_link_inertias(link, link_inertia0, link_I, wl, m3, q_links):
     for j in range(link.shape[0]):
         w = wl[j]
         link_pose(link[j], q_links[j], w[K_COM:K_COM + 3], R, w[K_WHEEL:K_WHEEL + 3])
-        # Rotate the link's inertia with the arm: R I0 R^T.
+        # Rotate the link's inertia with the arm: R I0 R^T, as two 3x3 products.
         I0 = link_inertia0[j]
+        A = m3[R_TMP]
         for a in range(3):
             for b in range(3):
-                s = 0.0
-                for k in range(3):
-                    for m in range(3):
-                        s += R[a, k] * I0[k, m] * R[b, m]
-                I3[a, b] = s
+                A[a, b] = R[a, 0] * I0[0, b] + R[a, 1] * I0[1, b] + R[a, 2] * I0[2, b]
+        for a in range(3):
+            for b in range(3):
+                I3[a, b] = A[a, 0] * R[b, 0] + A[a, 1] * R[b, 1] + A[a, 2] * R[b, 2]
         spatial_inertia(link[j, L_MASS], w[K_COM:K_COM + 3], I3, link_I[j])

@@ -30,7 +30,7 @@ def _arc(X, R):
     return 0.5 * (X * s + R * R * math.asin(min(1.0, max(-1.0, X / R))))
 
 
-@njit
+@njit(inline="always")
 def segment_pieces(ua, wa, ub, wb, cx, cz, R):
     """The overlap under segment a-b split into a polynomial part and arc integrals.
 

@@ -48,7 +48,7 @@ def forward_speed(R, V, c):
     return (vwx * hx + vwy * hy) / math.sqrt(hx * hx + hy * hy)
 
 
-@njit
+@njit(inline="always")
 def drive_speeds(model, inputs, ws, x, settle):
     """Sprocket speeds for this step; track speed v_t = omega * r_eff per side into ws.side."""
     lay = model.layout
@@ -73,7 +73,7 @@ def drive_speeds(model, inputs, ws, x, settle):
         ws.side[s, Y_VT] = x[od + 2 + s] * model.side[s, S_REFF]
 
 
-@njit
+@njit(inline="always")
 def drive_torques(model, inputs, ws, x, dt, settle):
     """Sprocket torques; for torque drive, advance the sprocket speed (semi-implicit)."""
     lay = model.layout

@@ -23,7 +23,7 @@ from .recorder import record
 OK, DIVERGED = 0, 1
 
 
-@njit
+@njit(inline="always")
 def kinematics(model, ws, x):
     """Hull rotation, link poses and inertias, wheel centres and their velocities (hull frame)."""
     lay = model.layout
@@ -55,7 +55,7 @@ def kinematics(model, ws, x):
             ww[k, X_V + 2] += qd * (S[0] * cy - S[1] * cx + S[5])
 
 
-@njit
+@njit(inline="always")
 def running_gear_forces(model, ws, x, settle):
     """Gravity, wheel normal forces and suspension joint forces (ws.v6[V_FHULL], ws.link)."""
     lay = model.layout
@@ -98,7 +98,7 @@ def running_gear_forces(model, ws, x, settle):
             wl[j, K_TAU] -= model.link[j, L_SETTLE] * qd[j]
 
 
-@njit
+@njit(inline="always")
 def integrate(model, ws, x, dt, mask):
     """Semi-implicit Euler: v += a dt, then q += v dt with the new v; quaternion on the group."""
     lay = model.layout
@@ -124,7 +124,7 @@ def integrate(model, ws, x, dt, mask):
     x[lay[I_TIME]] += dt
 
 
-@njit
+@njit(inline="always")
 def _diverged(lay, x):
     """-2 if fine, -1 for the hull, j for link j, when a velocity is not finite or absurd."""
     for i in range(6):

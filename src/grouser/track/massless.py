@@ -27,7 +27,7 @@ from ..contact.friction import anchor_friction
 from ..build.layout import (I_ANCHOR, I_FACTITIOUS, I_MAXPATCHES, I_MAXPLANES, I_V, P_QGX, P_QGY,
                             P_QH, P_QX, P_QY, P_QZ, P_U, P_W, R_HULL, S_COUNT, S_HC, S_KAPPA,
                             S_MU, S_NPLANE, S_S0, S_START, S_TAU, S_Y, V_FHULL, W_ACTIVE, W_RADIUS,
-                            X_C, X_DELTA, X_F, X_LOAD, X_V, Y_NORMAL, Y_PULL, Y_VT)
+                            X_C, X_DELTA, X_F, X_LOAD, X_PAIR, X_V, Y_NORMAL, Y_PULL, Y_VT)
 from ..terrain.query import heights_slopes
 
 ROLE_SPROCKET, ROLE_ROADWHEEL, ROLE_IDLER = 0, 1, 2
@@ -75,6 +75,40 @@ def _sample_plane(terrain, ww, radius, first, last, spacing, smp, yp, pos, R):
 
 
 @njit
+def _pair_lines(ww, radius, first, count):
+    """Lower common tangent of each pair of adjacent wheels (the straight track between them),
+    into ww[k, X_PAIR:]: unit normal towards the wheels, first tangent point, unit direction
+    and length. The same for every track plane of a side."""
+    for kk in range(count - 1):
+        k1 = first + kk
+        k2 = k1 + 1
+        r1, r2 = radius[k1], radius[k2]
+        c1x, c1z = ww[k1, X_C], ww[k1, X_C + 2]
+        ex, ez = ww[k2, X_C] - c1x, ww[k2, X_C + 2] - c1z
+        dist = math.sqrt(ex * ex + ez * ez)
+        ex /= dist
+        ez /= dist
+        # Unit normal n (towards the wheels) with n.e = (r2 - r1) / dist.
+        sa = (r2 - r1) / dist
+        ca = math.sqrt(max(0.0, 1.0 - sa * sa))
+        qx, qz = ez, -ex
+        if qz < 0.0:
+            qx, qz = -qx, -qz
+        nx, nz = ca * qx + sa * ex, ca * qz + sa * ez
+        t1x, t1z = c1x - r1 * nx, c1z - r1 * nz
+        lx = ww[k2, X_C] - r2 * nx - t1x
+        lz = ww[k2, X_C + 2] - r2 * nz - t1z
+        span = math.sqrt(lx * lx + lz * lz)
+        ww[k1, X_PAIR] = nx
+        ww[k1, X_PAIR + 1] = nz
+        ww[k1, X_PAIR + 2] = t1x
+        ww[k1, X_PAIR + 3] = t1z
+        ww[k1, X_PAIR + 4] = lx / span if span > 1e-9 else 0.0
+        ww[k1, X_PAIR + 5] = lz / span if span > 1e-9 else 0.0
+        ww[k1, X_PAIR + 6] = span
+
+
+@njit
 def _patch(state, aidx, n_force, nx, nz, px, pz, vx, vy, vz, yp, mu, dt, s0, tau, vt, f_hull):
     """Friction at one patch: normal (nx, nz) in the plane, point (px, yp, pz), point velocity v.
 
@@ -87,7 +121,7 @@ def _patch(state, aidx, n_force, nx, nz, px, pz, vx, vy, vz, yp, mu, dt, s0, tau
     return ft
 
 
-@njit
+@njit(inline="always")
 def massless_forces(model, terrain, ws, state, dt):
     """Normal forces on the wheels (ws.wheel[:, X_F], hull frame) and traction on the hull
     (ws.v6[V_FHULL]); per side the ground's pull along the track and the total normal load."""
@@ -123,6 +157,8 @@ def massless_forces(model, terrain, ws, state, dt):
         vt = ws.side[side, Y_VT]
         pull = 0.0
         normal = 0.0
+        if lay[I_FACTITIOUS]:
+            _pair_lines(ww, wheel_radius, first, count)
         for plane in range(int(sp[S_NPLANE])):
             yp = sp[S_Y] + model.plane_offset[side, plane]
             n, u0, h = _sample_plane(terrain, ww, wheel_radius, first, first + count - 1, spacing, smp, yp,
@@ -144,6 +180,13 @@ def massless_forces(model, terrain, ws, state, dt):
                     top = max(top, wg[i])
                 if top <= cz - r:
                     continue
+                # The ground can only reach the circle where its bottom arc is below the highest
+                # sample: |u - cx| < sqrt(R^2 - (cz - top)^2). On firm ground that is the contact
+                # chord, a few segments rather than the wheel's whole diameter.
+                if top < cz:
+                    a = math.sqrt(r * r - (cz - top) * (cz - top))
+                    i0 = max(i0, int((u0 - (cx + a)) / h) - 1)
+                    i1 = min(i1, int((u0 - (cx - a)) / h) + 1)
                 area, sx, sz, dmax = polyline_overlap(ug, wg, i0, i1, cx, cz, r)
                 ww[k, X_DELTA] = dmax
                 if area <= 0.0:
@@ -174,29 +217,14 @@ def massless_forces(model, terrain, ws, state, dt):
                 k1 = first + kk
                 k2 = k1 + 1
                 r1, r2 = wheel_radius[k1], wheel_radius[k2]
-                c1x, c1z = ww[k1, X_C], ww[k1, X_C + 2]
-                c2x, c2z = ww[k2, X_C], ww[k2, X_C + 2]
-                ex, ez = c2x - c1x, c2z - c1z
-                dist = math.sqrt(ex * ex + ez * ez)
-                ex /= dist
-                ez /= dist
-                # Lower common tangent: unit normal n (towards the wheels) with n.e = (r2 - r1)/dist.
-                sa = (r2 - r1) / dist
-                ca = math.sqrt(max(0.0, 1.0 - sa * sa))
-                qx, qz = ez, -ex
-                if qz < 0.0:
-                    qx, qz = -qx, -qz
-                nx, nz = ca * qx + sa * ex, ca * qz + sa * ez
-                t1x, t1z = c1x - r1 * nx, c1z - r1 * nz
-                t2x, t2z = c2x - r2 * nx, c2z - r2 * nz
-                lx, lz = t2x - t1x, t2z - t1z
-                span = math.sqrt(lx * lx + lz * lz)
+                nx, nz = ww[k1, X_PAIR], ww[k1, X_PAIR + 1]
+                t1x, t1z = ww[k1, X_PAIR + 2], ww[k1, X_PAIR + 3]
+                lx, lz, span = ww[k1, X_PAIR + 4], ww[k1, X_PAIR + 5], ww[k1, X_PAIR + 6]
                 if span <= 1e-9:
                     state[aidx] = 0.0
                     state[aidx + 1] = 0.0
                     continue
-                lx /= span
-                lz /= span
+                t2x = t1x + span * lx
                 d1, d2 = ww[k1, X_DELTA], ww[k2, X_DELTA]
                 umax = max(t1x, t2x)
                 umin = min(t1x, t2x)
