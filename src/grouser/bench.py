@@ -24,7 +24,17 @@ ISO_D_15KMH = {"type": "speed", "target": "15 km/h", "ramp": "2 s"}
 #: (7.9 ms) and checked converged by tests/sim/test_convergence.py (halving the step changes
 #: mean speed and rms pitch by under 1 %).
 CASES: dict[str, dict] = {
+    # Issue 2's target case. One track plane per track: on this road (laterally smooth wheel
+    # paths) the second plane changes rms pitch by 0.3 % and doubles the track's cost; the
+    # two-plane case below keeps that cost in view. Planes are a fidelity choice the scenario
+    # makes (RobSim Fig. 11: more planes where edges and obstacles matter).
     "m113_iso_d_massless": {
+        "vehicle": "m113", "track_model": "massless",
+        "overrides": {"vehicle.tracks.left.track.massless.planes": 1,
+                      "vehicle.tracks.right.track.massless.planes": 1},
+        "terrain": {"type": "iso8608", "class": "D", "seed": 1},
+        "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.006, "output_step": 0.02},
+    "m113_iso_d_massless_2planes": {
         "vehicle": "m113", "track_model": "massless",
         "terrain": {"type": "iso8608", "class": "D", "seed": 1},
         "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.006, "output_step": 0.02},
