@@ -1,0 +1,27 @@
+"""Cost of each part of a massless-track step, by switching parts off (see README.md)."""
+import time, numpy as np, grouser
+from grouser.bench import CASES
+from grouser.sim.run import build, _place, _settle
+from grouser.sim.step import run_steps_entry
+from grouser.build.layout import *
+sc = grouser.load_scenario(dict(CASES["m113_iso_d_massless"]))
+b = build(sc); _place(b, sc); _settle(b, sc.step)
+m, ws, x0, T, inp = b.model, b.workspace, b.state.copy(), b.terrain, b.inputs
+N = 3000
+out = np.zeros((N, 200)); poses = np.zeros((N, 20, 7))
+def run(model, label, terrain=T):
+    ts = []
+    for r in range(5):
+        x = x0.copy(); ws.counter[0] = 0
+        t0 = time.perf_counter(); run_steps_entry(model, terrain, inp, ws, x, sc.step, N, 3, 0, out, poses, False); ts.append((time.perf_counter()-t0)/N*1e6)
+    print(f"{label:40s} {min(ts):6.2f} us/step")
+run(m, "full")
+lay = m.layout.copy(); lay[I_FACTITIOUS] = 0
+run(m._replace(layout=lay), "no factitious")
+w = m.wheel.copy(); w[:, W_ACTIVE] = 0
+run(m._replace(layout=lay, wheel=w), "no contacts (sampling + chassis)")
+sd = m.side.copy(); sd[:, S_NPLANE] = 0
+run(m._replace(layout=lay, wheel=w, side=sd), "no planes (chassis only)")
+from grouser.terrain import build_terrain
+from grouser.spec.terrain import Plane
+run(m, "full on a plane", build_terrain(Plane()))
