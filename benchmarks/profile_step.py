@@ -1,10 +1,16 @@
 """Cost of each part of a massless-track step, by switching parts off (see README.md)."""
-import time, numpy as np, grouser
+import sys
+import time
+
+import numpy as np
+
+import grouser
 from grouser.bench import CASES
 from grouser.sim.run import build, _place, _settle
 from grouser.sim.step import run_steps_entry
 from grouser.build.layout import *
-sc = grouser.load_scenario(dict(CASES["m113_iso_d_massless"]))
+CASE = sys.argv[1] if len(sys.argv) > 1 else "m113_iso_d_massless_2planes"
+sc = grouser.load_scenario(dict(CASES[CASE]))
 b = build(sc); _place(b, sc); _settle(b, sc.step)
 m, ws, x0, T, inp = b.model, b.workspace, b.state.copy(), b.terrain, b.inputs
 N = 3000
