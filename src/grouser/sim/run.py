@@ -104,7 +104,7 @@ def _settle(b, dt):
         t += done * dt
         if status != 0:
             raise SimulationError(f"the vehicle did not settle: {_body_name(b, body)} diverged at "
-                                  f"t = {t:.3f} s of settling; {_cause(b, dt)}", time=0.0,
+                                  f"t = {t:.3f} s of settling; likely cause: {_cause(b, dt)}", time=0.0,
                                   body=_body_name(b, body), cause="settling diverged")
         v = np.concatenate([x[o.V:o.V + 6], x[o.qd:o.qd + o.nlink]])
         if t >= 0.3 and np.max(np.abs(v)) < SETTLE_TOL:
@@ -134,8 +134,8 @@ def _body_name(b, body: int) -> str:
 
 
 def _cause(b, dt) -> str:
-    return (f"likely cause: the step {dt:g} s is too large for the contact stiffness (largest "
-            f"stable estimate {b.dt_max:.3g} s) or the vehicle left the terrain")
+    return (f"the step {dt:g} s too large for the contact stiffness (largest stable estimate "
+            f"{b.dt_max:.3g} s), or the vehicle left the terrain or was driven beyond reason")
 
 
 def simulate(scenario, progress=None):
@@ -177,8 +177,8 @@ def simulate(scenario, progress=None):
         if status != 0:
             t_fail = done * dt
             error = SimulationError(
-                f"the simulation diverged at t = {t_fail:.4f} s in {_body_name(b, body)}; {_cause(b, dt)}",
-                time=t_fail, body=_body_name(b, body), cause="divergence")
+                f"the simulation diverged at t = {t_fail:.4f} s in {_body_name(b, body)}",
+                time=t_fail, body=_body_name(b, body), cause=_cause(b, dt))
             break
         if progress is not None:
             progress(done * dt, nsteps * dt, run_wall / max(done * dt, 1e-12))
