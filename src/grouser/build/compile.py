@@ -145,9 +145,10 @@ def compile_scenario(scenario, track) -> Built:
         J = sp.inertia[1] + idl.inertia[1] * (r_eff / idl.radius) ** 2 + shoes_mass * r_eff ** 2
 
         # Wheels of the outline, front to back.
-        outline = [("sprocket", 0, sp.position, sp.radius, None)]
-        outline += [(f"roadwheel{i + 1}", 1, rw.position, rw.radius, rw) for i, rw in enumerate(a.roadwheels)]
-        outline += [("idler", 2, idl.position, idl.radius, None)]
+        outline = [("sprocket", L.ROLE_SPROCKET, sp.position, sp.radius, None)]
+        outline += [(f"roadwheel{i + 1}", L.ROLE_ROADWHEEL, rw.position, rw.radius, rw)
+                    for i, rw in enumerate(a.roadwheels)]
+        outline += [("idler", L.ROLE_IDLER, idl.position, idl.radius, None)]
         outline.sort(key=lambda o: -o[2][0])
         side_start[si] = len(wheel["radius"])
         side_count[si] = len(outline)
@@ -183,7 +184,7 @@ def compile_scenario(scenario, track) -> Built:
 
     # Joint inertias (at q = 0) set the stops, the settling damping and the step limit.
     J_joint = np.array([_joint_inertia(link, j) for j in range(nl)])
-    n_loaded = max(1, sum(1 for k in range(nw) if wheel["active"][k] and wheel["role"][k] == 1))
+    n_loaded = max(1, sum(1 for k in range(nw) if wheel["active"][k] and wheel["role"][k] == L.ROLE_ROADWHEEL))
     dt_max, stiffest = np.inf, ""
     kappa_wheel = {}
     for si in range(len(sides)):
@@ -208,7 +209,7 @@ def compile_scenario(scenario, track) -> Built:
         # Stops as stiff as the contact allows, critically damped.
         stop_k[j] = 0.5 * J_joint[j] * omega ** 2
         stop_c[j] = 2.0 * math.sqrt(stop_k[j] * J_joint[j]) * 0.5
-    rigid = [k for k in range(nw) if wheel["active"][k] and wheel["role"][k] == 1 and wheel["link"][k] < 0]
+    rigid = [k for k in range(nw) if wheel["active"][k] and wheel["role"][k] == L.ROLE_ROADWHEEL and wheel["link"][k] < 0]
     if rigid:
         # Wheels fixed to the hull: their contacts act in parallel on the whole vehicle.
         k = rigid[0]

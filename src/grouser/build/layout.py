@@ -24,9 +24,11 @@ L_STOP_C = 27
 L_SETTLE = 28         # damping while settling
 NLINK = 29
 
+ROLE_SPROCKET, ROLE_ROADWHEEL, ROLE_IDLER = 0, 1, 2
+
 # Model.wheel (nwheel, NWHEEL): the wheels of the track outline, per side front to back.
 W_SIDE = 0
-W_ROLE = 1            # 0 sprocket, 1 road wheel, 2 idler
+W_ROLE = 1            # ROLE_SPROCKET, ROLE_ROADWHEEL or ROLE_IDLER
 W_LINK = 2            # link index, -1 when fixed to the hull
 W_RADIUS = 3
 W_C0 = 4              # 3: centre when fixed to the hull

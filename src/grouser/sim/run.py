@@ -200,7 +200,8 @@ def simulate(scenario, progress=None):
 def _record_final(b, out, poses, rec, dt):
     from .step import run_steps_entry as run_steps
 
-    # Zero steps cannot record; take one recording-only pass by running 0 steps then sampling.
+    # The final sample, at t = duration: a step records before it integrates, so run one step
+    # from a copy of the state and throw the step away.
     scratch_counter = b.workspace.counter[0]
     b.workspace.counter[0] = 0
     saved = b.state.copy()

@@ -30,9 +30,6 @@ from ..build.layout import (I_ANCHOR, I_FACTITIOUS, I_MAXPATCHES, I_MAXPLANES, I
                             X_C, X_DELTA, X_F, X_LOAD, X_PAIR, X_V, Y_NORMAL, Y_PULL, Y_VT)
 from ..terrain.query import heights_slopes
 
-ROLE_SPROCKET, ROLE_ROADWHEEL, ROLE_IDLER = 0, 1, 2
-
-
 @njit
 def _sample_plane(terrain, ww, radius, first, last, spacing, smp, yp, pos, R):
     """Ground polyline (u, w) in the plane y = yp, hull frame, under the bottom run of the wheels
