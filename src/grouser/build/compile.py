@@ -14,8 +14,10 @@ import numpy as np
 
 from ..errors import SpecError
 from ..spec.derived import belt_geometry
-from ..spec.driver import profile_points
 from . import layout as L
+from ..chassis.spatial import spatial_inertia_np
+from .bodies import Lump, add_link, joint_inertia, lever2, track_ring_inertia
+from .inputs import driver_inputs
 from .model import Inputs, Model, Workspace, make_workspace
 
 SIDES = ("left", "right")
@@ -42,43 +44,6 @@ class Built:
     notes: list = field(default_factory=list)
 
 
-def _diag(v):
-    return np.diag(np.asarray(v, float))
-
-
-class _Lump:
-    """Point masses with their own inertias, summed into one rigid body (hull frame)."""
-
-    def __init__(self):
-        self.items = []
-
-    def add(self, mass, pos, inertia=(0.0, 0.0, 0.0)):
-        if mass > 0:
-            self.items.append((float(mass), np.asarray(pos, float), _diag(inertia)))
-
-    def body(self):
-        m = sum(i[0] for i in self.items)
-        c = sum(i[0] * i[1] for i in self.items) / m
-        inertia = np.zeros((3, 3))
-        for mi, p, Ii in self.items:
-            r = p - c
-            inertia += Ii + mi * (r @ r * np.eye(3) - np.outer(r, r))
-        return m, c, inertia
-
-
-def _track_ring_inertia(mass, loop):
-    # The shoes spread round the loop: approximate by a rectangular ring over the loop's extent.
-    xs = [c.x for c in loop]
-    zs = [c.z for c in loop]
-    a = max(xs) - min(xs) + 2 * max(c.r for c in loop)
-    b = max(zs) - min(zs) + 2 * max(c.r for c in loop)
-    lam = mass / (2 * a + 2 * b)
-    iy = lam * (2 * (a ** 3 / 12 + a * (b / 2) ** 2) + 2 * (b ** 3 / 12 + b * (a / 2) ** 2))
-    ix = lam * (2 * a * (b / 2) ** 2 + 2 * b ** 3 / 12)
-    iz = lam * (2 * a ** 3 / 12 + 2 * b * (a / 2) ** 2)
-    return (ix, iy, iz)
-
-
 def compile_scenario(scenario, track) -> Built:
     """``track`` is the track model's module (track/wheeled.py or track/massless.py)."""
     from ..terrain import build_terrain
@@ -89,7 +54,7 @@ def compile_scenario(scenario, track) -> Built:
     scale = 0.5 if planar else 1.0  # the planar half-vehicle carries half the hull
     terrain = build_terrain(scenario.terrain, path="terrain")
 
-    hull = _Lump()
+    hull = Lump()
     h = veh.hull
     hull.add(h.mass * scale, (h.cg[0], 0.0 if planar else h.cg[1], h.cg[2]),
              tuple(i * scale for i in h.inertia))
@@ -102,7 +67,6 @@ def compile_scenario(scenario, track) -> Built:
     nplane = [0, 0]
     offsets = np.zeros((2, 8))
     g = scenario.gravity
-    total_weight_guess = 0.0
 
     for si, a in enumerate(sides):
         sname = SIDES[si]
@@ -141,7 +105,7 @@ def compile_scenario(scenario, track) -> Built:
         belt = belt_geometry(a)
         shoes_mass = t.shoes * t.shoe_mass
         cx, cz = belt["centroid"]
-        hull.add(shoes_mass, (cx, y, cz), _track_ring_inertia(shoes_mass, belt["loop"]))
+        hull.add(shoes_mass, (cx, y, cz), track_ring_inertia(shoes_mass, belt["loop"]))
         J = sp.inertia[1] + idl.inertia[1] * (r_eff / idl.radius) ** 2 + shoes_mass * r_eff ** 2
 
         # Wheels of the outline, front to back.
@@ -169,13 +133,11 @@ def compile_scenario(scenario, track) -> Built:
                 else:
                     li = len(link["type"])
                     n = name.removeprefix("roadwheel")
-                    _add_link(link, sus, rw, c0, y, sname, n)
+                    add_link(link, sus, rw, c0, y, sname, n)
             wheel["link"].append(li)
         side_par["J"][si] = J
 
     mH, cH, IH = hull.body()
-    from ..chassis.spatial import spatial_inertia_np
-
     hull_I = spatial_inertia_np(mH, cH, IH)
     nl = len(link["type"])
     nw = len(wheel["radius"])
@@ -183,7 +145,7 @@ def compile_scenario(scenario, track) -> Built:
     weight = total_mass * g
 
     # Joint inertias (at q = 0) set the stops, the settling damping and the step limit.
-    J_joint = np.array([_joint_inertia(link, j) for j in range(nl)])
+    J_joint = np.array([joint_inertia(link, j) for j in range(nl)])
     n_loaded = max(1, sum(1 for k in range(nw) if wheel["active"][k] and wheel["role"][k] == L.ROLE_ROADWHEEL))
     dt_max, stiffest = np.inf, ""
     kappa_wheel = {}
@@ -199,9 +161,9 @@ def compile_scenario(scenario, track) -> Built:
         kap = kappa_wheel[si]
         delta = (f_design / (4 / 3 * kap * math.sqrt(2 * r))) ** (2 / 3)
         k_contact = 1.5 * f_design / delta
-        lever2 = _lever2(link, j)
-        m_eff = J_joint[j] / lever2
-        omega = math.sqrt((k_contact + link["k"][j] / lever2) / m_eff)
+        lever_sq = lever2(link, j)
+        m_eff = J_joint[j] / lever_sq
+        omega = math.sqrt((k_contact + link["k"][j] / lever_sq) / m_eff)
         if STABLE_OMEGA_DT / omega < dt_max:
             dt_max = STABLE_OMEGA_DT / omega
             stiffest = (f"the {wheel['name'][k]} ground contact (about {k_contact:.3g} N/m at twice its "
@@ -315,7 +277,7 @@ def compile_scenario(scenario, track) -> Built:
                   link=link_arr, link_inertia0=np.array(link["I0"], float).reshape(nl, 3, 3),
                   wheel=wheel_arr, side=side_arr, plane_offset=offsets, layout=layout,
                   sample_spacing=float(spacing))
-    inputs = _inputs(scenario)
+    inputs = driver_inputs(scenario)
     x = np.zeros(state_size)
     x[3] = 1.0
     bodies = {"chassis": {"kind": "hull", "box": _hull_box(wheel)}}
@@ -330,89 +292,8 @@ def compile_scenario(scenario, track) -> Built:
                                      ctrl=off_ctrl, time=off_time, anchor=anchor_offset))
 
 
-def _add_link(link, sus, rw, c0, y, sname, n):
-    c0 = np.asarray(c0, float)
-    if sus.type == "torsion_arm":
-        p = np.array([sus.pivot[0], y, sus.pivot[1]])
-        arm_c = (p + c0) / 2
-        m = rw.mass + sus.mass
-        com = (rw.mass * c0 + sus.mass * arm_c) / m
-        lump = _Lump()
-        # The wheel spins freely about y, so its spin inertia belongs to the drive, not the arm.
-        lump.add(rw.mass, c0, (rw.inertia[0], 0.0, rw.inertia[2]))
-        lump.add(sus.mass, arm_c, sus.inertia)
-        _, _, I0 = lump.body()
-        link["type"].append(0)
-        link["pivot"].append(p)
-        link["axis"].append((0.0, 1.0, 0.0))
-        link["S"].append((0.0, 1.0, 0.0, -p[2], 0.0, p[0]))
-        sign = 1.0 if p[0] - c0[0] >= 0 else -1.0
-        link["name"].append(f"{sname}.arm{n}.angle")
-        link["coord_unit"].append("rad")
-        link["accel"].append(f"{sname}.arm{n}.acc.z")
-    else:
-        m = rw.mass + sus.mass
-        com = c0
-        I0 = np.diag([rw.inertia[0], 0.0, rw.inertia[2]])
-        link["type"].append(1)
-        link["pivot"].append(c0)
-        link["axis"].append((0.0, 0.0, 1.0))
-        link["S"].append((0.0, 0.0, 0.0, 0.0, 0.0, 1.0))
-        sign = 1.0
-        link["name"].append(f"{sname}.roadwheel{n}.travel")
-        link["coord_unit"].append("m")
-        link["accel"].append(f"{sname}.roadwheel{n}.acc.z")
-    link["mass"].append(m)
-    link["com0"].append(com)
-    link["I0"].append(I0)
-    link["wheel0"].append(c0)
-    link["sign"].append(sign)
-    link["k"].append(sus.stiffness)
-    link["c"].append(sus.damping)
-    link["preload"].append(sus.preload)
-    link["lo"].append(sus.travel[0])
-    link["hi"].append(sus.travel[1])
-
-
-def _joint_inertia(link, j):
-    from ..chassis.spatial import spatial_inertia_np
-
-    I = spatial_inertia_np(link["mass"][j], link["com0"][j], link["I0"][j])
-    S = np.asarray(link["S"][j], float)
-    return float(S @ I @ S)
-
-
-def _lever2(link, j):
-    if link["type"][j] == 1:
-        return 1.0
-    d = np.asarray(link["wheel0"][j]) - np.asarray(link["pivot"][j])
-    return float(d[0] ** 2 + d[2] ** 2)
-
-
 def _hull_box(wheel):
     xs = [c[0] for c in wheel["c0"]]
     ys = [c[1] for c in wheel["c0"]]
     zs = [c[2] for c in wheel["c0"]]
     return [min(xs), max(xs), min(ys), max(ys), max(zs), max(zs) + 0.6 * (max(xs) - min(xs)) / 4]
-
-
-def _inputs(scenario) -> Inputs:
-    d = scenario.driver
-    kind = {"none": 0, "sprocket_speed": 1, "sprocket_torque": 2, "speed": 3}[d.type]
-    if kind in (1, 2):
-        rows = [profile_points(d.left, d.ramp), profile_points(d.right, d.ramp)]
-        if scenario.planar:
-            rows[1] = rows[0]
-    elif kind == 3:
-        rows = [profile_points(d.target, d.ramp)] * 2
-    else:
-        rows = [[(0.0, 0.0)], [(0.0, 0.0)]]
-    m = max(len(r) for r in rows)
-    t = np.zeros((2, m))
-    v = np.zeros((2, m))
-    for s, r in enumerate(rows):
-        t[s, :len(r)] = [p[0] for p in r]
-        v[s, :len(r)] = [p[1] for p in r]
-    return Inputs(kind=kind, t=t, v=v, n=np.array([len(rows[0]), len(rows[1])], np.int64),
-                  kp=float(getattr(d, "gain", 0.0)), ki=float(getattr(d, "integral_gain", 0.0)),
-                  integral_limit=5.0, yaw_rate=float(getattr(d, "yaw_rate", 0.0)))

@@ -13,7 +13,7 @@ import warnings as _warnings
 import numpy as np
 
 from .. import __version__
-from ..errors import SimulationError, SpecError
+from ..errors import SimulationError
 from ..build import layout as L
 from ..spec.scenario import Scenario
 

@@ -11,7 +11,7 @@ from typing import Annotated, Literal, Union
 from pydantic import Field, model_validator
 
 from .base import Spec
-from .units import AngularSpeed, Speed, Time, Torque, to_si
+from .units import AngularSpeed, Speed, Time, Torque
 
 
 class Table(Spec):

@@ -13,7 +13,7 @@ from typing import Annotated, Literal, Union
 from pydantic import Field, field_validator, model_validator
 
 from .base import Inertia3, NonNegativeLength, PlanePoint, PositiveLength, PositiveMass, Spec, Vector3
-from .units import (Damping, Dimensionless, Force, Length, Pressure, RotDamping, RotStiffness,
+from .units import (Damping, Force, Length, Pressure, RotDamping, RotStiffness,
                     Stiffness, Torque)
 
 NonNeg = Annotated[float, Field(ge=0)]

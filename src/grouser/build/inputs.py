@@ -1,0 +1,30 @@
+"""Driver inputs from the spec: every profile (constant, ramp, table) becomes a (time, value)
+table per side that the drive kernel interpolates (sim/drive.py)."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..spec.driver import profile_points
+from .model import Inputs
+
+
+def driver_inputs(scenario) -> Inputs:
+    d = scenario.driver
+    kind = {"none": 0, "sprocket_speed": 1, "sprocket_torque": 2, "speed": 3}[d.type]
+    if kind in (1, 2):
+        rows = [profile_points(d.left, d.ramp), profile_points(d.right, d.ramp)]
+        if scenario.planar:
+            rows[1] = rows[0]
+    elif kind == 3:
+        rows = [profile_points(d.target, d.ramp)] * 2
+    else:
+        rows = [[(0.0, 0.0)], [(0.0, 0.0)]]
+    m = max(len(r) for r in rows)
+    t = np.zeros((2, m))
+    v = np.zeros((2, m))
+    for s, r in enumerate(rows):
+        t[s, :len(r)] = [p[0] for p in r]
+        v[s, :len(r)] = [p[1] for p in r]
+    return Inputs(kind=kind, t=t, v=v, n=np.array([len(rows[0]), len(rows[1])], np.int64),
+                  kp=float(getattr(d, "gain", 0.0)), ki=float(getattr(d, "integral_gain", 0.0)),
+                  integral_limit=5.0, yaw_rate=float(getattr(d, "yaw_rate", 0.0)))
