@@ -52,22 +52,24 @@ def segment_pieces(ua, wa, ub, wb, cx, cz, R):
     m = (wb - wa) / du
     # Line relative to the centre: W(X) = p + m X.
     p = wa + m * (cx - ua) - cz
-    disc = R * R * (1.0 + m * m) - p * p
+    q = 1.0 + m * m
+    disc = R * R * q - p * p
     if disc <= 0.0 and p <= 0.0:
         return 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    inv = 1.0 / math.sqrt(1.0 + m * m)
+    inv = 1.0 / math.sqrt(q)
     nx, nz = -m * inv, inv
     if disc <= 0.0:
         return 0.0, 0.0, nx, nz, x1, x2, 0.0, 0.0, 0.0, 0.0
     root = math.sqrt(disc)
-    r1 = (-p * m - root) / (1.0 + m * m)
-    r2 = (-p * m + root) / (1.0 + m * m)
+    iq = inv * inv
+    r1 = (-p * m - root) * iq
+    r2 = (-p * m + root) * iq
     # Inside the chord the line runs through the circle: overlap = W(X) + s(X).
     a, b = max(x1, r1), min(x2, r2)
     poly = 0.0
     if b > a:
         poly = p * (b - a) + 0.5 * m * (b * b - a * a)
-    length = max(0.0, b - a) / inv
+    length = max(0.0, b - a) * q * inv
     # Beyond the chord the line is outside the circle: above it (all buried) or below (none).
     l0 = l1 = h0 = h1 = 0.0
     if x1 < r1 and p + m * r1 > 0.0:

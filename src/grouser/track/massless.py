@@ -160,6 +160,7 @@ def massless_forces(model, terrain, ws, state, dt):
             yp = sp[S_Y] + model.plane_offset[side, plane]
             n, u0, h = _sample_plane(terrain, ww, wheel_radius, first, first + count - 1, spacing, smp, yp,
                                      pos, R)
+            inv_h = 1.0 / h
             abase = lay[I_ANCHOR] + ((side * lay[I_MAXPLANES] + plane) * lay[I_MAXPATCHES]) * 2
             # Direct wheel-terrain contacts.
             for kk in range(count):
@@ -170,8 +171,8 @@ def massless_forces(model, terrain, ws, state, dt):
                 r = wheel_radius[k]
                 cx, cz = ww[k, X_C], ww[k, X_C + 2]
                 # Only the segments under the wheel's chord: samples are evenly spaced in u.
-                i0 = max(0, int((u0 - (cx + r)) / h) - 1)
-                i1 = min(n - 1, int((u0 - (cx - r)) / h) + 1)
+                i0 = max(0, int((u0 - (cx + r)) * inv_h) - 1)
+                i1 = min(n - 1, int((u0 - (cx - r)) * inv_h) + 1)
                 top = -1e300
                 for i in range(i0, i1 + 1):
                     top = max(top, wg[i])
@@ -182,8 +183,8 @@ def massless_forces(model, terrain, ws, state, dt):
                 # chord, a few segments rather than the wheel's whole diameter.
                 if top < cz:
                     a = math.sqrt(r * r - (cz - top) * (cz - top))
-                    i0 = max(i0, int((u0 - (cx + a)) / h) - 1)
-                    i1 = min(i1, int((u0 - (cx - a)) / h) + 1)
+                    i0 = max(i0, int((u0 - (cx + a)) * inv_h) - 1)
+                    i1 = min(i1, int((u0 - (cx - a)) * inv_h) + 1)
                 area, sx, sz, dmax = polyline_overlap(ug, wg, i0, i1, cx, cz, r)
                 ww[k, X_DELTA] = dmax
                 if area <= 0.0:
@@ -231,7 +232,7 @@ def massless_forces(model, terrain, ws, state, dt):
                 inv_span = 1.0 / span
                 h1 = 0.5 / r1
                 h2 = 0.5 / r2
-                for i in range(max(0, int((u0 - umax) / h)), min(n, int((u0 - umin) / h) + 1)):
+                for i in range(max(0, int((u0 - umax) * inv_h)), min(n, int((u0 - umin) * inv_h) + 1)):
                     u = ug[i]
                     if u >= umax or u <= umin:
                         continue
