@@ -20,6 +20,14 @@ import time
 
 ISO_D_15KMH = {"type": "speed", "target": "15 km/h", "ramp": "2 s"}
 
+
+def _iso_d_ride(vehicle: str, track_model: str, step: float, **extra) -> dict:
+    """Seed 000's ride: a held 15 km/h over a rough road (ISO 8608 class D here), 20 s."""
+    return {"vehicle": vehicle, "track_model": track_model,
+            "terrain": {"type": "iso8608", "class": "D", "seed": 1},
+            "driver": ISO_D_15KMH, "duration": 20.0, "step": step, "output_step": 0.02, **extra}
+
+
 #: name -> scenario dict. The M113 ride cases run at 6 ms, inside the build's stability limit
 #: (7.9 ms) and checked converged by tests/sim/test_convergence.py (halving the step changes
 #: mean speed and rms pitch by under 1 %).
@@ -28,28 +36,17 @@ CASES: dict[str, dict] = {
     # paths) the second plane changes rms pitch by 0.3 % and doubles the track's cost; the
     # two-plane case below keeps that cost in view. Planes are a fidelity choice the scenario
     # makes (RobSim Fig. 11: more planes where edges and obstacles matter).
-    "m113_iso_d_massless": {
-        "vehicle": "m113", "track_model": "massless",
-        "overrides": {"vehicle.tracks.left.track.massless.planes": 1,
-                      "vehicle.tracks.right.track.massless.planes": 1},
-        "terrain": {"type": "iso8608", "class": "D", "seed": 1},
-        "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.006, "output_step": 0.02},
-    "m113_iso_d_massless_2planes": {
-        "vehicle": "m113", "track_model": "massless",
-        "terrain": {"type": "iso8608", "class": "D", "seed": 1},
-        "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.006, "output_step": 0.02},
-    "m113_iso_d_wheeled": {
-        "vehicle": "m113", "track_model": "wheeled",
-        "terrain": {"type": "iso8608", "class": "D", "seed": 1},
-        "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.006, "output_step": 0.02},
+    "m113_iso_d_massless": _iso_d_ride(
+        "m113", "massless", 0.006,
+        overrides={"vehicle.tracks.left.track.massless.planes": 1,
+                   "vehicle.tracks.right.track.massless.planes": 1}),
+    "m113_iso_d_massless_2planes": _iso_d_ride("m113", "massless", 0.006),
+    "m113_iso_d_wheeled": _iso_d_ride("m113", "wheeled", 0.006),
     "m113_flat_massless": {
         "vehicle": "m113", "track_model": "massless", "terrain": {"type": "plane"},
         "driver": {"type": "sprocket_speed", "left": "270 deg/s", "right": "270 deg/s", "ramp": "1 s"},
         "duration": 10.0, "step": 0.004, "output_step": 0.02},
-    "hsv50_iso_d_massless": {
-        "vehicle": "hsv50", "track_model": "massless",
-        "terrain": {"type": "iso8608", "class": "D", "seed": 1},
-        "driver": ISO_D_15KMH, "duration": 20.0, "step": 0.004, "output_step": 0.02},
+    "hsv50_iso_d_massless": _iso_d_ride("hsv50", "massless", 0.004),
     "robot_stairs_massless": {
         "vehicle": "robot", "track_model": "massless",
         "terrain": {"type": "stairs", "start": 1.0, "steps": 4},

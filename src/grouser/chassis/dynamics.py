@@ -18,7 +18,7 @@ from .._jit import njit
 from ..build.layout import (K_C, K_COM, K_D, K_F, K_QDD, K_TAU, K_U, K_WHEEL, K_u, L_COM0, L_MASS,
                             L_PIVOT, L_S, L_TYPE, L_WHEEL0, L_AXIS, M_IA, M_L, R_I, R_LINK, R_TMP, V_AHULL,
                             V_FHULL, V_PA, V_T1, V_T2, V_T3, V_Y)
-from .spatial import crf, crm, spatial_inertia
+from .spatial import crf, crm, matvec6, spatial_inertia
 
 
 @njit
@@ -105,11 +105,7 @@ def articulated_accelerations(hull_I, link, link_I, wl, m6, v6, i6, V, qd, mask)
         for k in range(6):
             IA[i, k] = hull_I[i, k]
     # Hull bias force: velocity-product term minus external forces.
-    for i in range(6):
-        s = 0.0
-        for k in range(6):
-            s += hull_I[i, k] * V[k]
-        Iv[i] = s
+    matvec6(hull_I, V, Iv)
     crf(V, Iv, bias)
     for i in range(6):
         pA[i] = bias[i] - f_hull[i]
@@ -124,11 +120,7 @@ def articulated_accelerations(hull_I, link, link_I, wl, m6, v6, i6, V, qd, mask)
         crm(V, tmp, w[K_C:K_C + 6])
         for i in range(6):
             tmp[i] += V[i]
-        for i in range(6):
-            s = 0.0
-            for k in range(6):
-                s += I[i, k] * tmp[k]
-            Iv[i] = s
+        matvec6(I, tmp, Iv)
         crf(tmp, Iv, bias)
         # U = I S over S's non-zero entries only (three for an arm, one for a slide).
         for i in range(6):

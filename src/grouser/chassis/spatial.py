@@ -45,6 +45,16 @@ def crf(v, f, out):
 
 
 @njit
+def matvec6(A, x, out):
+    """out = A x for a 6x6 matrix (a spatial inertia times a motion vector gives a momentum)."""
+    for i in range(6):
+        s = 0.0
+        for k in range(6):
+            s += A[i, k] * x[k]
+        out[i] = s
+
+
+@njit
 def spatial_inertia(mass, com, inertia_com, out):
     """6x6 spatial inertia about O of a body with ``mass``, centre ``com`` and 3x3 inertia about it."""
     cx, cy, cz = com[0], com[1], com[2]
