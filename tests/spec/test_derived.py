@@ -1,6 +1,8 @@
 """Derived quantities: the track loop, the belt's length and centroid, mass and cg."""
 import math
 
+import numpy as np
+
 import pytest
 
 import grouser
@@ -201,3 +203,51 @@ def test_mass_properties_are_frozen():
     mp = mass_properties(grouser.load_vehicle("robot"))
     with pytest.raises(AttributeError):
         mp.total_mass = 0.0
+
+
+# --- the chain wrapped on the belt (issue 3 starts from it) -------------------------------------
+
+def test_belt_points_lie_on_the_belt_of_two_equal_pulleys():
+    # Two circles of radius r, centres C apart on the x axis: the spans are the lines z = +-r
+    # between the centres, the arcs the outer half circles. Every point is on one of them to
+    # rounding (1e-12 m).
+    from grouser.spec.derived import belt_points
+
+    r, C = 0.3, 2.0
+    loop = [(0.0, 0.0, r), (-C, 0.0, r)]
+    length = 2 * C + 2 * math.pi * r
+    for x, z in belt_points(loop, np.linspace(0.0, length, 157, endpoint=False)):
+        on_span = -C - 1e-12 <= x <= 1e-12 and abs(abs(z) - r) < 1e-12
+        on_arc = min(math.hypot(x, z), math.hypot(x + C, z)) == pytest.approx(r, abs=1e-12)
+        assert on_span or on_arc
+
+
+def test_belt_points_advance_by_arc_length():
+    # Along a straight span consecutive points are exactly the arc-length step apart; on an arc
+    # the chord is 2 r sin(ds / 2r).
+    from grouser.spec.derived import belt_points
+
+    r, C = 0.3, 2.0
+    pts = np.array(belt_points([(0.0, 0.0, r), (-C, 0.0, r)], [0.1, 0.2, C + 0.1, C + 0.2]))
+    assert np.hypot(*(pts[1] - pts[0])) == pytest.approx(0.1, rel=1e-12)
+    assert np.hypot(*(pts[3] - pts[2])) == pytest.approx(2 * r * math.sin(0.1 / (2 * r)), rel=1e-12)
+
+
+@pytest.mark.parametrize("name", ["m113", "hsv50", "farm40", "crawler46", "robot"])
+def test_chain_wraps_every_library_track(name):
+    # n pins at equal arc length close the loop; every link's chord is within 3 % of the shoe
+    # pitch (the belt check above: belt length = shoes x pitch within 1.2 %, less the chord's
+    # shortening on the wheels, sin(x)/x for a pitch over a radius).
+    from grouser.spec.derived import chain_wrap
+
+    a = grouser.load_vehicle(name).tracks.left
+    w = chain_wrap(a)
+    pins = np.array(w["pins"])
+    assert pins.shape == (a.track.shoes, 2)
+    chords = np.hypot(*(np.roll(pins, -1, axis=0) - pins).T)
+    assert np.all(np.abs(chords / a.track.pitch - 1.0) < 0.03)
+    assert w["stretch"] == pytest.approx(belt_geometry(a)["length"] / (a.track.shoes * a.track.pitch))
+    # Each shoe's angle points the hull x axis along its chord: (cos, -sin) = chord direction.
+    d = (np.roll(pins, -1, axis=0) - pins) / chords[:, None]
+    ang = np.array(w["angles"])
+    np.testing.assert_allclose(np.c_[np.cos(ang), -np.sin(ang)], d, atol=1e-12)

@@ -162,7 +162,69 @@ def loop_geometry(loop: list[Circle] | list[tuple[float, float, float]]) -> dict
     # wraps[i] belongs to loop[i+1]; put it back on its own circle.
     wraps = wraps[-1:] + wraps[:-1]
     return {"length": length, "centroid": (mx / length, mz / length), "spans": spans, "directions": dirs,
-            "wrap": wraps}
+            "wrap": wraps, "normals": normals}
+
+
+def belt_points(loop, s) -> list[tuple[float, float]]:
+    """Points (x, z) at arc lengths ``s`` (m, from the start of the first span) along the belt
+    round ``loop`` (circles in wrap order, as :func:`track_loop`); ``s`` wraps round the length.
+
+    The path is :func:`loop_geometry`'s: span i runs from loop[i] to loop[i+1] along their
+    external tangent, then the belt wraps clockwise round loop[i+1]. This is the automatic
+    chain wrapping of Madsen et al. 2010 (ATV): shoes placed by arc length on the belt.
+    """
+    loop = [Circle(*c) for c in loop]
+    g = loop_geometry(loop)
+    n = len(loop)
+    pieces = []            # (start s, length, kind, data)
+    acc = 0.0
+    for i in range(n):
+        a, b = loop[i], loop[(i + 1) % n]
+        nx, nz = g["normals"][i]
+        p = (a.x + a.r * nx, a.z + a.r * nz)
+        pieces.append((acc, g["spans"][i], "span", (p, g["directions"][i])))
+        acc += g["spans"][i]
+        ang = g["wrap"][(i + 1) % n]
+        pieces.append((acc, b.r * ang, "arc", (b, math.atan2(nz, nx))))
+        acc += b.r * ang
+    out = []
+    for si in s:
+        si = si % g["length"]
+        for start, length, kind, data in pieces:
+            if si <= start + length or (start, length) == pieces[-1][:2]:
+                t = si - start
+                if kind == "span":
+                    (px, pz), (dx, dz) = data
+                    out.append((px + t * dx, pz + t * dz))
+                else:
+                    c, a0 = data
+                    a = a0 - t / c.r            # clockwise
+                    out.append((c.x + c.r * math.cos(a), c.z + c.r * math.sin(a)))
+                break
+    return out
+
+
+def chain_wrap(assembly) -> dict:
+    """The chain of ``track.shoes`` shoes wrapped round the design-position belt (issue 3's
+    segmented track starts from it).
+
+    Returns ``pins``: joint positions (x, z), by equal arc length from where the belt leaves the
+    sprocket; ``centres``: each shoe's mid-point between its pins; ``angles``: each shoe's
+    rotation about +y (rad) taking the hull's x axis onto the direction pin k -> pin k+1;
+    ``stretch``: belt length / (shoes * pitch), below 1 when the chain is longer than the design
+    belt (slack the tensioner takes up), above 1 when it is shorter.
+    """
+    loop = track_loop(assembly)
+    g = loop_geometry(loop)
+    n = assembly.track.shoes
+    pins = belt_points(loop, [k * g["length"] / n for k in range(n)])
+    centres, angles = [], []
+    for k in range(n):
+        (x0, z0), (x1, z1) = pins[k], pins[(k + 1) % n]
+        centres.append((0.5 * (x0 + x1), 0.5 * (z0 + z1)))
+        angles.append(math.atan2(-(z1 - z0), x1 - x0))
+    return {"pins": pins, "centres": centres, "angles": angles,
+            "stretch": g["length"] / (n * assembly.track.pitch)}
 
 
 def belt_geometry(assembly) -> dict:
