@@ -7,15 +7,15 @@ idler is held at its design position, and each road wheel on an arm or slide is 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from types import SimpleNamespace
 
 import numpy as np
 
+from ..chassis.spatial import spatial_inertia_np
 from ..errors import SpecError
 from ..spec.derived import belt_geometry
 from . import layout as L
-from ..chassis.spatial import spatial_inertia_np
 from .bodies import Lump, add_link, joint_inertia, lever2, track_ring_inertia
 from .inputs import driver_inputs
 from .model import Inputs, Model, Workspace, make_workspace
@@ -40,8 +40,15 @@ class Built:
     link_of_body: list
     body_geometry: dict
     dt_max: float
-    off: SimpleNamespace = None
-    notes: list = field(default_factory=list)
+
+    @property
+    def off(self) -> SimpleNamespace:
+        """The state layout (Model.layout) by name, for Python code."""
+        lay = self.model.layout
+        return SimpleNamespace(nlink=int(lay[L.I_NLINK]), nwheel=int(lay[L.I_NWHEEL]), q=int(lay[L.I_Q]),
+                               V=int(lay[L.I_V]), qd=int(lay[L.I_QD]), drive=int(lay[L.I_DRIVE]),
+                               ctrl=int(lay[L.I_CTRL]), time=int(lay[L.I_TIME]),
+                               anchor=int(lay[L.I_ANCHOR]))
 
 
 def compile_scenario(scenario, track) -> Built:
@@ -59,7 +66,7 @@ def compile_scenario(scenario, track) -> Built:
     hull.add(h.mass * scale, (h.cg[0], 0.0 if planar else h.cg[1], h.cg[2]),
              tuple(i * scale for i in h.inertia))
 
-    wheel = dict(side=[], role=[], link=[], radius=[], c0=[], active=[], name=[])
+    wheel = dict(side=[], role=[], link=[], radius=[], width=[], c0=[], active=[], name=[])
     link = dict(type=[], pivot=[], axis=[], S=[], mass=[], com0=[], I0=[], wheel0=[], sign=[], k=[], c=[],
                 preload=[], lo=[], hi=[], name=[], coord_unit=[], accel=[])
     side_start, side_count = [0, 0], [0, 0]
@@ -109,18 +116,19 @@ def compile_scenario(scenario, track) -> Built:
         J = sp.inertia[1] + idl.inertia[1] * (r_eff / idl.radius) ** 2 + shoes_mass * r_eff ** 2
 
         # Wheels of the outline, front to back.
-        outline = [("sprocket", L.ROLE_SPROCKET, sp.position, sp.radius, None)]
-        outline += [(f"roadwheel{i + 1}", L.ROLE_ROADWHEEL, rw.position, rw.radius, rw)
+        outline = [("sprocket", L.ROLE_SPROCKET, sp.position, sp.radius, None, t.width)]
+        outline += [(f"roadwheel{i + 1}", L.ROLE_ROADWHEEL, rw.position, rw.radius, rw, rw.width)
                     for i, rw in enumerate(a.roadwheels)]
-        outline += [("idler", L.ROLE_IDLER, idl.position, idl.radius, None)]
+        outline += [("idler", L.ROLE_IDLER, idl.position, idl.radius, None, idl.width)]
         outline.sort(key=lambda o: -o[2][0])
         side_start[si] = len(wheel["radius"])
         side_count[si] = len(outline)
-        for name, role, pos, radius, rw in outline:
+        for name, role, pos, radius, rw, width in outline:
             c0 = (pos[0], y, pos[1])
             wheel["side"].append(si)
             wheel["role"].append(role)
             wheel["radius"].append(radius)
+            wheel["width"].append(width)
             wheel["c0"].append(c0)
             wheel["active"].append(1 if track.wheel_active(role) else 0)
             wheel["name"].append(f"{sname}.{name}")
@@ -283,13 +291,11 @@ def compile_scenario(scenario, track) -> Built:
     bodies = {"chassis": {"kind": "hull", "box": _hull_box(wheel)}}
     for k in range(nw):
         bodies[wheel["name"][k]] = {"kind": "wheel", "radius": wheel["radius"][k],
-                                   "side": SIDES[wheel["side"][k]], "width": 0.2}
-    link_names = [(f"{nm}", unit, acc) for nm, unit, acc in zip(link["name"], link["coord_unit"], link["accel"])]
+                                   "side": SIDES[wheel["side"][k]], "width": wheel["width"][k]}
+    link_names = list(zip(link["name"], link["coord_unit"], link["accel"]))
     return Built(model=model, inputs=inputs, terrain=terrain, workspace=make_workspace(nl, nw, max_samples),
                  state=x, wheel_names=list(wheel["name"]), link_names=link_names,
-                 link_of_body=list(wheel["link"]), body_geometry=bodies, dt_max=float(dt_max),
-                 off=SimpleNamespace(nlink=nl, nwheel=nw, q=off_q, V=off_V, qd=off_qd, drive=off_drive,
-                                     ctrl=off_ctrl, time=off_time, anchor=anchor_offset))
+                 link_of_body=list(wheel["link"]), body_geometry=bodies, dt_max=float(dt_max))
 
 
 def _hull_box(wheel):

@@ -125,7 +125,7 @@ def _other(k, px, pz, g, gx0, gy0, gdx, gdy, box, skip, first, count, geom, zlim
     return z, nx, ny, nz
 
 
-@njit(inline="always")
+@njit
 def terrain_height(t, x, y, z_hint):
     """Ground height z (m) at world (x, y) m. Meshes: the highest ground at most
     ``t.mesh_margin`` above ``z_hint``, NO_GROUND if none."""
@@ -136,7 +136,7 @@ def terrain_height(t, x, y, z_hint):
                   z_hint + t.mesh_margin, x, y, False)[0]
 
 
-@njit(inline="always")
+@njit
 def terrain_height_normal(t, x, y, z_hint):
     """(z, nx, ny, nz): ground height (m) and unit upward normal at world (x, y) m.
 
