@@ -27,10 +27,7 @@ def _ride(case, step, duration):
     pytest.param("hsv50_ride_segmented", 8.0, marks=pytest.mark.xfail(strict=True, reason=(
         "segmented track: halving the step moves mean speed and rms pitch by under 2 % but the "
         "peak tensioner force by 3.4 % (57.0 vs 59.0 kN)"))),
-    pytest.param("m113_iso_d_segmented", 5.0, marks=pytest.mark.xfail(
-        strict=True, raises=grouser.SimulationError, reason=(
-            "segmented track: on this road the 3-D M113 ran 8 s at 0.25 ms but diverged after "
-            "3.5-5 s at 0.34 and 0.17 ms, a chain coming off near the sprocket"))),
+    ("m113_iso_d_segmented", 5.0),
 ])
 def test_halving_the_step_changes_the_ride_by_under_2_percent(case, duration):
     step = CASES[case]["step"]

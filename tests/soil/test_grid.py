@@ -10,14 +10,13 @@ import pytest
 from grouser.soil import closed_form
 from grouser.soil.grid import (C_ZS, C_ZU, NCELL, NGRID, NWINDOW, W_I0, W_J0, W_NX, cell_indices_entry,
                                cell_overlap, fixed_grid, moving_grid)
-from grouser.soil.params import P_AU, P_K0, soil_params
+from grouser.soil.params import P_AU, P_K0
 from grouser.soil.repetitive import soil_plastic_sinkage, soil_pressure, unload_slope
-from grouser.spec.soil import load_soil
+
+from ._soil import SAND, SAND_SPEC
 
 # Sums of a few hundred products of O(1) numbers: round-off well below 1e-12 relative.
 EXACT = 1e-12
-SAND_SPEC = load_soil("dry_sand")
-SAND = soil_params(SAND_SPEC)
 BEK = closed_form.bekker_args(SAND_SPEC)
 L, B = 0.6, 0.2          # plate length and width, m: b = 0.2 m
 W = 6000.0               # load, N: 50 kPa, a tracked vehicle's ground pressure

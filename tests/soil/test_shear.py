@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from grouser.soil import closed_form
-from grouser.soil.shear import shear_strength, shear_stress
+from grouser.soil.shear import shear_force_step, shear_strength, shear_stress
 from grouser.spec.soil import load_soil
 
 EXACT = 1e-12
@@ -56,3 +56,35 @@ def test_shear_along_a_track_integrates_to_the_tractive_effort(name):
     # Full slip: the whole contact at its strength, A c + W tan(phi), to within K / (i L).
     full = closed_form.tractive_effort(1e3, W, b, L, **closed_form.shear_args(s))
     assert full == pytest.approx(b * L * c + W * tp, rel=1e-5)
+
+
+def test_rate_form_follows_janosi_hanamoto_under_a_steady_load():
+    # Monotonic slip in steps: the carried force is eq. 4.3 at the accumulated displacement, to
+    # rounding (the step update is the exact solution of the rate law).
+    tmax, K = 3000.0, 0.01
+    tx = ty = 0.0
+    j = 0.0
+    for dj in np.full(400, 1e-4):
+        tx, ty = shear_force_step(tx, ty, tmax, dj * 0.6, dj * 0.8, K)
+        j += dj
+        expect = tmax * -math.expm1(-j / K)
+        assert math.hypot(tx, ty) == pytest.approx(expect, rel=1e-12, abs=1e-9)
+    assert ty / tx == pytest.approx(0.8 / 0.6, rel=1e-12)
+
+
+def test_rate_form_unloads_stiffer_and_yields_when_the_load_falls():
+    tmax, K = 3000.0, 0.01
+    tx, _ = shear_force_step(0.0, 0.0, tmax, 0.01, 0.0, K)        # j = K: tau = 0.632 tau_max
+    tau = tx
+    # Reversed slip: tangent (tau_max + tau) / K against the loading (tau_max - tau) / K.
+    h = 1e-7
+    back, _ = shear_force_step(tau, 0.0, tmax, -h, 0.0, K)
+    fwd, _ = shear_force_step(tau, 0.0, tmax, h, 0.0, K)
+    assert (tau - back) / h == pytest.approx((tmax + tau) / K, rel=1e-5)
+    assert (fwd - tau) / h == pytest.approx((tmax - tau) / K, rel=1e-5)
+    # The normal load drops to a strength below the carried force: the soil yields to it.
+    capped, _ = shear_force_step(tau, 0.0, 0.5 * tau, 0.0, 0.0, K)
+    assert capped == pytest.approx(0.5 * tau, rel=1e-12)
+    # ... and a strength above it leaves the force where it was (no spring following the load).
+    kept, _ = shear_force_step(tau, 0.0, 2 * tmax, 0.0, 0.0, K)
+    assert kept == tau

@@ -6,12 +6,11 @@ import numpy as np
 import pytest
 
 from grouser.soil.grid import C_ZS, C_ZU, C_ZUN, fixed_grid
-from grouser.soil.params import soil_params
 from grouser.soil.repetitive import soil_plastic_sinkage, soil_pressure
 from grouser.soil.strip import strip_force_entry
-from grouser.spec.soil import load_soil
 
-SAND = soil_params(load_soil("dry_sand"))
+from ._soil import SAND
+
 B = 0.38                          # Bekker's b, m
 CELL = 0.05
 EXACT = 1e-12

@@ -14,12 +14,10 @@ from grouser.errors import SpecError
 from grouser.sim.run import _place, build
 from grouser.sim.step import kinematics, soil_window
 from grouser.soil import closed_form as cf
-from grouser.spec.derived import mass_properties
 from grouser.track.massless_soil import massless_soil_forces
 
-from sim._vehicles import G
+from ._soil import SAND, parked_fixture, soil_scenario, track_closed_form
 
-from ._soil import SAND, soil_scenario, track_closed_form
 
 def _scenario(overrides=None, **kw):
     return soil_scenario(kw.pop("track_model", "massless"), kw.pop("step", 0.004), kw.pop("duration", 0.2),
@@ -29,17 +27,11 @@ def _scenario(overrides=None, **kw):
 def _with_arcs(sc, z):
     """The same with the end wheels' arcs in the length: each adds sqrt(2 r z) of contact whose
     depth falls as a parabola to the surface, worth 2/3 of it at full depth (n ~ 1)."""
-    a = sc.vehicle.tracks.left
-    W = mass_properties(sc.vehicle).total_mass * G / 2
-    xs = [w.position[0] for w in a.roadwheels]
-    arcs = 2 * (2 / 3) * math.sqrt(2 * a.roadwheels[0].radius * z)
-    return float(cf.track_sinkage(W, a.track.width, max(xs) - min(xs) + arcs, **cf.bekker_args(sc.terrain.soil)))
+    arcs = 2 * (2 / 3) * math.sqrt(2 * sc.vehicle.tracks.left.roadwheels[0].radius * z)
+    return track_closed_form(sc, arcs)[0]
 
 
-@pytest.fixture(scope="module")
-def parked():
-    sc = _scenario()
-    return sc, grouser.simulate(sc)
+parked = parked_fixture(_scenario)
 
 
 def test_parked_sinkage_is_bekkers_for_the_track(parked):

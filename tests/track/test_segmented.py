@@ -156,25 +156,28 @@ def test_farm40_slips_more_on_a_slope_than_on_the_flat():
     assert s_slope > s_flat + 0.03
 
 
-@pytest.mark.xfail(strict=True, raises=SimulationError, reason=(
-    "segmented track: in farm40's pivot turn (+-2 rad/s) a chain comes off its wheels sideways "
-    "after ~4.6 s and the run diverges (the M113's after ~1.2 s): the guide holds a wheel only "
-    "while it presses on a shoe. A guide that also holds lifted wheels keeps farm40's chain on "
-    "(yaw 3.7 rad in 6 s, cg box 179 x 94 mm against seed 003's ~100 x 100 mm, shoes within "
-    "35 mm) but throws the M113's on the class D road, so it is not in"))
-def test_pivot_turn_keeps_the_cg_in_place_and_the_shoes_on_their_wheels():
+@pytest.mark.parametrize("vehicle, step, duration", [("farm40", 0.00018, 6.0), ("m113", 0.0003, 4.0)])
+def test_pivot_turn_keeps_the_cg_in_place_and_the_shoes_on_their_wheels(vehicle, step, duration):
     # Farming vehicle paper, section 3.2 and Fig. 8: counter-rotating sprockets turn the vehicle
-    # about a point near its centre of gravity; the chain stays on its wheels.
-    r = run("farm40", step=0.00018, duration=6.0, output_step=0.02,
+    # about a point near its centre of gravity, within ~100 x 100 mm, and the chain stays on its
+    # wheels. The box is taken once the 1 s ramp is over: while one track speeds up forwards and
+    # the other backwards the hull lurches ~14 cm (farm40) along its heading.
+    r = run(vehicle, step=step, duration=duration, output_step=0.02,
             driver={"type": "sprocket_speed", "left": "-2 rad/s", "right": "2 rad/s", "ramp": "1 s"})
-    assert r["chassis.yaw"][-1] > 2.0
-    x, y = r["chassis.pos.x"], r["chassis.pos.y"]
-    assert np.ptp(x) < 0.25 and np.ptp(y) < 0.25
-    for side, y_track in (("left", 0.40), ("right", -0.40)):
-        for i in range(0, len(r.time), 10):
+    # Track speed 2 rad/s x pitch radius; an ideal pivot turns at 2 v / tread, and the tracks'
+    # skid on the ground makes it slower.
+    assert r["chassis.yaw"][-1] > 0.25 * duration
+    turning = r.time >= 1.5
+    x, y = r["chassis.pos.x"][turning], r["chassis.pos.y"][turning]
+    assert np.ptp(x) < 0.1 and np.ptp(y) < 0.1
+    v = load_vehicle(vehicle)
+    for side in ("left", "right"):
+        y_track = getattr(v.tracks, side).y
+        for i in range(0, len(r.time), 5):
             hp = hull_frame_shoes(r, side, i)
-            # Half the track width less half a wheel's: beyond it a shoe would be off its wheel.
-            assert np.abs(hp[:, 1] - y_track).max() < 0.05
+            # Within the guide's clearance and a little more: a wheel pushed past its guide
+            # meets the guide's own stiffness, and 5 cm off a shoe would be off its wheel.
+            assert np.abs(hp[:, 1] - y_track).max() < 0.03
 
 
 def test_rough_road_at_15_kmh_keeps_every_shoe_on_its_track():

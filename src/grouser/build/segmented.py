@@ -24,6 +24,7 @@ CONTACT_SINK = 1e-3        # m under twice the static load (ground)
 WHEEL_SINK = 2e-3          # m a road wheel's rubber tyre sinks into the shoes under twice its static load
 BUSHING_ZETA = 0.1
 CONTACT_ZETA = 0.2
+GUIDE_HEIGHT = 0.4      # guide above the inner face, in pitches, where a file leaves it out
 TOOTH_PIN_RADIUS = 0.15    # of the pitch, when the spec gives no pin radius
 
 
@@ -167,11 +168,12 @@ def chain_row(a, par, shoes, first, sprocket_row, wheel_first, wheel_n, planar, 
     row[L.C_DMAX] = sg.full_damping_depth
     row[L.C_GUIDE_CLEAR] = sg.guide_clearance
     row[L.C_GUIDE_K] = par["kw"]
+    row[L.C_GUIDE_C] = par["cw"]
+    row[L.C_GUIDE_H] = sg.guide_height or GUIDE_HEIGHT * t.pitch
     pts = ground_points(t, planar)
     row[L.C_KG] = par["kg"] / len(pts)
     row[L.C_CG] = par["cg"] / len(pts)
     row[L.C_MU] = mu
-    row[L.C_S0] = sg.stiction_displacement
     # Tangential spring of a ground point: the point's static share of the weight at the
     # friction limit after the stiction displacement.
     n_static = par["share"] / len(pts)

@@ -13,18 +13,27 @@ import math
 from .._jit import njit
 
 
+@njit(inline="always")
+def _advance(s, k, mu_n, vt, vl, dt):
+    """The opening both laws share: off the ground (mu_n <= 0) the displacement s[k:k+2] is
+    released to zero and (False, 0, 0) returned; else (True, st, sl), the trial displacement
+    advanced by the slip velocity (vt, vl) over dt (not yet stored)."""
+    if mu_n <= 0.0:
+        s[k] = 0.0
+        s[k + 1] = 0.0
+        return False, 0.0, 0.0
+    return True, s[k] + vt * dt, s[k + 1] + vl * dt
+
+
 @njit
 def anchor_friction(s, k, mu_n, vt, vl, dt, s0, tau):
     """Advance anchor s[k:k+2] by the slip velocity (vt, vl) over dt; return the force (ft, fl).
 
     The force opposes the slip of the track on the ground and is bounded by mu_n.
     """
-    if mu_n <= 0.0:
-        s[k] = 0.0
-        s[k + 1] = 0.0
+    loaded, st, sl = _advance(s, k, mu_n, vt, vl, dt)
+    if not loaded:
         return 0.0, 0.0
-    st = s[k] + vt * dt
-    sl = s[k + 1] + vl * dt
     et = (st + tau * vt) / s0
     el = (sl + tau * vl) / s0
     mag = math.sqrt(et * et + el * el)
@@ -50,12 +59,9 @@ def elastic_plastic_friction(s, k, mu_n, vt, vl, dt, kt, ct):
     stiffness here does not move with the normal load: on a rigid body standing on several
     points (a track shoe) a stick stiffness that does couples the normal and tangential
     motions and drives a rocking limit cycle."""
-    if mu_n <= 0.0:
-        s[k] = 0.0
-        s[k + 1] = 0.0
+    loaded, st, sl = _advance(s, k, mu_n, vt, vl, dt)
+    if not loaded:
         return 0.0, 0.0
-    st = s[k] + vt * dt
-    sl = s[k + 1] + vl * dt
     ft = -kt * st - ct * vt
     fl = -kt * sl - ct * vl
     mag = math.sqrt(ft * ft + fl * fl)

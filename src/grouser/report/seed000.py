@@ -73,6 +73,11 @@ def _bump_mask(res, wheel_x) -> np.ndarray:
     return mask
 
 
+def _largest(v):
+    """The largest magnitude of ``v``."""
+    return np.abs(v).max()
+
+
 @experiment("seed000_ride", "000", "Ride on a Profile-IV-like road at 15 km/h, 35 s", PAPER,
             "section 3.2, Figs. 9-18 (pitch, vertical accelerations, tension adjuster force, road "
             "wheel positions) with the segmented chain, planar half-vehicle")
@@ -125,24 +130,23 @@ def ride_page(ctx):
                 "section 3.2, Figs. 15-16", Value(drop * 100, "%", ".3g"),
                 rule="agree if the force falls by more than 10 %", verdict="agree" if drop < -0.10 else "differs")
 
-    # Fluctuations on the bumps.
+    # Fluctuations on the bumps: a measure of a channel on the bump patches over the same elsewhere.
     steady = t >= RAMP + 1.0
-    on = _bump_mask(res, wheel_x) & steady
-    off = ~_bump_mask(res, wheel_x) & steady
-    acc = res["chassis.acc.z"]
-    ratio = rms(acc[on]) / rms(acc[off]) if on.any() and off.any() else math.nan
-    ctx.compare("rms chassis vertical acceleration on the bump patches / elsewhere",
-                "more fluctuations were observed approximately 15 and 21 s after the simulation began (the bumps)",
-                "section 3.2, Figs. 9-12", Value(ratio, "", ".3g"),
-                rule="agree if the ratio exceeds 1.5", verdict="agree" if ratio > 1.5 else "differs",
-                note="The road places the bumps at the paper's times, so only the size of the effect is ours.")
-    arm = np.abs(res["left.arm1.acc.z"])
-    peak = float(arm[on].max() / arm[off].max()) if on.any() and off.any() else math.nan
-    ctx.compare("largest road wheel arm 1 vertical acceleration on the bump patches / elsewhere",
-                "when the tracked vehicle ran over the rough bumps, repeated short interval higher frequencies "
-                "due to the high impulsive contact forces were observed", "section 3.2, Figs. 13-14",
-                Value(peak, "", ".3g"), rule="agree if the ratio exceeds 1.5",
-                verdict="agree" if peak > 1.5 else "differs")
+    bumps = _bump_mask(res, wheel_x)
+    on = bumps & steady
+    off = ~bumps & steady
+    for chan, measure, quantity, claim, source, note in (
+            ("chassis.acc.z", rms, "rms chassis vertical acceleration",
+             "more fluctuations were observed approximately 15 and 21 s after the simulation began (the bumps)",
+             "section 3.2, Figs. 9-12",
+             "The road places the bumps at the paper's times, so only the size of the effect is ours."),
+            ("left.arm1.acc.z", _largest, "largest road wheel arm 1 vertical acceleration",
+             "when the tracked vehicle ran over the rough bumps, repeated short interval higher frequencies "
+             "due to the high impulsive contact forces were observed", "section 3.2, Figs. 13-14", "")):
+        values = res[chan]
+        ratio = float(measure(values[on]) / measure(values[off])) if on.any() and off.any() else math.nan
+        ctx.compare(f"{quantity} on the bump patches / elsewhere", claim, source, Value(ratio, "", ".3g"),
+                    rule="agree if the ratio exceeds 1.5", verdict="agree" if ratio > 1.5 else "differs", note=note)
 
     # Road wheels pass the same spot one after another (Figs. 17-18).
     v = float(np.mean(res["chassis.vel.x"][steady])) if steady.any() else math.nan

@@ -15,10 +15,14 @@ offset along the heading; the force acts along the face's inward normal with tha
 the track's width: the contact patch is the track, of which a shoe is a piece. The memory is
 committed every step but while settling (which finds the static sinkage on the virgin curve).
 
-Shear: each shoe carries its shear displacement j (world x and y) in the state (layout
-I_SOIL_J, 2 per shoe): while the shoe touches the soil, j grows by its face's horizontal slip
-over the ground times dt; it is reset when the shoe leaves. The shear force
-(c A + F tan(phi)) (1 - exp(-|j|/K)) opposes j, horizontal.
+Shear: each shoe carries the horizontal shear force tau of the soil under its face (world x
+and y, N) in the state (layout I_SOIL_J, 2 per shoe), advanced by the face's slip each step in
+the rate form of Janosi-Hanamoto (soil/shear.py ``shear_force_step``, eq. 4.3 with tau_max =
+c A + F tan(phi), eq. 4.2); the force on the shoe is -tau. Written as tau_max(F) (1 - exp(-j/K))
+of a stored displacement j instead, the force at a fixed j followed the normal load, a spring
+whose stiffness the wheels modulate: it pumped energy into the bottom run's sideways motion
+until the chain left its guides. tau is held while the shoe is lifted on the bottom run and
+reset when the shoe leaves the run (its face turned up, on the wheels or the top run).
 """
 from __future__ import annotations
 
@@ -27,10 +31,12 @@ import math
 from .._jit import njit
 from ..build.layout import (C_FIRST, C_HALF_PITCH, C_N, C_PTS, C_WIDTH, I_SHOE, I_SOIL_J, NSHOESTATE,
                             P_QGX, P_QGY, P_QH, P_QX, P_QY, P_QZ, R_HULL, SH_VEL, Y_AREA, Y_RESIST, Y_SINK,
-                            Y_TRACTION, Z_F, Z_GROUND, Z_R, Z_SINK, Z_T, Z_WW)
+                            Y_TRACTION, Z_GROUND, Z_R, Z_SINK, Z_T, Z_WW)
+from ..contact.shoe_point import add_force
 from ..terrain.query import heights_slopes
 from .grid import plate_force_b
-from .params import P_C, P_K, P_TANPHI
+from .shear import shear_force_step
+from .params import P_C, P_K, P_N, P_TANPHI
 
 #: A face whose inward normal is flatter than this from the vertical (cos 72 deg) presses no
 #: soil: the top run, and the shoes standing up on the sprocket and idler.
@@ -41,17 +47,8 @@ MIN_NORMAL_Z = 0.3
 MAX_TAN = 1.0
 #: Plates along a shoe (module docstring).
 PLATES = 1
-
-
-@njit
-def _push(zs, i, px, py, pz, fx, fy, fz):
-    # Force f at world offset p from shoe i's centre.
-    zs[i, Z_F] += fx
-    zs[i, Z_F + 1] += fy
-    zs[i, Z_F + 2] += fz
-    zs[i, Z_T] += py * fz - pz * fy
-    zs[i, Z_T + 1] += pz * fx - px * fz
-    zs[i, Z_T + 2] += px * fy - py * fx
+#: The roll stiffness's sinkage is at least this (m): a shoe just touching is not infinitely stiff.
+ROLL_MIN_SINKAGE = 0.005
 
 
 @njit
@@ -67,7 +64,7 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
     qx, qy, qz, qh, qgx, qgy = smp[P_QX], smp[P_QY], smp[P_QZ], smp[P_QH], smp[P_QGX], smp[P_QGY]
     params = model.soil
     grid, window, cells = model.soil_grid, ws.soil_window, ws.soil_cells
-    c_soil, tan_phi, k_shear = params[P_C], params[P_TANPHI], params[P_K]
+    c_soil, tan_phi, k_shear, n_exp = params[P_C], params[P_TANPHI], params[P_K], params[P_N]
     width = ch[C_WIDTH]
     ncol = PLATES
     face = ch[C_PTS + 2]
@@ -120,10 +117,12 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
             z = qh[m] - (qz[m] - drop)
             f, off, area, _ = plate_force_b(params, grid, window, cells, qx[m], qy[m], ux, uy, seg * sl, width,
                                             width, qh[m], qz[m] - drop, commit)
-            # The slopes' rows hold each plate's force, area and centroid offset from here on.
+            # The slopes' rows hold each plate's force, area, centroid offset and sinkage from
+            # here on.
             qgx[m] = f
             qgy[m] = area
             qz[m] = off
+            qh[m] = z
             if f > 0.0:
                 touching = True
                 zs[i, Z_SINK] = max(zs[i, Z_SINK], z)
@@ -131,19 +130,28 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
                 sink_sum += area * z
             m += 1
         if not touching:
-            x[ji] = 0.0
-            x[ji + 1] = 0.0
+            # The shear force is kept (and frozen) while the shoe is off the soil on the bottom
+            # run: a lightly loaded shoe between the wheels that lifts for a step and lands
+            # where it was meets the soil it had sheared. Reset, each flicker let a steady side
+            # load ratchet the whole vehicle sideways.
             continue
-        jx = x[ji] + vx * dt
-        jy = x[ji + 1] + vy * dt
-        x[ji] = jx
-        x[ji + 1] = jy
-        jm = math.sqrt(jx * jx + jy * jy)
-        mob = -math.expm1(-jm / k_shear) if jm > 0.0 else 0.0
+        # Shear strength of the face (eq. 4.2 over the plates) and the shear force's rate form
+        # of Janosi-Hanamoto (module docstring), exact over the step for a straight slip.
+        tmax = 0.0
+        for a in range(ncol):
+            if qgx[m0 + a] > 0.0:
+                tmax += c_soil * qgy[m0 + a] + qgx[m0 + a] * tan_phi
+        tx, ty = shear_force_step(x[ji], x[ji + 1], tmax, vx * dt, vy * dt, k_shear)
+        x[ji] = tx
+        x[ji + 1] = ty
         # Inward normal of the face (world); the force along it has the pressure's vertical part
-        # (its horizontal part at most MAX_TAN of that).
-        nx, ny = -R9[2], -R9[5]
-        nh = math.sqrt(nx * nx + ny * ny)
+        # (its horizontal part at most MAX_TAN of that). Only the part along the heading is kept:
+        # that is compaction resistance of a shoe pitched on the run's incline; a shoe rolled
+        # across its width is not pushed sideways by a vertical pressure law (kept, it pushed
+        # the bottom run of a parked M113 off its wheels' guides).
+        na = -(R9[2] * ux + R9[5] * uy)
+        nx, ny = na * ux, na * uy
+        nh = abs(na)
         scale = min(1.0 / nzi, MAX_TAN / nh) if nh > 0.0 else 1.0
         m = m0
         for a in range(ncol):
@@ -151,11 +159,20 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
             if f > 0.0:
                 lx = (a + 0.5) * seg - 0.5 * ncol * seg
                 px, py, pz = R9[0] * lx + rx + off * ux, R9[3] * lx + ry + off * uy, R9[6] * lx + rz
-                tau_a = (c_soil * area + f * tan_phi) * mob
-                fsx = -tau_a * jx / jm if jm > 0.0 else 0.0
-                fsy = -tau_a * jy / jm if jm > 0.0 else 0.0
+                share = (c_soil * area + f * tan_phi) / tmax
+                fsx = -tx * share
+                fsy = -ty * share
                 fhx, fhy = f * scale * nx, f * scale * ny
-                _push(zs, i, px, py, pz, fhx + fsx, fhy + fsy, f)
+                add_force(zs, i, px, py, pz, fhx + fsx, fhy + fsy, f)
+                # Roll: a shoe tilted across its width presses one edge deeper. Bekker's tangent
+                # dp/dz = n p / z over the width gives the moment -(n f / z) (w^2 / 12) phi
+                # about the heading; without it a plate pressing at its centre line leaves the
+                # bottom run free to roll on the soil, and it does, under the guides' push.
+                zc = qh[m] if qh[m] > ROLL_MIN_SINKAGE else ROLL_MIN_SINKAGE
+                kroll = n_exp * f / zc * width * width / 12.0
+                tr = -kroll * R9[7]
+                zs[i, Z_T] += tr * R9[4]
+                zs[i, Z_T + 1] -= tr * R9[1]
                 fn = math.sqrt(fhx * fhx + fhy * fhy + f * f)
                 zs[i, Z_GROUND] += fn
                 normal += fn

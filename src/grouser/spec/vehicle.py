@@ -217,6 +217,9 @@ class SegmentedTrack(Spec):
     guide: Literal["tooth", "horns"] = Field(
         "tooth", description="centre guide tooth (wheels run either side) or guide horns at the edges")
     guide_clearance: NonNegativeLength = Field(0.01, description="lateral play of a wheel on the guide, m")
+    guide_height: PositiveLength | None = Field(
+        None, description="how far the guide stands above the inner face: a wheel lifted less than "
+                          "this off a shoe is still held sideways, m (default 0.4 pitch)")
     pin_radius: PositiveLength | None = Field(None, description="radius the sprocket teeth meet, m")
     tooth_clearance: NonNegativeLength = Field(
         0.008, description="backlash between a seated pin and each tooth flank, m")

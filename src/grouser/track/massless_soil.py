@@ -48,9 +48,11 @@ from ..soil.params import P_C, P_K, P_TANPHI
 from ..soil.strip import strip_force
 from ..terrain.query import heights_slopes
 from .massless import _pair_lines
+from .registry import MODELS, track_model
 
-#: Track models that press into soft soil (build/compile.py refuses the others).
-SOIL_TRACK_MODELS = ("massless", "segmented")
+#: Track models that press into soft soil, those whose SUPPORTS["deformable"] is set (build/soil.py
+#: refuses the others).
+SOIL_TRACK_MODELS = tuple(name for name in MODELS if track_model(name).SUPPORTS["deformable"])
 #: The run's normal is never taken flatter than this from the vertical (45 deg): the front of a
 #: sprocket is nearly vertical, where Bekker's vertical law says nothing (that is bulldozing);
 #: past it the force keeps the normal's direction and 1.41 times the pressure's vertical force.

@@ -2,7 +2,7 @@
 Every wheel of the outline takes ground contact, with factitious irregularities between them and
 ``planes`` track planes per track."""
 FACTITIOUS = True
-SUPPORTS = {"planar": True, "deformable": False}
+SUPPORTS = {"planar": True, "deformable": True}
 
 
 def planes(contact) -> int:

@@ -5,6 +5,9 @@ from __future__ import annotations
 
 from ..errors import SpecError
 
+#: Every ``track_model`` name, in the order messages list them.
+MODELS = ("wheeled", "massless", "segmented")
+
 
 def track_model(name: str):
     if name == "wheeled":
@@ -19,4 +22,4 @@ def track_model(name: str):
         from . import segmented_spec
 
         return segmented_spec
-    raise SpecError("track_model", name, "allowed: wheeled, massless, segmented")
+    raise SpecError("track_model", name, f"allowed: {', '.join(MODELS)}")

@@ -15,8 +15,11 @@ al. (after Shabana): no constraint solve for the chain.
   * Road wheels, idler, support rollers and the sprocket rim on the inner face, which is the pin
     line from pin to pin (the belt of the chain wrap): the disc against that segment in the track
     plane, normal through the wheel centre. The wheels spin freely and this contact has no
-    friction, so it passes no torque to a wheel's spin; the guide (a centre tooth or horns) pushes
-    a wheel back once it has moved ``guide_clearance`` sideways.
+    friction, so it passes no torque to a wheel's spin. The guide (a centre tooth or horns) pushes
+    a wheel back once it has moved ``guide_clearance`` sideways, also while the wheel is lifted off
+    the shoe by less than the guide's height, from a potential in the lateral and lifted distances
+    (a guide force that only acted while a wheel pressed on the shoe switched on and off at
+    different lateral offsets, pumped energy into the slack top run and threw it sideways).
   * Sprocket teeth on the front pin of each shoe: each tooth a radial flank from root to tip
     between the pockets the pins seat in, its half thickness tapering from the pin circle to a
     quarter of it at the tip. Drive torque reaches
@@ -33,9 +36,9 @@ from __future__ import annotations
 import math
 
 from .._jit import njit
-from ..build.layout import (ROLE_ROADWHEEL, W_ROLE, C_CB, C_CG, C_CR, C_CW, C_DMAX, C_FIRST, C_GUIDE_CLEAR, C_GUIDE_K, C_HALF_PITCH,
+from ..build.layout import (ROLE_ROADWHEEL, W_ROLE, C_CB, C_CG, C_CR, C_CW, C_DMAX, C_FIRST, C_GUIDE_C, C_GUIDE_CLEAR, C_GUIDE_H, C_GUIDE_K, C_HALF_PITCH,
                             C_I, C_KB, C_KG, C_KR, C_KW, C_MASS, C_MU, C_N, C_NPT, C_PHASE, C_PIN_FRICTION,
-                            C_PIN_R, C_PTS, C_PITCH_R, C_REACH, C_RIM, C_KT, C_CT, C_S0, C_SETTLE, C_SPROCKET, C_TAU, C_TEETH, C_THETA0,
+                            C_PIN_R, C_PTS, C_PITCH_R, C_REACH, C_RIM, C_KT, C_CT, C_SETTLE, C_SPROCKET, C_TEETH, C_THETA0,
                             C_TOOTH_HALF, C_TOOTH_ROOT, C_TOOTH_TIP, C_WHEEL_FIRST, C_WHEEL_N, C_WIDTH, I_DRIVE,
                             I_GANCHOR, I_NSHOE, I_PLANAR, I_SHOE, NSHOESTATE, P_QGX, P_QGY, P_QH, P_QX,
                             P_QY, P_QZ, R_HULL, SH_POS, SH_QUAT, SH_VEL, SH_W, W_RADIUS, X_C, X_CW, X_F,
@@ -43,6 +46,7 @@ from ..build.layout import (ROLE_ROADWHEEL, W_ROLE, C_CB, C_CG, C_CR, C_CW, C_DM
                             Z_TOOTH, Z_GROUND, Z_WW, S_REFF, V_FHULL)
 from ..build.layout import I_SOIL
 from ..contact.friction import elastic_plastic_friction
+from ..contact.shoe_point import add_force, point_velocity
 from ..soil.shoe import shoes_on_soil
 from ..terrain.query import heights_slopes
 
@@ -64,25 +68,6 @@ def penalty(k, cmax, dmax, d, ddot):
 @njit(inline="always")
 def _rot(zs, i, a, b):
     return zs[i, Z_R + 3 * a + b]
-
-
-@njit(inline="always")
-def _point_velocity(x, o, zs, i, px, py, pz):
-    """World velocity of the body point of shoe i with world offset (px, py, pz) from its centre."""
-    wx, wy, wz = zs[i, Z_WW], zs[i, Z_WW + 1], zs[i, Z_WW + 2]
-    return (x[o + SH_VEL] + wy * pz - wz * py, x[o + SH_VEL + 1] + wz * px - wx * pz,
-            x[o + SH_VEL + 2] + wx * py - wy * px)
-
-
-@njit(inline="always")
-def _add_force(zs, i, px, py, pz, fx, fy, fz):
-    """Force f at world offset p from shoe i's centre."""
-    zs[i, Z_F] += fx
-    zs[i, Z_F + 1] += fy
-    zs[i, Z_F + 2] += fz
-    zs[i, Z_T] += py * fz - pz * fy
-    zs[i, Z_T + 1] += pz * fx - px * fz
-    zs[i, Z_T + 2] += px * fy - py * fx
 
 
 @njit
@@ -225,8 +210,8 @@ def bushings(model, ws, x):
             dx = x[oj] + pjx - x[oi] - pix
             dy = x[oj + 1] + pjy - x[oi + 1] - piy
             dz = x[oj + 2] + pjz - x[oi + 2] - piz
-            vix, viy, viz = _point_velocity(x, oi, zs, i, pix, piy, piz)
-            vjx, vjy, vjz = _point_velocity(x, oj, zs, j, pjx, pjy, pjz)
+            vix, viy, viz = point_velocity(x, oi, zs, i, pix, piy, piz)
+            vjx, vjy, vjz = point_velocity(x, oj, zs, j, pjx, pjy, pjz)
             ux, uy, uz = vjx - vix, vjy - viy, vjz - viz
             # Into shoe i's frame: R_i^T.
             lx = Ri[0] * dx + Ri[3] * dy + Ri[6] * dz
@@ -244,8 +229,8 @@ def bushings(model, ws, x):
             fx = Ri[0] * qx + Ri[1] * qy + Ri[2] * qz
             fy = Ri[3] * qx + Ri[4] * qy + Ri[5] * qz
             fz = Ri[6] * qx + Ri[7] * qy + Ri[8] * qz
-            _add_force(zs, j, pjx, pjy, pjz, fx, fy, fz)
-            _add_force(zs, i, pix, piy, piz, -fx, -fy, -fz)
+            add_force(zs, j, pjx, pjy, pjz, fx, fy, fz)
+            add_force(zs, i, pix, piy, piz, -fx, -fy, -fz)
             # Relative rotation M = R_i^T R_j: its angle about the pin axis y, then the residual.
             m00 = Ri[0] * Rj[0] + Ri[3] * Rj[3] + Ri[6] * Rj[6]
             m02 = Ri[0] * Rj[2] + Ri[3] * Rj[5] + Ri[6] * Rj[8]
@@ -311,7 +296,8 @@ def wheel_contacts(model, ws, x):
         hp = ch[C_HALF_PITCH]
         reach = ch[C_REACH]
         k_c, cmax, dmax = ch[C_KW], ch[C_CW], ch[C_DMAX]
-        clear, k_g = ch[C_GUIDE_CLEAR], ch[C_GUIDE_K]
+        clear, k_g, c_g, h_g = ch[C_GUIDE_CLEAR], ch[C_GUIDE_K], ch[C_GUIDE_C], ch[C_GUIDE_H]
+        mu_w = ch[C_MU]
         w0, nw = int(ch[C_WHEEL_FIRST]), int(ch[C_WHEEL_N])
         ksp = int(ch[C_SPROCKET])
         half_w2 = 0.25 * ch[C_WIDTH] * ch[C_WIDTH]
@@ -323,12 +309,12 @@ def wheel_contacts(model, ws, x):
             hx = Rh[0, 0] * (px - x[0]) + Rh[1, 0] * (py - x[1]) + Rh[2, 0] * (pz - x[2])
             for k in range(w0, w0 + nw):
                 r = ch[C_RIM] if k == ksp else model.wheel[k, W_RADIUS]
-                if abs(hx - ww[k, X_C]) > r + reach:
+                lim = r + reach + h_g
+                if abs(hx - ww[k, X_C]) > lim:
                     continue
                 ex = ww[k, X_CW] - px
                 ey = ww[k, X_CW + 1] - py
                 ez = ww[k, X_CW + 2] - pz
-                lim = r + reach
                 if ex * ex + ey * ey + ez * ez > lim * lim + half_w2:
                     continue
                 # Wheel centre in the shoe frame; the inner side is -z.
@@ -340,8 +326,16 @@ def wheel_contacts(model, ws, x):
                 cx = dx if abs(dx) < hp else (hp if dx > 0.0 else -hp)
                 ax, az = dx - cx, dz
                 dist = math.sqrt(ax * ax + az * az)
-                depth = r - dist
-                if depth <= 0.0 or dist < 1e-9:
+                gap = dist - r
+                if gap >= h_g or dist < 1e-9:
+                    continue
+                if dy > clear:
+                    e = dy - clear
+                elif dy < -clear:
+                    e = dy + clear
+                else:
+                    e = 0.0
+                if gap >= 0.0 and e == 0.0:
                     continue
                 nx, nz = ax / dist, az / dist
                 # Normal (shoe frame, towards the wheel) and contact point to world.
@@ -351,25 +345,45 @@ def wheel_contacts(model, ws, x):
                 qx = R9[0] * cx
                 qy = R9[3] * cx
                 qz = R9[6] * cx
-                vsx, vsy, vsz = _point_velocity(x, o, zs, i, qx, qy, qz)
-                rate = -((ww[k, X_VW] - vsx) * wnx + (ww[k, X_VW + 1] - vsy) * wny
-                         + (ww[k, X_VW + 2] - vsz) * wnz)
-                f = penalty(k_c, cmax, dmax, depth, rate)
-                fx, fy, fz = f * wnx, f * wny, f * wnz
-                # The guide: the wheel pushed back once it has moved sideways by the clearance.
-                if dy > clear:
-                    fl = -k_g * (dy - clear)
-                elif dy < -clear:
-                    fl = -k_g * (dy + clear)
-                else:
-                    fl = 0.0
-                fx += fl * R9[1]
-                fy += fl * R9[4]
-                fz += fl * R9[7]
+                vsx, vsy, vsz = point_velocity(x, o, zs, i, qx, qy, qz)
+                vrx = ww[k, X_VW] - vsx
+                vry = ww[k, X_VW + 1] - vsy
+                vrz = ww[k, X_VW + 2] - vsz
+                f = penalty(k_c, cmax, dmax, -gap, -(vrx * wnx + vry * wny + vrz * wnz)) if gap < 0.0 else 0.0
+                rate = vrx * R9[1] + vry * R9[4] + vrz * R9[7]
+                # The rim rolls freely along the shoe but not sideways: friction on the lateral
+                # slip, viscous up to the Coulomb limit (the contact's own damping, so the step
+                # limit already covers it).
+                fl = -c_g * rate
+                lim_f = mu_w * f
+                if fl > lim_f:
+                    fl = lim_f
+                elif fl < -lim_f:
+                    fl = -lim_f
+                if e != 0.0:
+                    # The guide (tooth or horns) holds a wheel that has moved sideways past the
+                    # clearance while its rim is within the guide's height of the inner face:
+                    # potential V = k_g s(gap) e^2 / 2, s falling smoothly from 1 on contact to 0
+                    # at the guide's height, so lifting the shoe off and back does no work; its
+                    # gap derivative is the guide's flank pushing the wheel up (the wheel riding
+                    # onto the tooth).
+                    if gap <= 0.0:
+                        sw, dsw = 1.0, 0.0
+                    else:
+                        u = gap / h_g
+                        sw = 1.0 - u * u * (3.0 - 2.0 * u)
+                        dsw = -6.0 * u * (1.0 - u) / h_g
+                    fg = -sw * (k_g * e + c_g * rate)
+                    if fg * e < 0.0:       # damping never pulls the wheel onto the guide
+                        fl += fg
+                    f -= 0.5 * k_g * dsw * e * e
+                fx = f * wnx + fl * R9[1]
+                fy = f * wny + fl * R9[4]
+                fz = f * wnz + fl * R9[7]
                 ww[k, X_FW] += fx
                 ww[k, X_FW + 1] += fy
                 ww[k, X_FW + 2] += fz
-                _add_force(zs, i, qx, qy, qz, -fx, -fy, -fz)
+                add_force(zs, i, qx, qy, qz, -fx, -fy, -fz)
 
 
 @njit
@@ -416,7 +430,7 @@ def sprocket_teeth(model, ws, x):
             lat = ex * yx + ey * yy + ez * yz
             if lat > clear or lat < -clear:
                 fl = -k_g * (lat - clear if lat > 0.0 else lat + clear)
-                _add_force(zs, i, qx, qy, qz, fl * yx, fl * yy, fl * yz)
+                add_force(zs, i, qx, qy, qz, fl * yx, fl * yy, fl * yz)
                 ww[k, X_FW] -= fl * yx
                 ww[k, X_FW + 1] -= fl * yy
                 ww[k, X_FW + 2] -= fl * yz
@@ -456,11 +470,11 @@ def sprocket_teeth(model, ws, x):
                 vtx = ww[k, X_VW] + omega * (yy * cpz - yz * cpy)
                 vty = ww[k, X_VW + 1] + omega * (yz * cpx - yx * cpz)
                 vtz = ww[k, X_VW + 2] + omega * (yx * cpy - yy * cpx)
-                vpx, vpy, vpz = _point_velocity(x, o, zs, i, qx, qy, qz)
+                vpx, vpy, vpz = point_velocity(x, o, zs, i, qx, qy, qz)
                 rate = -((vpx - vtx) * wnx + (vpy - vty) * wny + (vpz - vtz) * wnz)
                 f = penalty(k_c, cmax, dmax, depth, rate)
                 fx, fy, fz = f * wnx, f * wny, f * wnz
-                _add_force(zs, i, qx, qy, qz, fx, fy, fz)
+                add_force(zs, i, qx, qy, qz, fx, fy, fz)
                 ww[k, X_FW] -= fx
                 ww[k, X_FW + 1] -= fy
                 ww[k, X_FW + 2] -= fz
@@ -550,7 +564,7 @@ def ground_contacts(model, terrain, ws, x, dt):
                     m += 1
                     continue
                 px, py, pz = qx[m] - x[o], qy[m] - x[o + 1], qz[m] - x[o + 2]
-                vx, vy, vz = _point_velocity(x, o, zs, i, px, py, pz)
+                vx, vy, vz = point_velocity(x, o, zs, i, px, py, pz)
                 vn = vx * nx + vy * ny + vz * nz
                 f = penalty(k_g, cmax, dmax, depth, -vn)
                 # Tangent axes: the shoe's x projected on the ground, and n x t1.
@@ -563,7 +577,7 @@ def ground_contacts(model, terrain, ws, x, dt):
                 v1 = vx * t1x + vy * t1y + vz * t1z
                 v2 = vx * t2x + vy * t2y + vz * t2z
                 f1, f2 = elastic_plastic_friction(x, aidx, mu * f, v1, v2, dt, kt, ct)
-                _add_force(zs, i, px, py, pz, f * nx + f1 * t1x + f2 * t2x,
+                add_force(zs, i, px, py, pz, f * nx + f1 * t1x + f2 * t2x,
                            f * ny + f1 * t1y + f2 * t2y, f * nz + f1 * t1z + f2 * t2z)
                 normal_sum += f
                 zs[i, Z_GROUND] += f

@@ -3,7 +3,7 @@ its build build/segmented.py. Every wheel of the side (sprocket, road wheels, id
 rollers) meets the shoes; the shoes alone meet the ground."""
 FACTITIOUS = False
 SEGMENTED = True
-SUPPORTS = {"planar": True, "deformable": False}
+SUPPORTS = {"planar": True, "deformable": True}
 
 
 def planes(contact) -> int:
