@@ -25,8 +25,11 @@ def _ride(case, step, duration):
 
 @pytest.mark.parametrize("case, duration", [
     pytest.param("hsv50_ride_segmented", 8.0, marks=pytest.mark.xfail(strict=True, reason=(
-        "segmented track: halving the step moves mean speed and rms pitch by under 2 % but the "
-        "peak tensioner force by 3.4 % (57.0 vs 59.0 kN)"))),
+        "segmented track: at the bench step (0.33 ms, 98 % of the stable limit) the hsv50 pin "
+        "chain's tensioner force runs high: over seed 000's 35 s its mean, 99th percentile and "
+        "peak are 1.6 %, 3.7 % and 5.7 % above the half step's (36.4 / 52.5 / 61.1 kN against "
+        "35.8 / 50.7 / 57.8), while the half and quarter steps agree within 1.7 % and mean speed "
+        "and rms pitch agree within 0.4 % at every step: the converged step is ~0.17 ms"))),
     ("m113_iso_d_segmented", 5.0),
 ])
 def test_halving_the_step_changes_the_ride_by_under_2_percent(case, duration):

@@ -131,10 +131,6 @@ def test_a_parked_vehicle_does_not_creep_on_a_slope():
     assert abs(x[-1] - x[0]) < 8e-3
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "segmented track: farm40 on flat rigid ground runs ~5 % faster than its chain's pitch-line "
-    "speed (slip -0.056), the soft derived bushings stretching the bottom run; seed 003 reports "
-    "+10 % (against omega (r + thickness)); expected |slip| < 0.05 on the flat"))
 def test_farm40_slips_more_on_a_slope_than_on_the_flat():
     # Farming vehicle paper, section 3.1: slip about 10 % on flat ground, about 20 % on 20 deg.
     from grouser.spec.io import load_scenario
@@ -148,12 +144,13 @@ def test_farm40_slips_more_on_a_slope_than_on_the_flat():
     slope = (x > 8.0) & (x < 16.0)
     s_flat = r["left.slip"][flat].mean()
     s_slope = r["left.slip"][slope].mean()
-    # Slip here is against the chain's pitch-line speed (omega times the pin circle's radius):
-    # on rigid flat ground it is within a few per cent of zero (the rubber chain's stretch moves
-    # it either way); seed 003's ~10 % is against omega (r + track thickness). On the slope the
-    # drawbar load makes it clearly larger.
+    # Slip here is against the chain's own speed, omega N p / (2 pi): a chain that neither
+    # stretches nor slides scores 0, so on rigid flat ground it is within a few per cent of zero
+    # (the bottom run's stretch and its creep over the ground as the wheels pass). Seed 003's
+    # ~10 % is against omega (r + track thickness), which for this geometry reads ~25 % with no
+    # slip at all, so only its rise from flat to 20 deg, ~10 points, compares: at least half.
     assert abs(s_flat) < 0.05
-    assert s_slope > s_flat + 0.03
+    assert s_slope > s_flat + 0.05
 
 
 @pytest.mark.parametrize("vehicle, step, duration", [("farm40", 0.00018, 6.0), ("m113", 0.0003, 4.0)])

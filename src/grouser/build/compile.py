@@ -175,8 +175,9 @@ def compile_scenario(scenario, track) -> Built:
         wheel_range[si] = (side_start[si], len(wheel["radius"]) - side_start[si])
         side_par["J"][si] = J
         if segmented:
-            # Track speed of a chain on the sprocket: omega times the pin circle's radius.
-            side_par["r_eff"][si] = seg.pitch_radius(a)
+            # Track speed of a chain on the sprocket: N pitches a revolution, omega N p / (2 pi)
+            # (a little under omega times the pin circle's radius, the chain's polygon).
+            side_par["r_eff"][si] = seg.chain_speed_radius(a)
             side_par["rr"][si] = 0.0
 
     mH, cH, IH = hull.body()

@@ -49,7 +49,7 @@ S_MU = 4
 S_S0 = 5              # friction anchor slip distance
 S_TAU = 6             # friction anchor damping time
 S_RR = 7              # rolling resistance coefficient
-S_REFF = 8            # sprocket radius + track thickness
+S_REFF = 8            # track speed / sprocket speed: sprocket radius + track thickness (massless), N p / 2 pi (segmented)
 S_J = 9               # drive inertia about the sprocket axle
 S_START = 10          # first wheel row of this side
 S_COUNT = 11          # number of wheels
@@ -173,7 +173,9 @@ X_CW = 18             # 3: centre, world (segmented)
 X_VW = 21             # 3: velocity, world
 X_FW = 24             # 3: force from the shoes, world
 X_SINK = 27           # soft soil: sinkage under the wheel (massless), m
-KWHEEL = 28
+X_LO = 28             # segmented: hull-frame x range where shoes may meet the wheel (broad phase)
+X_HI = 29
+KWHEEL = 30
 
 # Workspace.samples (KSAMP, max_samples): the terrain polyline of one track plane.
 P_U = 0

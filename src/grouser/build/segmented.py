@@ -93,7 +93,9 @@ def defaults(a, weight, nsides, n_roadwheels):
     t = a.track
     sg = t.segmented
     m = t.shoe_mass
-    tension = DESIGN_TENSION * weight
+    # Per track as in the full vehicle: the planar half-vehicle (one side) weighs half, and its
+    # chain is the same chain.
+    tension = DESIGN_TENSION * weight * 2.0 / nsides
     kb = tension / BUSHING_STRETCH
     loop = belt_geometry(a)
     # Shoes on the ground: the bottom run, between the lowest points of the front and rear wheels.
@@ -243,6 +245,12 @@ def _tooth_phase(pins, sp, rp, n, chord):
 def pitch_radius(a):
     """Radius of the sprocket's pin circle: pins a pitch apart seated in every tooth gap."""
     return a.track.pitch / (2.0 * math.sin(math.pi / a.sprocket.teeth))
+
+
+def chain_speed_radius(a):
+    """Track speed over sprocket speed of a chain that does not skip teeth: N pitches pass each
+    revolution, N p / (2 pi)."""
+    return a.track.pitch * a.sprocket.teeth / (2.0 * math.pi)
 
 
 def rim_radius(a):

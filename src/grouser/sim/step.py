@@ -20,7 +20,7 @@ from ..chassis.suspension import suspension_forces
 from ..soil.grid import grid_follow
 from ..track.massless import massless_forces
 from ..track.massless_soil import massless_soil_forces
-from ..track.segmented import integrate_shoes, segmented_forces, shoes_diverged
+from ..track.segmented import integrate_shoes, segmented_forces
 from .drive import drive_speeds, drive_torques, profile_value
 from .recorder import record
 
@@ -124,7 +124,8 @@ def running_gear_forces(model, ws, x, settle):
 
 @njit(inline="always")
 def integrate(model, ws, x, dt, mask):
-    """Semi-implicit Euler: v += a dt, then q += v dt with the new v; quaternion on the group."""
+    """Semi-implicit Euler: v += a dt, then q += v dt with the new v; quaternion on the group.
+    Returns the first diverging shoe (integrate_shoes), else -1."""
     lay = model.layout
     nl = lay[I_NLINK]
     ov, oq, oqd = lay[I_V], lay[I_Q], lay[I_QD]
@@ -145,15 +146,15 @@ def integrate(model, ws, x, dt, mask):
     od = lay[I_DRIVE]
     for s in range(2):
         x[od + s] += x[od + 2 + s] * dt
-    if lay[I_NSHOE] > 0:
-        integrate_shoes(model, ws, x, dt)
+    bad = integrate_shoes(model, ws, x, dt) if lay[I_NSHOE] > 0 else -1
     x[lay[I_TIME]] += dt
+    return bad
 
 
 @njit(inline="always")
-def _diverged(model, x):
+def _diverged(model, x, bad_shoe):
     """-2 if fine, -1 for the hull, j for link j, nlink + i for shoe i, when a velocity is not
-    finite or absurd."""
+    finite or absurd (the shoes' found while integrating them)."""
     lay = model.layout
     for i in range(6):
         if not (abs(x[lay[I_V] + i]) < 1e3):
@@ -161,10 +162,8 @@ def _diverged(model, x):
     for j in range(lay[I_NLINK]):
         if not (abs(x[lay[I_QD] + j]) < 1e3):
             return j
-    if lay[I_NSHOE] > 0:
-        i = shoes_diverged(model, x)
-        if i >= 0:
-            return lay[I_NLINK] + i
+    if bad_shoe >= 0:
+        return lay[I_NLINK] + bad_shoe
     return -2
 
 
@@ -200,9 +199,9 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
         if (ws.counter[0] % rec_every) == 0 and rec_index < out.shape[0]:
             record(model, ws, x, out[rec_index], poses[rec_index])
             rec_index += 1
-        integrate(model, ws, x, dt, mask)
+        bad_shoe = integrate(model, ws, x, dt, mask)
         ws.counter[0] += 1
-        bad = _diverged(model, x)
+        bad = _diverged(model, x, bad_shoe)
         if bad > -2:
             return DIVERGED, n + 1, rec_index, bad
     return OK, nsteps, rec_index, -2

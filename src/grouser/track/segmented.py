@@ -40,9 +40,9 @@ from ..build.layout import (ROLE_ROADWHEEL, W_ROLE, C_CB, C_CG, C_CR, C_CW, C_DM
                             C_I, C_KB, C_KG, C_KR, C_KW, C_MASS, C_MU, C_N, C_NPT, C_PHASE, C_PIN_FRICTION,
                             C_PIN_R, C_PTS, C_PITCH_R, C_REACH, C_RIM, C_KT, C_CT, C_SETTLE, C_SPROCKET, C_TEETH, C_THETA0,
                             C_TOOTH_HALF, C_TOOTH_ROOT, C_TOOTH_TIP, C_WHEEL_FIRST, C_WHEEL_N, C_WIDTH, I_DRIVE,
-                            I_GANCHOR, I_NSHOE, I_PLANAR, I_SHOE, NSHOESTATE, P_QGX, P_QGY, P_QH, P_QX,
+                            I_GANCHOR, I_PLANAR, I_SHOE, NSHOESTATE, P_QGX, P_QGY, P_QH, P_QX,
                             P_QY, P_QZ, R_HULL, SH_POS, SH_QUAT, SH_VEL, SH_W, W_RADIUS, X_C, X_CW, X_F,
-                            X_FW, X_LOAD, X_V, X_VW, Y_NORMAL, Y_PULL, Y_TEETH, Z_BUSH, Z_F, Z_R, Z_T,
+                            X_FW, X_HI, X_LO, X_LOAD, X_V, X_VW, Y_NORMAL, Y_PULL, Y_TEETH, Z_BUSH, Z_F, Z_R, Z_T,
                             Z_TOOTH, Z_GROUND, Z_WW, S_REFF, V_FHULL)
 from ..build.layout import I_SOIL
 from ..contact.friction import elastic_plastic_friction
@@ -301,17 +301,21 @@ def wheel_contacts(model, ws, x):
         w0, nw = int(ch[C_WHEEL_FIRST]), int(ch[C_WHEEL_N])
         ksp = int(ch[C_SPROCKET])
         half_w2 = 0.25 * ch[C_WIDTH] * ch[C_WIDTH]
+        # Broad phase along the hull's x: each wheel's reach, once a step.
+        for k in range(w0, w0 + nw):
+            lim = (ch[C_RIM] if k == ksp else model.wheel[k, W_RADIUS]) + reach + h_g
+            ww[k, X_LO] = ww[k, X_C] - lim
+            ww[k, X_HI] = ww[k, X_C] + lim
         for i in range(first, first + n):
             o = o0 + NSHOESTATE * i
             R9 = zs[i, Z_R:Z_R + 9]
             px, py, pz = x[o], x[o + 1], x[o + 2]
-            # Broad phase along the hull's x first: one product against each wheel's hull-frame x.
             hx = Rh[0, 0] * (px - x[0]) + Rh[1, 0] * (py - x[1]) + Rh[2, 0] * (pz - x[2])
             for k in range(w0, w0 + nw):
+                if hx < ww[k, X_LO] or hx > ww[k, X_HI]:
+                    continue
                 r = ch[C_RIM] if k == ksp else model.wheel[k, W_RADIUS]
                 lim = r + reach + h_g
-                if abs(hx - ww[k, X_C]) > lim:
-                    continue
                 ex = ww[k, X_CW] - px
                 ey = ww[k, X_CW + 1] - py
                 ez = ww[k, X_CW + 2] - pz
@@ -411,6 +415,9 @@ def sprocket_teeth(model, ws, x):
         gap = 2.0 * math.pi / nteeth
         ccx, ccy, ccz = ww[k, X_CW], ww[k, X_CW + 1], ww[k, X_CW + 2]
         omega = x[od + 2 + s]
+        rho_hi2 = (tip + pin_r) ** 2
+        cos_gap, sin_gap = math.cos(gap), math.sin(gap)
+        rho_lo2 = max(root - pin_r, 0.0) ** 2
         torque = 0.0
         for i in range(first, first + n):
             o = o0 + NSHOESTATE * i
@@ -422,8 +429,8 @@ def sprocket_teeth(model, ws, x):
             # Into hull axes: the sprocket plane is the hull's x-z plane.
             hx = R[0, 0] * ex + R[1, 0] * ey + R[2, 0] * ez
             hz = R[0, 2] * ex + R[1, 2] * ey + R[2, 2] * ez
-            rho = math.sqrt(hx * hx + hz * hz)
-            if rho > tip + pin_r or rho < root - pin_r:
+            rho2 = hx * hx + hz * hz
+            if rho2 > rho_hi2 or rho2 < rho_lo2:
                 continue
             # The teeth guide the chain sideways too: a seated pin pushed back once it has moved
             # more than the guide clearance off the sprocket's plane.
@@ -439,10 +446,17 @@ def sprocket_teeth(model, ws, x):
             beta = math.atan2(-hz, hx)
             m = math.floor((beta - phase) / gap)
             tooth = phase + (m + 0.5) * gap
+            c0, s0 = math.cos(tooth), math.sin(tooth)
+            # The other tooth beside the pin: one gap behind or ahead (angle addition).
+            sg = -sin_gap if beta - phase - m * gap < 0.5 * gap else sin_gap
+            c1, s1 = c0 * cos_gap - s0 * sg, s0 * cos_gap + c0 * sg
             for side in range(2):
-                th = tooth if side == 0 else (tooth - gap if beta - phase - m * gap < 0.5 * gap else tooth + gap)
-                # Tooth flank: the radial segment at angle th from root to tip, thickness 2 half.
-                ux, uz = math.cos(th), -math.sin(th)
+                # Tooth flank: the radial segment at the tooth's angle from root to tip,
+                # thickness 2 half.
+                if side == 0:
+                    ux, uz = c0, -s0
+                else:
+                    ux, uz = c1, -s1
                 along = hx * ux + hz * uz
                 t = along
                 if t < root:
@@ -615,62 +629,69 @@ def segmented_forces(model, terrain, ws, x, dt, settle):
 
 @njit
 def integrate_shoes(model, ws, x, dt):
-    """Semi-implicit Euler for every shoe: Newton and Euler equations, then positions."""
+    """Semi-implicit Euler for every shoe: Newton and Euler equations, then positions. Returns
+    the index of the first shoe whose new velocity is not finite or absurd (divergence), else -1:
+    checked here, while the velocities are in registers, instead of in a second pass."""
     lay = model.layout
     o0 = lay[I_SHOE]
     planar = lay[I_PLANAR] != 0
     zs = ws.shoe
+    bad = -1
     for s in range(2):
         ch = model.chain[s]
         first, n = int(ch[C_FIRST]), int(ch[C_N])
         inv_m = 1.0 / ch[C_MASS]
         Ix, Iy, Iz = ch[C_I], ch[C_I + 1], ch[C_I + 2]
+        h = 0.5 * dt
         for i in range(first, first + n):
             o = o0 + NSHOESTATE * i
-            R9 = zs[i, Z_R:Z_R + 9]
-            for k in range(3):
-                x[o + SH_VEL + k] += zs[i, Z_F + k] * inv_m * dt
-            # Torque into the body frame; Euler's equations I dw/dt = T - w x I w.
-            tx, ty, tz = zs[i, Z_T], zs[i, Z_T + 1], zs[i, Z_T + 2]
-            bx = R9[0] * tx + R9[3] * ty + R9[6] * tz
-            by = R9[1] * tx + R9[4] * ty + R9[7] * tz
-            bz = R9[2] * tx + R9[5] * ty + R9[8] * tz
-            wx, wy, wz = x[o + SH_W], x[o + SH_W + 1], x[o + SH_W + 2]
-            wx += (bx - (Iz - Iy) * wy * wz) / Ix * dt
-            wy += (by - (Ix - Iz) * wz * wx) / Iy * dt
-            wz += (bz - (Iy - Ix) * wx * wy) / Iz * dt
+            vx = x[o + SH_VEL] + zs[i, Z_F] * inv_m * dt
+            vz = x[o + SH_VEL + 2] + zs[i, Z_F + 2] * inv_m * dt
+            qw, qx, qy, qz = x[o + SH_QUAT], x[o + SH_QUAT + 1], x[o + SH_QUAT + 2], x[o + SH_QUAT + 3]
             if planar:
-                wx = 0.0
-                wz = 0.0
-                x[o + SH_VEL + 1] = 0.0
+                # Motion in the x-z plane: the shoe turns about y only, so Euler's equations
+                # and the quaternion (w, 0, y, 0) reduce to their y parts.
+                vy = 0.0
+                wx = wz = 0.0
+                # Body y is world y: the torque about it is the world one.
+                wy = x[o + SH_W + 1] + zs[i, Z_T + 1] / Iy * dt
+                nw = qw - h * qy * wy
+                ny = qy + h * qw * wy
+                inv = 1.0 / math.sqrt(nw * nw + ny * ny)
+                x[o + SH_QUAT] = nw * inv
+                x[o + SH_QUAT + 2] = ny * inv
+            else:
+                vy = x[o + SH_VEL + 1] + zs[i, Z_F + 1] * inv_m * dt
+                R9 = zs[i, Z_R:Z_R + 9]
+                # Torque into the body frame; Euler's equations I dw/dt = T - w x I w.
+                tx, ty, tz = zs[i, Z_T], zs[i, Z_T + 1], zs[i, Z_T + 2]
+                bx = R9[0] * tx + R9[3] * ty + R9[6] * tz
+                by = R9[1] * tx + R9[4] * ty + R9[7] * tz
+                bz = R9[2] * tx + R9[5] * ty + R9[8] * tz
+                wx, wy, wz = x[o + SH_W], x[o + SH_W + 1], x[o + SH_W + 2]
+                wx += (bx - (Iz - Iy) * wy * wz) / Ix * dt
+                wy += (by - (Ix - Iz) * wz * wx) / Iy * dt
+                wz += (bz - (Iy - Ix) * wx * wy) / Iz * dt
+                # q += q (0, w) dt / 2, renormalized: a shoe turns at most ~0.01 rad a step,
+                # where this is as good as the exponential and a third of its cost.
+                nw = qw - h * (qx * wx + qy * wy + qz * wz)
+                nx = qx + h * (qw * wx + qy * wz - qz * wy)
+                ny = qy + h * (qw * wy - qx * wz + qz * wx)
+                nz = qz + h * (qw * wz + qx * wy - qy * wx)
+                inv = 1.0 / math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
+                x[o + SH_QUAT] = nw * inv
+                x[o + SH_QUAT + 1] = nx * inv
+                x[o + SH_QUAT + 2] = ny * inv
+                x[o + SH_QUAT + 3] = nz * inv
+            x[o + SH_VEL] = vx
+            x[o + SH_VEL + 1] = vy
+            x[o + SH_VEL + 2] = vz
             x[o + SH_W] = wx
             x[o + SH_W + 1] = wy
             x[o + SH_W + 2] = wz
-            for k in range(3):
-                x[o + SH_POS + k] += x[o + SH_VEL + k] * dt
-            # q += q (0, w) dt / 2, renormalized: a shoe turns at most ~0.01 rad a step, where
-            # this is as good as the exponential and a third of its cost.
-            h = 0.5 * dt
-            qw, qx, qy, qz = x[o + SH_QUAT], x[o + SH_QUAT + 1], x[o + SH_QUAT + 2], x[o + SH_QUAT + 3]
-            nw = qw - h * (qx * wx + qy * wy + qz * wz)
-            nx = qx + h * (qw * wx + qy * wz - qz * wy)
-            ny = qy + h * (qw * wy - qx * wz + qz * wx)
-            nz = qz + h * (qw * wz + qx * wy - qy * wx)
-            inv = 1.0 / math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
-            x[o + SH_QUAT] = nw * inv
-            x[o + SH_QUAT + 1] = nx * inv
-            x[o + SH_QUAT + 2] = ny * inv
-            x[o + SH_QUAT + 3] = nz * inv
-
-
-@njit
-def shoes_diverged(model, x):
-    """Index of the first shoe whose velocity is not finite or absurd, else -1."""
-    lay = model.layout
-    o0 = lay[I_SHOE]
-    for i in range(lay[I_NSHOE]):
-        o = o0 + NSHOESTATE * i
-        for k in range(6):
-            if not (abs(x[o + SH_VEL + k]) < 1e3):
-                return i
-    return -1
+            x[o + SH_POS] += vx * dt
+            x[o + SH_POS + 1] += vy * dt
+            x[o + SH_POS + 2] += vz * dt
+            if bad < 0 and not (abs(vx) + abs(vy) + abs(vz) + abs(wx) + abs(wy) + abs(wz) < 1e3):
+                bad = i
+    return bad

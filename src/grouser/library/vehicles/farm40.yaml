@@ -84,8 +84,12 @@ tracks:
         stiction_displacement: 0.01
         rolling_resistance: 0.03
       segmented:
-        # Seed 003 Table 1's bushings (header) throw the chain off in a pivot turn here (their
-        # soft twisting, 573 N m/rad, on 3.5 kg links); the segmented track uses the derived
-        # defaults (build/segmented.py) with the rubber band's bending stiffness of Table 1.
+        # Seed 003 Table 1: translational stiffness 1e4 N/mm in every direction (the derived
+        # default, sized for 10 % of the weight, stretched the bottom run 3 % under the 5100 N
+        # slider and the vehicle ran that much faster than its chain). Its twisting stiffness
+        # (1e4 N mm/deg = 573 N m/rad) threw the chain off in a pivot turn on these 3.5 kg
+        # links, so twisting and yawing keep the derived 8.3e3 N m/rad; about the pin, the
+        # rubber band's bending stiffness of Table 1 (200 N mm/deg).
+        bushing_stiffness: [1.0e7, 1.0e7, 1.0e7]
         rotational_stiffness: [8.3e3, 11.46, 8.3e3]
   right: mirror
