@@ -21,8 +21,8 @@ def test_step_larger_than_dt_max_is_refused_naming_the_stiffest_element():
     assert e.value == pytest.approx(step)
     msg = str(e)
     assert "stiffest element" in msg
-    # The M113's stiffest element is a road wheel's ground contact (all ten share one kappa).
-    assert "roadwheel" in msg and "ground contact" in msg
+    # The M113's stiffest element is a road wheel's contact (all ten share one kappa).
+    assert "roadwheel" in msg and "contact" in msg and "kg" in msg
     assert f"{dt_max:.3g}" in msg
 
 
@@ -46,10 +46,11 @@ def test_unknown_track_model_names_the_field():
     assert "massless" in str(info.value)
 
 
-def test_track_model_not_built_yet_is_a_spec_error_not_a_crash():
+def test_unknown_track_model_is_a_spec_error_listing_the_models():
     with pytest.raises(grouser.SpecError) as info:
-        grouser.simulate(_scenario(track_model="segmented"))
+        grouser.simulate(_scenario(track_model="tracked"))
     assert info.value.path == "track_model"
+    assert all(m in str(info.value) for m in ("wheeled", "massless", "segmented"))
 
 
 @pytest.fixture(scope="module")

@@ -66,16 +66,22 @@ def test_ground_carries_the_whole_weight(m113_static):
 
 def test_static_wheel_loads_match_the_massless_model():
     # The ground force under each road wheel (shoes assigned to the nearest wheel) against the
-    # massless model's wheel loads. The totals agree; wheel by wheel the chain's tension (pulling
-    # the hull down at the sprocket and idler, and the end wheels up at the ramps, which the
-    # massless model has no tension to do) moves load between wheels: the inner wheels agree
-    # within 12 % (measured: up to 10 % on the M113, 9 % on the hsv50 with its 10 %-of-weight
-    # pre-tension), short of the 5 %.
+    # massless model's wheel loads, with the massless track given the static tension the chain
+    # settled at (track.massless.pretension, its pull T (d_out - d_in) on every wheel the belt
+    # wraps): the tension pulls the hull down at the sprocket and idler and the end wheels up at
+    # the ramps, which a massless track without it has no tension to do (the end wheels then
+    # differed by 13-18 %). Wheel by wheel the hsv50 agrees within 5 % (measured within 3 %); on
+    # the M113, ~4.3 pitches between wheels, the nearest-wheel split of 18 kg shoes leaves wheel
+    # 3 at ~6 % (a smoother split moves the error between wheels, not away), so 7 % there.
     from grouser.chassis.rotation import quat_to_matrix
 
-    for name, planar, tol in (("hsv50", True, 0.12), ("m113", False, 0.12)):
+    for name, planar, tol in (("hsv50", True, 0.05), ("m113", False, 0.07)):
         rs = run(name, planar=planar, step=0.0003, duration=0.3)
-        rm = run(name, planar=planar, step=0.002, duration=0.3, track_model="massless")
+        spans = [c for c in rs.channels if c.startswith("left.span.") and c.endswith(".tension")]
+        T = float(np.median([rs[c][-1] for c in spans]))
+        sides = ("left",) if planar else ("left", "right")
+        pre = {f"vehicle.tracks.{side}.track.massless.pretension": T for side in sides}
+        rm = run(name, planar=planar, step=0.002, duration=0.3, track_model="massless", overrides=pre)
         hp = hull_frame_shoes(rs)
         n = shoe_count(rs)
         g = np.array([rs[f"left.shoe{k}.ground.force"][-1] for k in range(1, n + 1)])
@@ -89,7 +95,7 @@ def test_static_wheel_loads_match_the_massless_model():
         part = np.array([g[near == k].sum() for k in range(len(wheels))])
         massless = np.array([rm[f"{w}.load"][-1] for w in wheels])
         assert part.sum() == pytest.approx(massless.sum(), rel=0.02)
-        np.testing.assert_allclose(part[1:-1], massless[1:-1], rtol=tol)
+        np.testing.assert_allclose(part, massless, rtol=tol)
 
 
 def test_drop_onto_a_plane_settles_with_a_flat_bottom_span():

@@ -342,6 +342,13 @@ def compile_scenario(scenario, track) -> Built:
         row[L.W_RADIUS] = wheel["radius"][k]
         row[L.W_C0:L.W_C0 + 3] = wheel["c0"][k]
         row[L.W_ACTIVE] = wheel["active"][k]
+    if getattr(track, "FACTITIOUS", False):       # the massless track (not wheeled, not segmented)
+        for si, a in enumerate(sides):
+            pulls = pretension_pulls(a)
+            for k in range(nw):
+                short = wheel["name"][k].split(".", 1)[1]
+                if wheel["side"][k] == si and short in pulls:
+                    wheel_arr[k, L.W_PULL:L.W_PULL + 2] = pulls[short]
     side_arr = np.zeros((2, L.NSIDE))
     for si in range(2):
         row = side_arr[si]
@@ -433,3 +440,27 @@ def _hull_box(wheel):
     ys = [c[1] for c in wheel["c0"]]
     zs = [c[2] for c in wheel["c0"]]
     return [min(xs), max(xs), min(ys), max(ys), max(zs), max(zs) + 0.6 * (max(xs) - min(xs)) / 4]
+
+
+def pretension_pulls(a) -> dict:
+    """{wheel name: (x, z)} pull of the track's static pre-tension T (track.massless.pretension)
+    on each wheel of the design belt, T (d_i - d_{i-1}) (spec/derived.py loop_geometry): a
+    self-equilibrated set on the running gear that lifts the end road wheels at the ramps and
+    pulls the sprocket and idler in. Support rollers, lumped in the hull here, pass theirs to the
+    sprocket and the idler by the lever rule (the same force and moment on the hull)."""
+    T = a.track.massless.pretension
+    if not T:
+        return {}
+    g = belt_geometry(a)
+    names, dirs = g["names"], g["directions"]
+    out = {n: [T * (dirs[i][0] - dirs[i - 1][0]), T * (dirs[i][1] - dirs[i - 1][1])]
+           for i, n in enumerate(names)}
+    xs, xi = a.sprocket.position[0], a.idler.position[0]
+    circles = dict(zip(names, g["loop"]))
+    for n in [n for n in out if n.startswith("roller")]:
+        fx, fz = out.pop(n)
+        w = (circles[n].x - xs) / (xi - xs)
+        out["sprocket"][0] += fx
+        out["sprocket"][1] += (1.0 - w) * fz
+        out["idler"][1] += w * fz
+    return {n: tuple(v) for n, v in out.items()}

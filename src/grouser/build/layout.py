@@ -38,7 +38,8 @@ W_LINK = 2            # link index, -1 when fixed to the hull
 W_RADIUS = 3
 W_C0 = 4              # 3: centre when fixed to the hull
 W_ACTIVE = 7          # takes ground contact in this track model
-NWHEEL = 8
+W_PULL = 8            # 2: (x, z) static pull of the track's pre-tension on the wheel, hull frame (massless)
+NWHEEL = 10
 
 # Model.side (2, NSIDE): per track.
 S_Y = 0               # lateral position of the track plane

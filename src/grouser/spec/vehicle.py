@@ -173,6 +173,9 @@ class MasslessContact(Spec):
         0.01, description="tangential displacement at which the friction anchor slides, m")
     rolling_resistance: Annotated[float, Field(ge=0)] = Field(
         0.03, description="internal track resistance as a fraction of the load carried (sprocket torque)")
+    pretension: Annotated[float, Field(ge=0)] | None = Field(
+        None, description="static track tension, N, whose pull T (d_out - d_in) on each wheel the belt "
+                          "wraps loads the running gear (RobSim's track has none: left out, none)")
     sample_spacing: Annotated[Length, Field(gt=0)] | None = Field(
         None, description="terrain sampling along a track plane, m; default half the shoe pitch, "
                           "at most half the smallest wheel radius")

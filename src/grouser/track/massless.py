@@ -15,6 +15,10 @@ Traction, which RobSim leaves to the vehicle model, acts at each patch as regula
 friction (contact/friction.py) on the slip between the track material - moving at the sprocket's
 speed relative to the hull - and the ground. It is applied to the hull at the patch, since a free
 road wheel passes no tangential load; normal forces go to the wheels and so through the arms.
+
+A static track tension (track.massless.pretension, RobSim's track has none) starts each wheel's
+force at its pull T (d_out - d_in) from the belt (build/compile.py pretension_pulls); the wheel's
+load channel stays the ground's force alone.
 """
 from __future__ import annotations
 
@@ -26,7 +30,7 @@ from ..contact.area_law import flat_force, polyline_overlap
 from ..contact.friction import anchor_friction
 from ..build.layout import (I_ANCHOR, I_FACTITIOUS, I_MAXPATCHES, I_MAXPLANES, I_V, P_QGX, P_QGY,
                             P_QH, P_QX, P_QY, P_QZ, P_U, P_W, R_HULL, S_COUNT, S_HC, S_KAPPA,
-                            S_MU, S_NPLANE, S_S0, S_START, S_TAU, S_Y, V_FHULL, W_ACTIVE, W_RADIUS,
+                            S_MU, S_NPLANE, S_S0, S_START, S_TAU, S_Y, V_FHULL, W_ACTIVE, W_PULL, W_RADIUS,
                             X_C, X_DELTA, X_F, X_LOAD, X_PAIR, X_V, Y_NORMAL, Y_PULL, Y_VT)
 from ..terrain.query import heights_slopes
 
@@ -132,9 +136,11 @@ def massless_forces(model, terrain, ws, state, dt):
     wheel_radius = model.wheel[:, W_RADIUS]
     spacing = model.sample_spacing
     for k in range(ww.shape[0]):
-        ww[k, X_F] = 0.0
+        # The track's static pre-tension on the wheels it wraps (track.massless.pretension); the
+        # load channel stays the ground's force alone.
+        ww[k, X_F] = model.wheel[k, W_PULL]
         ww[k, X_F + 1] = 0.0
-        ww[k, X_F + 2] = 0.0
+        ww[k, X_F + 2] = model.wheel[k, W_PULL + 1]
         ww[k, X_LOAD] = 0.0
     ov = lay[I_V]
     wx, wy, wz = state[ov], state[ov + 1], state[ov + 2]
