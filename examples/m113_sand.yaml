@@ -3,7 +3,7 @@
 # k_phi 1.5284e6, n 1.1; c 1040 Pa, phi 0.4887 rad, K 10 mm; repetitive loading A_u 5.03e8),
 # sprocket speed ramped to 270 deg/s in 1 s and held, 5 s. Massless track by default; the
 # segmented chain (shoe bushing forces, as the paper's Fig. 29) with --track-model segmented
-# and a step the build allows for it (--dt "0.3 ms").
+# and a step the build allows for it (--dt "0.25 ms").
 name: m113_sand
 description: M113 on dry sand, sprocket speed ramped to 270 deg/s in 1 s, 5 s (seed 002 section 5.5)
 vehicle: m113

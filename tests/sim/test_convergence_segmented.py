@@ -3,8 +3,9 @@ seed 000 and the 3-D M113 with both segmented tracks, each holding 15 km/h over 
 class D road at its benchmark step and at half of it.
 
 Halving the step must change the mean speed, the rms pitch and the peak tensioner force by
-under 2 % (issue 3). The runs are shortened to keep the suite fast (the statistics are over the
-window after the 2 s speed ramp).
+under 2 % (issue 3). The runs are the bench cases' own (the M113's 20 s) or seed 000's (the
+hsv50's 35 s): over a few seconds the statistics of a rough-road ride move by a few per cent
+with any perturbation. They are taken after the 2 s speed ramp.
 """
 import numpy as np
 import pytest
@@ -24,13 +25,13 @@ def _ride(case, step, duration):
 
 
 @pytest.mark.parametrize("case, duration", [
-    pytest.param("hsv50_ride_segmented", 8.0, marks=pytest.mark.xfail(strict=True, reason=(
-        "segmented track: at the bench step (0.33 ms, 98 % of the stable limit) the hsv50 pin "
-        "chain's tensioner force runs high: over seed 000's 35 s its mean, 99th percentile and "
-        "peak are 1.6 %, 3.7 % and 5.7 % above the half step's (36.4 / 52.5 / 61.1 kN against "
-        "35.8 / 50.7 / 57.8), while the half and quarter steps agree within 1.7 % and mean speed "
-        "and rms pitch agree within 0.4 % at every step: the converged step is ~0.17 ms"))),
-    ("m113_iso_d_segmented", 5.0),
+    pytest.param("hsv50_ride_segmented", 35.0, marks=pytest.mark.xfail(strict=True, reason=(
+        "segmented track: at the bench step (0.22 ms) over seed 000's 35 s, halving the step "
+        "moves mean speed by 0.01 %, rms pitch by 0.4 % and the mean tensioner force by 0.06 %, "
+        "but its peak by 4.1 % (61.1 against 58.7 kN) and its 99th percentile by 2.9 %: the "
+        "extremes of this rough-road ride move by a few per cent with any perturbation (half "
+        "against quarter step moved the peak 1.7 %)"))),
+    ("m113_iso_d_segmented", 20.0),
 ])
 def test_halving_the_step_changes_the_ride_by_under_2_percent(case, duration):
     step = CASES[case]["step"]

@@ -63,7 +63,7 @@ def test_grid_defaults_come_from_the_vehicle():
     assert n == b.workspace.soil_window[W_NY] and n * 0.077 == pytest.approx(6.14, abs=0.08)
     # Segmented: a third of the pitch. A fixed extent is rounded up to whole cells.
     b = build(_load({"type": "plane", "soil": "dry_sand", "soil_grid": {"extent": [[-5, 5], [-2, 2]]}},
-                    track_model="segmented", step=0.0003))
+                    track_model="segmented", step=0.00025))
     assert b.model.soil_grid[G_DX] == pytest.approx(0.154 / 3)
     assert b.workspace.soil_window[W_NX] == 195 and b.model.layout[I_SOIL_MOVING] == 0
 

@@ -37,7 +37,7 @@ def test_step_above_the_stable_one_names_the_element_and_body():
 
 @pytest.fixture(scope="module")
 def m113_static():
-    return run("m113", step=0.0003, duration=0.3)
+    return run("m113", step=0.00025, duration=0.3)
 
 
 def test_static_tension_balances_the_tensioner(m113_static):
@@ -76,7 +76,7 @@ def test_static_wheel_loads_match_the_massless_model():
     from grouser.chassis.rotation import quat_to_matrix
 
     for name, planar, tol in (("hsv50", True, 0.05), ("m113", False, 0.07)):
-        rs = run(name, planar=planar, step=0.0003, duration=0.3)
+        rs = run(name, planar=planar, step=0.0002, duration=0.3)
         spans = [c for c in rs.channels if c.startswith("left.span.") and c.endswith(".tension")]
         T = float(np.median([rs[c][-1] for c in spans]))
         sides = ("left",) if planar else ("left", "right")
@@ -100,7 +100,7 @@ def test_static_wheel_loads_match_the_massless_model():
 
 def test_drop_onto_a_plane_settles_with_a_flat_bottom_span():
     # Madsen et al. 2010, Fig. 49: dropped on rigid ground, the bottom span comes to rest flat.
-    r = run("m113", planar=True, step=0.0003, duration=2.5, initial={"settle": False, "drop_height": 0.05})
+    r = run("m113", planar=True, step=0.00025, duration=2.5, initial={"settle": False, "drop_height": 0.05})
     n = shoe_count(r)
     z = np.array([r[f"left.shoe{k}.pos.z"][-1] for k in range(1, n + 1)])
     g = np.array([r[f"left.shoe{k}.ground.force"][-1] for k in range(1, n + 1)])
@@ -121,7 +121,7 @@ def test_a_parked_vehicle_does_not_creep_on_a_slope():
     # 10 deg is well below atan(0.8): nothing slips. Released from settling (hull held), the
     # vehicle moves until the chain, the tensioner and the shoes' friction springs carry the
     # slope's pull, then stops: the shoes on the ground must not creep after that.
-    r = run("m113", planar=True, step=0.0003, duration=3.0,
+    r = run("m113", planar=True, step=0.00025, duration=3.0,
             terrain={"type": "plane", "slope": "10 deg"})
     t = r.time
     a, b = np.searchsorted(t, 1.5), len(t) - 1
@@ -142,7 +142,7 @@ def test_farm40_slips_more_on_a_slope_than_on_the_flat():
     from grouser.spec.io import load_scenario
     import grouser
 
-    sc = load_scenario("farm40_slope", overrides={"track_model": "segmented", "step": 0.00018,
+    sc = load_scenario("farm40_slope", overrides={"track_model": "segmented", "step": 0.00016,
                                                  "duration": 16.0, "planar": True})
     r = grouser.simulate(sc)
     t, x = r.time, r["chassis.pos.x"]
@@ -159,7 +159,7 @@ def test_farm40_slips_more_on_a_slope_than_on_the_flat():
     assert s_slope > s_flat + 0.05
 
 
-@pytest.mark.parametrize("vehicle, step, duration", [("farm40", 0.00018, 6.0), ("m113", 0.0003, 4.0)])
+@pytest.mark.parametrize("vehicle, step, duration", [("farm40", 0.00016, 6.0), ("m113", 0.00025, 4.0)])
 def test_pivot_turn_keeps_the_cg_in_place_and_the_shoes_on_their_wheels(vehicle, step, duration):
     # Farming vehicle paper, section 3.2 and Fig. 8: counter-rotating sprockets turn the vehicle
     # about a point near its centre of gravity, within ~100 x 100 mm, and the chain stays on its
@@ -187,7 +187,7 @@ def test_rough_road_at_15_kmh_keeps_every_shoe_on_its_track():
     from grouser.spec.io import load_scenario
     import grouser
 
-    sc = load_scenario("m113_iso_d", overrides={"track_model": "segmented", "step": 0.00033,
+    sc = load_scenario("m113_iso_d", overrides={"track_model": "segmented", "step": 0.00025,
                                                "duration": 3.0, "output_step": 0.02})
     r = grouser.simulate(sc)
     a = load_vehicle("m113").tracks.left
@@ -206,7 +206,7 @@ def test_hydraulic_adjuster_follows_its_set_point():
     # moves the idler until the track carries it.
     ten = {"type": "hydraulic", "set_point": [[0.0, 2.0e4], [0.3, 2.0e4], [0.4, 3.0e4]],
            "stiffness": 0.0, "damping": 1.4e4}
-    r = run("m113", planar=True, step=0.0003, duration=1.2,
+    r = run("m113", planar=True, step=0.00025, duration=1.2,
             overrides={"vehicle.tracks.left.idler.tensioner": ten})
     t = r.time
     f = r["left.tensioner.force"]

@@ -13,7 +13,7 @@ from ._soil import SAND, parked_fixture, soil_scenario, track_closed_form
 
 
 def _scenario(overrides=None):
-    return soil_scenario("segmented", 0.0003, 0.05, overrides)
+    return soil_scenario("segmented", 0.00022, 0.05, overrides)
 
 
 parked = parked_fixture(_scenario)
@@ -60,7 +60,7 @@ def test_3d_m113_drives_seed_002s_run_on_sand_with_every_shoe_on_its_wheels():
     from grouser.bench import SAND_RUN
 
     sc = grouser.load_scenario({"vehicle": "m113", "track_model": "segmented", "terrain": SAND,
-                                "driver": SAND_RUN, "duration": 2.0, "step": 0.0003, "output_step": 0.02})
+                                "driver": SAND_RUN, "duration": 2.0, "step": 0.00025, "output_step": 0.02})
     r = grouser.simulate(sc)
     clear = 0.01       # the M113's guide clearance (the spec default)
     for side in ("left", "right"):

@@ -231,7 +231,8 @@ def compile_scenario(scenario, track) -> Built:
     rigid = [k for k in range(nw) if wheel["active"][k] and wheel["role"][k] == L.ROLE_ROADWHEEL and wheel["link"][k] < 0]
     if segmented:
         for si, a in enumerate(sides):
-            dt_c, what = seg.stable_step(seg_par[si], a, [], STABLE_OMEGA_DT)
+            mu = scenario.terrain.friction if scenario.terrain.friction is not None else a.track.segmented.friction
+            dt_c, what = seg.stable_step(seg_par[si], a, [], STABLE_OMEGA_DT, planar, mu)
             if dt_c < dt_max:
                 dt_max, stiffest = dt_c, f"the {SIDES[si]} track's {what}"
             if soil_k is not None:

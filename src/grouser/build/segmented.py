@@ -147,6 +147,19 @@ def ground_points(t, planar):
     return [(px, py, depth) for px in xs for py in ys]
 
 
+def ground_friction_spring(par, sg, npts, mu):
+    """(stiffness, damping) of a ground point's tangential spring (contact/friction.py
+    elastic_plastic_friction): the point's static share of the weight at the friction limit after
+    the stiction displacement. Damped critically for the point's share of the shoe: the spring
+    regularizes static friction, and its damping is to stop the shoe oscillating on it. (Damped
+    on the massless anchors' time scale instead, ~0.7 of critical for the whole vehicle standing
+    on the springs, it was 4 times critical for the shoe and set an explicit step limit below
+    what the pins allow: a shoe under a wheel rattled in a limit cycle there.)"""
+    mu = max(mu, 0.1)
+    kt = mu * par["share"] / npts / sg.stiction_displacement
+    return kt, 2.0 * math.sqrt(kt * par["mass"] / npts)
+
+
 def chain_row(a, par, shoes, first, sprocket_row, wheel_first, wheel_n, planar, settle_rate, mu) -> np.ndarray:
     """One row of Model.chain; ``shoes`` is design_shoes' result."""
     t, sg = a.track, a.track.segmented
@@ -176,13 +189,7 @@ def chain_row(a, par, shoes, first, sprocket_row, wheel_first, wheel_n, planar, 
     row[L.C_KG] = par["kg"] / len(pts)
     row[L.C_CG] = par["cg"] / len(pts)
     row[L.C_MU] = mu
-    # Tangential spring of a ground point: the point's static share of the weight at the
-    # friction limit after the stiction displacement.
-    n_static = par["share"] / len(pts)
-    row[L.C_KT] = max(mu, 0.1) * n_static / sg.stiction_displacement
-    # Damping time as the massless model's anchors: the whole vehicle standing on its shoes'
-    # friction springs is then ~0.7 of critical (lighter, and the hull rocks on its tracks).
-    row[L.C_CT] = row[L.C_KT] * 1.4 * math.sqrt(sg.stiction_displacement / (max(mu, 0.1) * 9.81))
+    row[L.C_KT], row[L.C_CT] = ground_friction_spring(par, sg, len(pts), mu)
     row[L.C_NPT] = len(pts)
     for i, p in enumerate(pts):
         row[L.C_PTS + 3 * i:L.C_PTS + 3 * i + 3] = p
@@ -389,12 +396,15 @@ def design_shoes(a, y, ds=1e-4):
     return centres, angles, vel, omega, pins, chord, lift
 
 
-def stable_step(par, a, link_mass_of_wheel, stable_omega_dt):
+def stable_step(par, a, link_mass_of_wheel, stable_omega_dt, planar=False, mu=0.8):
     """Largest stable step of one chain from its stiffest modes, and what limits it.
 
-    Shoe modes of a long chain (neighbours in anti-phase): along and across the chain 4K/m; the
-    shoe pitching on its pins' normal stiffness K_z p^2/I_y (+4 K_theta/I, + the ground
-    points); rolling and yawing likewise; the shoe squeezed
+    Shoe modes of a long chain (neighbours in anti-phase): along and across the chain 4K/m (+ the
+    ground's friction springs); the shoe pitching on its pins' normal stiffness K_z p^2/I_y
+    (+4 K_theta/I, + a wheel pressing at the end of its pin line, + the ground points' normal
+    springs at their distance along the shoe and their friction springs at the face's depth: left
+    out, a shoe under a wheel rattled in a limit cycle at the step the pins alone allowed);
+    rolling and yawing likewise; the shoe squeezed
     between a wheel and the ground. Each mode with its damping: semi-implicit Euler on
     m x'' + c x' + k x = 0 is stable while (k/m) dt^2 + 2 (c/m) dt < 4 (a damper shrinks the
     step an undamped oscillator would allow); the margin is that of STABLE_OMEGA_DT."""
@@ -407,13 +417,20 @@ def stable_step(par, a, link_mass_of_wheel, stable_omega_dt):
     crx, cry, crz = par["cr"]
     kw, cw, kg, cg = par["kw"], par["cw"], par["kg"], par["cg"]
     p = t.pitch
-    xg = 0.225 * p if t.segmented.ground_points[0] > 1 else 0.0
+    pts = ground_points(t, planar)
+    kt, ct = ground_friction_spring(par, t.segmented, len(pts), mu)
+    kg_pt, cg_pt = kg / len(pts), cg / len(pts)
+    x2 = sum(px * px for px, _, _ in pts)
+    z2 = sum(pz * pz for _, _, pz in pts)
+    hp2 = 0.25 * p * p
     modes = [
-        (4 * kx, 4 * cx, m, f"bushing stretch along the chain ({kx:.3g} N/m) on the {m:.3g} kg shoe"),
+        (4 * kx + kt * len(pts), 4 * cx + ct * len(pts), m,
+         f"bushing stretch along the chain ({kx:.3g} N/m) on the {m:.3g} kg shoe"),
         (4 * ky, 4 * cy, m, f"bushing lateral stiffness ({ky:.3g} N/m) on the {m:.3g} kg shoe"),
         (4 * kz + kw + kg, 4 * cz + cw + cg, m,
          f"bushing normal stiffness ({kz:.3g} N/m) and the wheel and ground contacts on the {m:.3g} kg shoe"),
-        (kz * p * p + 4 * kry + kg * xg ** 2, cz * p * p + 4 * cry + cg * xg ** 2, iy,
+        (kz * p * p + 4 * kry + kw * hp2 + kg_pt * x2 + kt * z2,
+         cz * p * p + 4 * cry + cw * hp2 + cg_pt * x2 + ct * z2, iy,
          f"shoe pitching on its bushings ({kz:.3g} N/m at the pins) with inertia {iy:.3g} kg m^2"),
         (4 * krx, 4 * crx, ix, f"shoe twisting on its bushings ({krx:.3g} N m/rad) with inertia {ix:.3g} kg m^2"),
         (ky * p * p + 4 * krz, cy * p * p + 4 * crz, iz,

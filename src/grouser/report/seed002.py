@@ -182,7 +182,7 @@ def sand_scenario(ctx) -> tuple[dict, bool]:
 
     sand = "m113_sand" in library_names("scenarios")
     data = ctx.scenario("m113_sand" if sand else "m113_flat", track_model="segmented", planar=True,
-                        step="0.3 ms", output_step="5 ms", duration=ctx.pick(5.0, 1.5))     # as the study
+                        step="0.25 ms", output_step="5 ms", duration=ctx.pick(5.0, 1.5))     # as the study
     return data, sand
 
 

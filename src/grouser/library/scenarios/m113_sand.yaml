@@ -3,7 +3,7 @@
 # 270 deg/s in 1 s and held, 5 s; the paper reports the forward velocity (Fig. 24) and the force
 # of one shoe's bushing (Fig. 29). Massless track (the sinkage, tractive effort and motion
 # resistance channels); for the bushing force run it with the segmented track:
-#   grouser run m113_sand --track-model segmented --dt "0.3 ms" -o out/sand_segmented
+#   grouser run m113_sand --track-model segmented --dt "0.25 ms" -o out/sand_segmented
 #   grouser plot out/sand_segmented/result.h5 chassis.vel.x left.shoe20.bushing.force
 name: m113_sand
 description: >-

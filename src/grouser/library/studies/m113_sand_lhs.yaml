@@ -15,7 +15,7 @@ scenario: m113_sand
 overrides:
   track_model: segmented
   planar: true
-  step: 0.3 ms
+  step: 0.25 ms
   output_step: 5 ms
   duration: 5 s
   # The library soil dry_sand written out (a study patches paths inside the soil, so here it must be
