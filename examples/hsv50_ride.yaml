@@ -12,5 +12,5 @@ terrain: {type: iso8608, class: D, length: 200 m, width: 4 m, start: -20 m, seed
 driver: {type: speed, target: 15 km/h}
 initial: {speed: 15 km/h}
 duration: 35 s
-step: 0.22 ms
+step: 0.33 ms
 output_step: 5 ms

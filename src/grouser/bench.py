@@ -49,21 +49,21 @@ CASES: dict[str, dict] = {
         "duration": 10.0, "step": 0.004, "output_step": 0.02},
     "hsv50_iso_d_massless": _iso_d_ride("hsv50", "massless", 0.004),
     # Issue 3's targets: seed 000's off-line model (the planar half hsv50, 76 shoes + 20 chassis
-    # bodies) and the full 3-D M113 with both segmented tracks, each at the largest step the
-    # build allows for its stiffest element (the shoe pitching on its bushings), checked
-    # converged by tests/sim/test_convergence.py.
-    "hsv50_ride_segmented": _iso_d_ride("hsv50", "segmented", 0.00022, planar=True),
-    "m113_iso_d_segmented": _iso_d_ride("m113", "segmented", 0.00025),
+    # bodies) and the full 3-D M113 with both segmented tracks, each at 70-75 % of the largest
+    # step the build allows for its stiffest element (the shoe pitching on its bushings),
+    # checked by tests/sim/test_convergence_segmented.py.
+    "hsv50_ride_segmented": _iso_d_ride("hsv50", "segmented", 0.00033, planar=True),
+    "m113_iso_d_segmented": _iso_d_ride("m113", "segmented", 0.0004),
     # Soft soil (issue 4): seed 002's acceleration run on its dry sand (Madsen et al. 2010, section
     # 5.5), the sprocket ramped to 270 deg/s in 1 s. Massless at 5 ms (the build's soil limit for
-    # the M113 is 5.2 ms), 10 s; segmented at the largest step the build allows for its chain
-    # (0.25 ms), the paper's 5 s.
+    # the M113 is 5.2 ms), 10 s; segmented at the M113 ride's step (0.4 ms, 75 % of the chain's
+    # limit), the paper's 5 s.
     "m113_sand_massless": {
         "vehicle": "m113", "track_model": "massless", "terrain": {"type": "plane", "soil": "dry_sand"},
         "driver": SAND_RUN, "duration": 10.0, "step": 0.005, "output_step": 0.02},
     "m113_sand_segmented": {
         "vehicle": "m113", "track_model": "segmented", "terrain": {"type": "plane", "soil": "dry_sand"},
-        "driver": SAND_RUN, "duration": 5.0, "step": 0.00025, "output_step": 0.01},
+        "driver": SAND_RUN, "duration": 5.0, "step": 0.0004, "output_step": 0.01},
     "robot_stairs_massless": {
         "vehicle": "robot", "track_model": "massless",
         "terrain": {"type": "stairs", "start": 1.0, "steps": 4},

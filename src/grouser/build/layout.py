@@ -144,7 +144,9 @@ Z_TOOTH = 18          # 1: tooth force on the front pin
 Z_GROUND = 19         # 1: normal force of the ground on the shoe
 Z_WW = 20             # 3: angular velocity, world axes
 Z_SINK = 23           # 1: soft soil: sinkage of the shoe, m
-KSHOE = 24
+Z_CL = 24             # 1: damping on the shoe's own velocity this step, N s/m (integrated implicitly)
+Z_CR = 25             # 1: and on its own angular velocity, N m s/rad
+KSHOE = 26
 
 # Model.dof (3, 6): free hull DOFs in a run, while settling, and the settling damping.
 D_RUN = 0

@@ -436,6 +436,9 @@ def stable_step(par, a, link_mass_of_wheel, stable_omega_dt, planar=False, mu=0.
         (ky * p * p + 4 * krz, cy * p * p + 4 * crz, iz,
          f"shoe yawing on its bushings ({ky:.3g} N/m) with inertia {iz:.3g} kg m^2"),
     ]
+    # The shoes' own damping is integrated implicitly (track/segmented.py integrate_shoes): it
+    # cannot unsettle them, and their modes' limit is their stiffness's alone.
+    modes = [(k, 0.0, mass, name) for k, _, mass, name in modes]
     for name, m_eff in link_mass_of_wheel:
         modes.append((2 * kw, 2 * cw, m_eff, f"the {name} on the shoes ({2 * kw:.3g} N/m) "
                                                f"with its {m_eff:.3g} kg effective mass"))

@@ -30,6 +30,12 @@ al. (after Shabana): no constraint solve for the chain.
 
 Shoes are integrated by semi-implicit Euler like the chassis: velocities from the forces, then
 positions with the new velocities; rotations on the quaternion group with Euler's equations.
+The damping on a shoe's own velocity (its bushings', and its contacts' while they press) is
+taken at the new velocity, the diagonal of backward Euler in the dampers: the step divides the
+force by m + dt c (and the torque by I + dt c_rot), each kernel adding the c it applies. A shoe's
+dampers are stiff against its 4-32 kg (c dt / m up to ~1): explicit, they halved the stable step
+(build/segmented.py stable_step); this way they cannot unsettle it, at a first-order error
+(halving the hsv50's step from 0.33 ms moves its rms pitch and mean tension by ~1 %).
 """
 from __future__ import annotations
 
@@ -43,7 +49,7 @@ from ..build.layout import (ROLE_ROADWHEEL, W_ROLE, C_CB, C_CG, C_CR, C_CW, C_DM
                             I_GANCHOR, I_PLANAR, I_SHOE, NSHOESTATE, P_QGX, P_QGY, P_QH, P_QX,
                             P_QY, P_QZ, R_HULL, SH_POS, SH_QUAT, SH_VEL, SH_W, W_RADIUS, X_C, X_CW, X_F,
                             X_FW, X_HI, X_LO, X_LOAD, X_V, X_VW, Y_NORMAL, Y_PULL, Y_TEETH, Z_BUSH, Z_F, Z_R, Z_T,
-                            Z_TOOTH, Z_GROUND, Z_WW, S_REFF, V_FHULL)
+                            Z_TOOTH, Z_GROUND, Z_WW, Z_CL, Z_CR, S_REFF, V_FHULL)
 from ..build.layout import I_SOIL
 from ..contact.friction import elastic_plastic_friction
 from ..contact.shoe_point import add_force, point_velocity
@@ -55,14 +61,15 @@ PIN_FRICTION_RATE = 0.05   # rad/s of relative pin rotation over which the pin f
 
 @njit(inline="always")
 def penalty(k, cmax, dmax, d, ddot):
-    """Normal force of a penetration d >= 0 growing at ddot (Madsen et al. 2010, eq. 5.1, e = 1)."""
+    """Normal force of a penetration d >= 0 growing at ddot (Madsen et al. 2010, eq. 5.1, e = 1),
+    and the damping coefficient acting in it (0 where the force would pull and is cut)."""
     if d >= dmax:
         c = cmax
     else:
         u = d / dmax
         c = cmax * u * u * (3.0 - 2.0 * u)
     f = k * d + c * ddot
-    return f if f > 0.0 else 0.0
+    return (f, c) if f > 0.0 else (0.0, 0.0)
 
 
 @njit(inline="always")
@@ -109,6 +116,8 @@ def shoe_kinematics(model, ws, x, settle):
                                        + zs[i, Z_R + 3 * k + 2] * hz)
             zs[i, Z_TOOTH] = 0.0
             zs[i, Z_GROUND] = 0.0
+            zs[i, Z_CL] = 0.0
+            zs[i, Z_CR] = 0.0
             wbx, wby, wbz = x[o + SH_W], x[o + SH_W + 1], x[o + SH_W + 2]
             for k in range(3):
                 zs[i, Z_WW + k] = (zs[i, Z_R + 3 * k] * wbx + zs[i, Z_R + 3 * k + 1] * wby
@@ -129,6 +138,18 @@ def wheels_world(model, ws, x):
             ww[k, X_FW + a] = 0.0
 
 
+@njit(inline="always")
+def _bushing_self_damping(ch, hp):
+    """(translational, rotational) damping one bushing puts on each of its shoes' own motion:
+    its largest translational coefficient, and that at the pin's lever hp plus its largest
+    rotational one (and the pin friction's slope at rest)."""
+    cl = max(ch[C_CB], max(ch[C_CB + 1], ch[C_CB + 2]))
+    cr = cl * hp * hp + max(ch[C_CR], max(ch[C_CR + 1], ch[C_CR + 2]))
+    if ch[C_PIN_FRICTION] > 0.0:
+        cr += ch[C_PIN_FRICTION] / PIN_FRICTION_RATE
+    return cl, cr
+
+
 @njit
 def bushings_planar(model, ws, x):
     """bushings() for the planar half-vehicle: shoes in the x-z plane turning about y only, so
@@ -145,10 +166,15 @@ def bushings_planar(model, ws, x):
         kry, cry = ch[C_KR + 1], ch[C_CR + 1]
         th0 = ch[C_THETA0]
         tf = ch[C_PIN_FRICTION]
+        cl, cr = _bushing_self_damping(ch, hp)
         for i in range(first, first + n):
             j = i + 1 if i + 1 < first + n else first
             oi = o0 + NSHOESTATE * i
             oj = o0 + NSHOESTATE * j
+            zs[i, Z_CL] += cl
+            zs[j, Z_CL] += cl
+            zs[i, Z_CR] += cr
+            zs[j, Z_CR] += cr
             # R = Ry(a): column x is (c, 0, -s).
             ci, si = zs[i, Z_R], -zs[i, Z_R + 6]
             cj, sj = zs[j, Z_R], -zs[j, Z_R + 6]
@@ -198,10 +224,15 @@ def bushings(model, ws, x):
         crx, cry, crz = ch[C_CR], ch[C_CR + 1], ch[C_CR + 2]
         th0 = ch[C_THETA0]
         tf = ch[C_PIN_FRICTION]
+        cl, cr = _bushing_self_damping(ch, hp)
         for i in range(first, first + n):
             j = i + 1 if i + 1 < first + n else first
             oi = o0 + NSHOESTATE * i
             oj = o0 + NSHOESTATE * j
+            zs[i, Z_CL] += cl
+            zs[j, Z_CL] += cl
+            zs[i, Z_CR] += cr
+            zs[j, Z_CR] += cr
             Ri = zs[i, Z_R:Z_R + 9]
             Rj = zs[j, Z_R:Z_R + 9]
             # Front pin of i (+hp along its x) and rear pin of j (-hp along its x), world offsets.
@@ -353,7 +384,9 @@ def wheel_contacts(model, ws, x):
                 vrx = ww[k, X_VW] - vsx
                 vry = ww[k, X_VW + 1] - vsy
                 vrz = ww[k, X_VW + 2] - vsz
-                f = penalty(k_c, cmax, dmax, -gap, -(vrx * wnx + vry * wny + vrz * wnz)) if gap < 0.0 else 0.0
+                f, cn = penalty(k_c, cmax, dmax, -gap, -(vrx * wnx + vry * wny + vrz * wnz)) if gap < 0.0 else (0.0, 0.0)
+                zs[i, Z_CL] += cn + c_g
+                zs[i, Z_CR] += (cn + c_g) * cx * cx
                 rate = vrx * R9[1] + vry * R9[4] + vrz * R9[7]
                 # The rim rolls freely along the shoe but not sideways: friction on the lateral
                 # slip, viscous up to the Coulomb limit (the contact's own damping, so the step
@@ -486,7 +519,9 @@ def sprocket_teeth(model, ws, x):
                 vtz = ww[k, X_VW + 2] + omega * (yx * cpy - yy * cpx)
                 vpx, vpy, vpz = point_velocity(x, o, zs, i, qx, qy, qz)
                 rate = -((vpx - vtx) * wnx + (vpy - vty) * wny + (vpz - vtz) * wnz)
-                f = penalty(k_c, cmax, dmax, depth, rate)
+                f, cn = penalty(k_c, cmax, dmax, depth, rate)
+                zs[i, Z_CL] += cn
+                zs[i, Z_CR] += cn * hp * hp
                 fx, fy, fz = f * wnx, f * wny, f * wnz
                 add_force(zs, i, qx, qy, qz, fx, fy, fz)
                 ww[k, X_FW] -= fx
@@ -580,7 +615,9 @@ def ground_contacts(model, terrain, ws, x, dt):
                 px, py, pz = qx[m] - x[o], qy[m] - x[o + 1], qz[m] - x[o + 2]
                 vx, vy, vz = point_velocity(x, o, zs, i, px, py, pz)
                 vn = vx * nx + vy * ny + vz * nz
-                f = penalty(k_g, cmax, dmax, depth, -vn)
+                f, cn = penalty(k_g, cmax, dmax, depth, -vn)
+                zs[i, Z_CL] += cn + ct
+                zs[i, Z_CR] += (cn + ct) * (px * px + py * py + pz * pz)
                 # Tangent axes: the shoe's x projected on the ground, and n x t1.
                 sx, sy, sz = R9[0], R9[3], R9[6]
                 d = sx * nx + sy * ny + sz * nz
@@ -640,11 +677,16 @@ def integrate_shoes(model, ws, x, dt):
     for s in range(2):
         ch = model.chain[s]
         first, n = int(ch[C_FIRST]), int(ch[C_N])
-        inv_m = 1.0 / ch[C_MASS]
-        Ix, Iy, Iz = ch[C_I], ch[C_I + 1], ch[C_I + 2]
+        m = ch[C_MASS]
+        I0x, I0y, I0z = ch[C_I], ch[C_I + 1], ch[C_I + 2]
         h = 0.5 * dt
         for i in range(first, first + n):
             o = o0 + NSHOESTATE * i
+            # The damping on the shoe's own velocity taken at the new velocity (the diagonal of
+            # backward Euler in the dampers): the mass and inertias grow by dt times it.
+            inv_m = 1.0 / (m + dt * zs[i, Z_CL])
+            dI = dt * zs[i, Z_CR]
+            Ix, Iy, Iz = I0x + dI, I0y + dI, I0z + dI
             vx = x[o + SH_VEL] + zs[i, Z_F] * inv_m * dt
             vz = x[o + SH_VEL + 2] + zs[i, Z_F + 2] * inv_m * dt
             qw, qx, qy, qz = x[o + SH_QUAT], x[o + SH_QUAT + 1], x[o + SH_QUAT + 2], x[o + SH_QUAT + 3]
@@ -669,9 +711,9 @@ def integrate_shoes(model, ws, x, dt):
                 by = R9[1] * tx + R9[4] * ty + R9[7] * tz
                 bz = R9[2] * tx + R9[5] * ty + R9[8] * tz
                 wx, wy, wz = x[o + SH_W], x[o + SH_W + 1], x[o + SH_W + 2]
-                wx += (bx - (Iz - Iy) * wy * wz) / Ix * dt
-                wy += (by - (Ix - Iz) * wz * wx) / Iy * dt
-                wz += (bz - (Iy - Ix) * wx * wy) / Iz * dt
+                wx += (bx - (I0z - I0y) * wy * wz) / Ix * dt
+                wy += (by - (I0x - I0z) * wz * wx) / Iy * dt
+                wz += (bz - (I0y - I0x) * wx * wy) / Iz * dt
                 # q += q (0, w) dt / 2, renormalized: a shoe turns at most ~0.01 rad a step,
                 # where this is as good as the exponential and a third of its cost.
                 nw = qw - h * (qx * wx + qy * wy + qz * wz)
