@@ -164,7 +164,7 @@ def test_pivot_turn_keeps_the_cg_in_place_and_the_shoes_on_their_wheels(vehicle,
     # Farming vehicle paper, section 3.2 and Fig. 8: counter-rotating sprockets turn the vehicle
     # about a point near its centre of gravity, within ~100 x 100 mm, and the chain stays on its
     # wheels. The box is taken once the 1 s ramp is over: while one track speeds up forwards and
-    # the other backwards the hull lurches ~14 cm (farm40) along its heading.
+    # the other backwards the hull lurches ~13-15 cm along its heading.
     r = run(vehicle, step=step, duration=duration, output_step=0.02,
             driver={"type": "sprocket_speed", "left": "-2 rad/s", "right": "2 rad/s", "ramp": "1 s"})
     # Track speed 2 rad/s x pitch radius; an ideal pivot turns at 2 v / tread, and the tracks'
