@@ -431,7 +431,8 @@ def stable_step(par, a, link_mass_of_wheel, stable_omega_dt, planar=False, mu=0.
          f"bushing normal stiffness ({kz:.3g} N/m) and the wheel and ground contacts on the {m:.3g} kg shoe"),
         (kz * p * p + 4 * kry + kw * hp2 + kg_pt * x2 + kt * z2,
          cz * p * p + 4 * cry + cw * hp2 + cg_pt * x2 + ct * z2, iy,
-         f"shoe pitching on its bushings ({kz:.3g} N/m at the pins), a wheel and the ground, with inertia {iy:.3g} kg m^2"),
+         f"shoe pitching on its bushings ({kz:.3g} N/m at the pins), a wheel and the ground, "
+         f"with inertia {iy:.3g} kg m^2"),
         (4 * krx, 4 * crx, ix, f"shoe twisting on its bushings ({krx:.3g} N m/rad) with inertia {ix:.3g} kg m^2"),
         (ky * p * p + 4 * krz, cy * p * p + 4 * crz, iz,
          f"shoe yawing on its bushings ({ky:.3g} N/m) with inertia {iz:.3g} kg m^2"),
