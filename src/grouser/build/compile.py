@@ -232,7 +232,7 @@ def compile_scenario(scenario, track) -> Built:
     if segmented:
         for si, a in enumerate(sides):
             mu = scenario.terrain.friction if scenario.terrain.friction is not None else a.track.segmented.friction
-            dt_c, what = seg.stable_step(seg_par[si], a, [], STABLE_OMEGA_DT, planar, mu)
+            dt_c, what = seg.stable_step(seg_par[si], a, STABLE_OMEGA_DT, planar, mu)
             if dt_c < dt_max:
                 dt_max, stiffest = dt_c, f"the {SIDES[si]} track's {what}"
             if soil_k is not None:

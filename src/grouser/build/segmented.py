@@ -6,7 +6,7 @@ Defaults for what a vehicle file leaves out, from the loads (each stated where i
 a bushing stretches 1 mm under the design tension (10 % of the vehicle's weight, the pre-tension
 Kim et al. report), a road wheel sinks 2 mm into the shoes (its rubber tyre) under twice its
 static load, the shoes under a road wheel 1 mm into the ground, damping 0.1 of critical on a bushing
-and 0.2 on a contact (more, and the damping itself limits the step: stable_step).
+and 0.2 on a contact.
 """
 from __future__ import annotations
 
@@ -310,7 +310,7 @@ def _arm_sign(a):
 def tensioned_lift(a):
     """The idler's tensioner compression at which the chain, every link at its pitch, closes
     round the belt: where ATV's automatic wrapping puts the idler before the preload acts."""
-    n, p = a.track.shoes, a.track.pitch
+    p = a.track.pitch
     lo, hi = a.idler.mount.travel
     length = lambda lift: loop_geometry(_wrap_loop(a, lift))["length"]
     _, c = chain_pins(a)
@@ -396,7 +396,7 @@ def design_shoes(a, y, ds=1e-4):
     return centres, angles, vel, omega, pins, chord, lift
 
 
-def stable_step(par, a, link_mass_of_wheel, stable_omega_dt, planar=False, mu=0.8):
+def stable_step(par, a, stable_omega_dt, planar=False, mu=0.8):
     """Largest stable step of one chain from its stiffest modes, and what limits it.
 
     Shoe modes of a long chain (neighbours in anti-phase): along and across the chain 4K/m (+ the
@@ -404,51 +404,36 @@ def stable_step(par, a, link_mass_of_wheel, stable_omega_dt, planar=False, mu=0.
     (+4 K_theta/I, + a wheel pressing at the end of its pin line, + the ground points' normal
     springs at their distance along the shoe and their friction springs at the face's depth: left
     out, a shoe under a wheel rattled in a limit cycle at the step the pins alone allowed);
-    rolling and yawing likewise; the shoe squeezed
-    between a wheel and the ground. Each mode with its damping: semi-implicit Euler on
-    m x'' + c x' + k x = 0 is stable while (k/m) dt^2 + 2 (c/m) dt < 4 (a damper shrinks the
-    step an undamped oscillator would allow); the margin is that of STABLE_OMEGA_DT."""
+    rolling and yawing likewise; the shoe squeezed between a wheel and the ground. The shoes' own
+    damping is integrated implicitly (track/segmented.py integrate_shoes), so it cannot unsettle
+    them: each mode's limit is its stiffness's alone, omega dt < STABLE_OMEGA_DT. (Explicit, the
+    dampers halved it: semi-implicit Euler on m x'' + c x' + k x = 0 is stable only while
+    (k/m) dt^2 + 2 (c/m) dt < 4.)"""
     t = a.track
     m = par["mass"]
     ix, iy, iz = par["inertia"]
     kx, ky, kz = par["kb"]
-    cx, cy, cz = par["cb"]
     krx, kry, krz = par["kr"]
-    crx, cry, crz = par["cr"]
-    kw, cw, kg, cg = par["kw"], par["cw"], par["kg"], par["cg"]
+    kw, kg = par["kw"], par["kg"]
     p = t.pitch
     pts = ground_points(t, planar)
-    kt, ct = ground_friction_spring(par, t.segmented, len(pts), mu)
-    kg_pt, cg_pt = kg / len(pts), cg / len(pts)
+    kt, _ = ground_friction_spring(par, t.segmented, len(pts), mu)
     x2 = sum(px * px for px, _, _ in pts)
     z2 = sum(pz * pz for _, _, pz in pts)
-    hp2 = 0.25 * p * p
     modes = [
-        (4 * kx + kt * len(pts), 4 * cx + ct * len(pts), m,
-         f"bushing stretch along the chain ({kx:.3g} N/m) on the {m:.3g} kg shoe"),
-        (4 * ky, 4 * cy, m, f"bushing lateral stiffness ({ky:.3g} N/m) on the {m:.3g} kg shoe"),
-        (4 * kz + kw + kg, 4 * cz + cw + cg, m,
+        (4 * kx + kt * len(pts), m, f"bushing stretch along the chain ({kx:.3g} N/m) on the {m:.3g} kg shoe"),
+        (4 * ky, m, f"bushing lateral stiffness ({ky:.3g} N/m) on the {m:.3g} kg shoe"),
+        (4 * kz + kw + kg, m,
          f"bushing normal stiffness ({kz:.3g} N/m) and the wheel and ground contacts on the {m:.3g} kg shoe"),
-        (kz * p * p + 4 * kry + kw * hp2 + kg_pt * x2 + kt * z2,
-         cz * p * p + 4 * cry + cw * hp2 + cg_pt * x2 + ct * z2, iy,
+        (kz * p * p + 4 * kry + kw * 0.25 * p * p + kg / len(pts) * x2 + kt * z2, iy,
          f"shoe pitching on its bushings ({kz:.3g} N/m at the pins), a wheel and the ground, "
          f"with inertia {iy:.3g} kg m^2"),
-        (4 * krx, 4 * crx, ix, f"shoe twisting on its bushings ({krx:.3g} N m/rad) with inertia {ix:.3g} kg m^2"),
-        (ky * p * p + 4 * krz, cy * p * p + 4 * crz, iz,
-         f"shoe yawing on its bushings ({ky:.3g} N/m) with inertia {iz:.3g} kg m^2"),
+        (4 * krx, ix, f"shoe twisting on its bushings ({krx:.3g} N m/rad) with inertia {ix:.3g} kg m^2"),
+        (ky * p * p + 4 * krz, iz, f"shoe yawing on its bushings ({ky:.3g} N/m) with inertia {iz:.3g} kg m^2"),
     ]
-    # The shoes' own damping is integrated implicitly (track/segmented.py integrate_shoes): it
-    # cannot unsettle them, and their modes' limit is their stiffness's alone.
-    modes = [(k, 0.0, mass, name) for k, _, mass, name in modes]
-    for name, m_eff in link_mass_of_wheel:
-        modes.append((2 * kw, 2 * cw, m_eff, f"the {name} on the shoes ({2 * kw:.3g} N/m) "
-                                               f"with its {m_eff:.3g} kg effective mass"))
-    limit = stable_omega_dt ** 2
     best, what = math.inf, ""
-    for k, c, mass, name in modes:
-        w2, g = k / mass, c / mass
-        # Positive root of w2 dt^2 + 2 g dt = limit.
-        dt = limit / (g + math.sqrt(g * g + w2 * limit)) if w2 > 0 else (limit / (2 * g) if g > 0 else math.inf)
+    for k, mass, name in modes:
+        dt = stable_omega_dt / math.sqrt(k / mass) if k > 0 else math.inf
         if dt < best:
             best, what = dt, name
     return best, what

@@ -123,6 +123,17 @@ def _patch(state, aidx, n_force, nx, nz, px, pz, vx, vy, vz, yp, mu, dt, s0, tau
 
 
 @njit(inline="always")
+def start_wheel_force(model, ww, k):
+    """Wheel k's force for this step starts at its pull from the track's static pre-tension
+    (track.massless.pretension, on the wheels the belt wraps); its load channel, the ground's
+    force alone, at 0."""
+    ww[k, X_F] = model.wheel[k, W_PULL]
+    ww[k, X_F + 1] = 0.0
+    ww[k, X_F + 2] = model.wheel[k, W_PULL + 1]
+    ww[k, X_LOAD] = 0.0
+
+
+@njit(inline="always")
 def massless_forces(model, terrain, ws, state, dt):
     """Normal forces on the wheels (ws.wheel[:, X_F], hull frame) and traction on the hull
     (ws.v6[V_FHULL]); per side the ground's pull along the track and the total normal load."""
@@ -136,12 +147,7 @@ def massless_forces(model, terrain, ws, state, dt):
     wheel_radius = model.wheel[:, W_RADIUS]
     spacing = model.sample_spacing
     for k in range(ww.shape[0]):
-        # The track's static pre-tension on the wheels it wraps (track.massless.pretension); the
-        # load channel stays the ground's force alone.
-        ww[k, X_F] = model.wheel[k, W_PULL]
-        ww[k, X_F + 1] = 0.0
-        ww[k, X_F + 2] = model.wheel[k, W_PULL + 1]
-        ww[k, X_LOAD] = 0.0
+        start_wheel_force(model, ww, k)
     ov = lay[I_V]
     wx, wy, wz = state[ov], state[ov + 1], state[ov + 2]
     for side in range(2):

@@ -41,13 +41,13 @@ import math
 from .._jit import njit
 from ..build.layout import (I_MAXPLANES, I_SOIL_J, I_SOIL_NODES, I_V, N_A, N_D, N_F, N_JL, N_JT, N_NX, N_NZ, N_QGX, N_QGY, N_QH,
                             N_QX, N_QY, N_QZ, N_W, N_WHEEL, N_XI, R_HULL, S_COUNT, S_HC, S_NPLANE, S_SOIL_U0,
-                            S_START, S_WIDTH, S_Y, V_FHULL, W_PULL, W_RADIUS, X_C, X_DELTA, X_F, X_LOAD, X_PAIR,
+                            S_START, S_WIDTH, S_Y, V_FHULL, W_RADIUS, X_C, X_DELTA, X_F, X_LOAD, X_PAIR,
                             X_SINK, Y_AREA, Y_NORMAL, Y_PULL, Y_RESIST, Y_SINK, Y_TRACTION, Y_VT)
 from ..chassis.spatial import add_point_force
 from ..soil.params import P_C, P_K, P_TANPHI
 from ..soil.strip import strip_force
 from ..terrain.query import heights_slopes
-from .massless import _pair_lines
+from .massless import _pair_lines, start_wheel_force
 from .registry import MODELS, track_model
 
 #: Track models that press into soft soil, those whose SUPPORTS["deformable"] is set (build/soil.py
@@ -160,10 +160,7 @@ def massless_soil_forces(model, terrain, ws, x, dt):
     # committed to the memory would leave the vehicle on the unload line of its overshoot.
     commit = mu_scale > 0.0
     for k in range(ww.shape[0]):
-        ww[k, X_F] = model.wheel[k, W_PULL]
-        ww[k, X_F + 1] = 0.0
-        ww[k, X_F + 2] = model.wheel[k, W_PULL + 1]
-        ww[k, X_LOAD] = 0.0
+        start_wheel_force(model, ww, k)
         ww[k, X_DELTA] = 0.0
         ww[k, X_SINK] = 0.0
     # The heading: hull x on the horizontal. Nodes are h apart along hull x, hs horizontally.

@@ -77,6 +77,18 @@ def _rot(zs, i, a, b):
     return zs[i, Z_R + 3 * a + b]
 
 
+@njit(inline="always")
+def _bushing_self_damping(ch, hp):
+    """(translational, rotational) damping one bushing puts on each of its shoes' own motion:
+    its largest translational coefficient, and that at the pin's lever hp plus its largest
+    rotational one (and the pin friction's slope at rest)."""
+    cl = max(ch[C_CB], max(ch[C_CB + 1], ch[C_CB + 2]))
+    cr = cl * hp * hp + max(ch[C_CR], max(ch[C_CR + 1], ch[C_CR + 2]))
+    if ch[C_PIN_FRICTION] > 0.0:
+        cr += ch[C_PIN_FRICTION] / PIN_FRICTION_RATE
+    return cl, cr
+
+
 @njit
 def shoe_kinematics(model, ws, x, settle):
     """Rotation matrices; forces reset to gravity (and the settling damping)."""
@@ -88,6 +100,7 @@ def shoe_kinematics(model, ws, x, settle):
         ch = model.chain[s]
         first, n = int(ch[C_FIRST]), int(ch[C_N])
         m = ch[C_MASS]
+        cl, cr = _bushing_self_damping(ch, ch[C_HALF_PITCH])
         for i in range(first, first + n):
             o = o0 + NSHOESTATE * i
             w, qx, qy, qz = x[o + SH_QUAT], x[o + SH_QUAT + 1], x[o + SH_QUAT + 2], x[o + SH_QUAT + 3]
@@ -116,8 +129,10 @@ def shoe_kinematics(model, ws, x, settle):
                                        + zs[i, Z_R + 3 * k + 2] * hz)
             zs[i, Z_TOOTH] = 0.0
             zs[i, Z_GROUND] = 0.0
-            zs[i, Z_CL] = 0.0
-            zs[i, Z_CR] = 0.0
+            # Every shoe sits between two bushings, whose damping on it never changes: the
+            # contacts add theirs on top (integrate_shoes takes it implicitly).
+            zs[i, Z_CL] = 2.0 * cl
+            zs[i, Z_CR] = 2.0 * cr
             wbx, wby, wbz = x[o + SH_W], x[o + SH_W + 1], x[o + SH_W + 2]
             for k in range(3):
                 zs[i, Z_WW + k] = (zs[i, Z_R + 3 * k] * wbx + zs[i, Z_R + 3 * k + 1] * wby
@@ -138,18 +153,6 @@ def wheels_world(model, ws, x):
             ww[k, X_FW + a] = 0.0
 
 
-@njit(inline="always")
-def _bushing_self_damping(ch, hp):
-    """(translational, rotational) damping one bushing puts on each of its shoes' own motion:
-    its largest translational coefficient, and that at the pin's lever hp plus its largest
-    rotational one (and the pin friction's slope at rest)."""
-    cl = max(ch[C_CB], max(ch[C_CB + 1], ch[C_CB + 2]))
-    cr = cl * hp * hp + max(ch[C_CR], max(ch[C_CR + 1], ch[C_CR + 2]))
-    if ch[C_PIN_FRICTION] > 0.0:
-        cr += ch[C_PIN_FRICTION] / PIN_FRICTION_RATE
-    return cl, cr
-
-
 @njit
 def bushings_planar(model, ws, x):
     """bushings() for the planar half-vehicle: shoes in the x-z plane turning about y only, so
@@ -166,15 +169,10 @@ def bushings_planar(model, ws, x):
         kry, cry = ch[C_KR + 1], ch[C_CR + 1]
         th0 = ch[C_THETA0]
         tf = ch[C_PIN_FRICTION]
-        cl, cr = _bushing_self_damping(ch, hp)
         for i in range(first, first + n):
             j = i + 1 if i + 1 < first + n else first
             oi = o0 + NSHOESTATE * i
             oj = o0 + NSHOESTATE * j
-            zs[i, Z_CL] += cl
-            zs[j, Z_CL] += cl
-            zs[i, Z_CR] += cr
-            zs[j, Z_CR] += cr
             # R = Ry(a): column x is (c, 0, -s).
             ci, si = zs[i, Z_R], -zs[i, Z_R + 6]
             cj, sj = zs[j, Z_R], -zs[j, Z_R + 6]
@@ -224,15 +222,10 @@ def bushings(model, ws, x):
         crx, cry, crz = ch[C_CR], ch[C_CR + 1], ch[C_CR + 2]
         th0 = ch[C_THETA0]
         tf = ch[C_PIN_FRICTION]
-        cl, cr = _bushing_self_damping(ch, hp)
         for i in range(first, first + n):
             j = i + 1 if i + 1 < first + n else first
             oi = o0 + NSHOESTATE * i
             oj = o0 + NSHOESTATE * j
-            zs[i, Z_CL] += cl
-            zs[j, Z_CL] += cl
-            zs[i, Z_CR] += cr
-            zs[j, Z_CR] += cr
             Ri = zs[i, Z_R:Z_R + 9]
             Rj = zs[j, Z_R:Z_R + 9]
             # Front pin of i (+hp along its x) and rear pin of j (-hp along its x), world offsets.
