@@ -14,6 +14,7 @@ import pytest
 from scipy.optimize import brentq
 
 import grouser
+from grouser.spec.derived import track_speed_radius
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 FILES = sorted(EXAMPLES.glob("*.yaml"))
@@ -36,9 +37,8 @@ def _steady(result, t_from):
 
 
 def track_speed(scenario, omega):
-    """No-slip track speed v_t = omega (r_sprocket + track thickness), farming vehicle paper eq. 9."""
-    a = scenario.vehicle.tracks.left
-    return omega * (a.sprocket.radius + a.track.thickness)
+    """No-slip track speed v_t = omega N p / (2 pi): N pitches pass an N-tooth sprocket a turn."""
+    return omega * track_speed_radius(scenario.vehicle.tracks.left)
 
 
 def coulomb_pivot_rate(x, half_b, v):

@@ -27,16 +27,17 @@ def test_symmetric_vehicle_drives_straight(straight):
     assert np.max(np.abs(straight["chassis.yaw"])) < 1e-9
     assert np.max(np.abs(straight["chassis.pos.y"])) < 1e-9
     assert np.max(np.abs(straight["chassis.roll"])) < 1e-9
-    assert straight["chassis.pos.x"][-1] > 8.0       # and it did drive (~11 m)
+    assert straight["chassis.pos.x"][-1] > 6.5       # and it did drive (~7.2 m at 1.23 m/s)
 
 
 def test_reaches_the_track_speed(straight):
     # Flat ground, no resistance on the hull (rolling resistance is internal to the track):
     # steady state needs no traction, so the vehicle runs at the track speed
-    # v_t = omega (r_sprocket + thickness) (farming-vehicle paper, eq. 9). The pitch oscillation
-    # the ramp starts decays over a few seconds, so take the mean of the last second of 8 s.
-    a = scenario(symmetric()).vehicle.tracks.left
-    v_track = OMEGA * (a.sprocket.radius + a.track.thickness)
+    # v_t = omega N p / (2 pi) (spec/derived.py track_speed_radius). The pitch oscillation the
+    # ramp starts decays over a few seconds, so take the mean of the last second of 8 s.
+    from grouser.spec.derived import track_speed_radius
+
+    v_track = OMEGA * track_speed_radius(scenario(symmetric()).vehicle.tracks.left)
     assert _last(straight, "left.track.speed")[-1] == pytest.approx(v_track, rel=1e-12)
     assert np.mean(_last(straight, "chassis.vel.x")) == pytest.approx(v_track, rel=0.02)
     for side in ("left", "right"):

@@ -89,7 +89,7 @@ def test_a_second_pass_over_the_rut_sinks_less():
     # reached and reloads along the steep unload-reload line (eq. 4.4), so it deepens the rut
     # only where its own load peaks (the hull pitching as it reverses) go past that depth: by
     # about 30 % of what the first pass made (1.8 cm on 6.3 cm seen).
-    omega = 4.0
+    omega = 5.2                 # rad/s: a track speed of 1.27 m/s
     table = [[0.0, 0.0], [1.0, omega], [6.0, omega], [7.0, -omega], [12.0, -omega], [13.0, 0.0]]
     driver = {"type": "sprocket_speed", "left": {"table": table}, "right": {"table": table}}
     terrain = {**SAND, "soil_grid": {"extent": [[-6.0, 10.0], [-0.5, 0.5]]}}

@@ -16,7 +16,7 @@ import numpy as np
 
 from ..chassis.spatial import spatial_inertia_np
 from ..errors import SpecError
-from ..spec.derived import belt_geometry
+from ..spec.derived import belt_geometry, track_speed_radius
 from . import layout as L
 from . import segmented as seg
 from .bodies import Lump, add_link, joint_inertia, lever2, track_ring_inertia
@@ -108,7 +108,7 @@ def compile_scenario(scenario, track) -> Built:
         # Stick-phase damping near 0.7 of critical for the whole vehicle on its anchors.
         side_par["tau"][si] = 1.4 * math.sqrt(cp.stiction_displacement / (mu * g)) if mu > 0 else 0.0
         side_par["rr"][si] = cp.rolling_resistance
-        r_eff = a.sprocket.radius + t.thickness
+        r_eff = track_speed_radius(a)
         side_par["r_eff"][si] = r_eff
 
         sp = a.sprocket
@@ -175,9 +175,6 @@ def compile_scenario(scenario, track) -> Built:
         wheel_range[si] = (side_start[si], len(wheel["radius"]) - side_start[si])
         side_par["J"][si] = J
         if segmented:
-            # Track speed of a chain on the sprocket: N pitches a revolution, omega N p / (2 pi)
-            # (a little under omega times the pin circle's radius, the chain's polygon).
-            side_par["r_eff"][si] = seg.chain_speed_radius(a)
             side_par["rr"][si] = 0.0
 
     mH, cH, IH = hull.body()

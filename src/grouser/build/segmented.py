@@ -254,12 +254,6 @@ def pitch_radius(a):
     return a.track.pitch / (2.0 * math.sin(math.pi / a.sprocket.teeth))
 
 
-def chain_speed_radius(a):
-    """Track speed over sprocket speed of a chain that does not skip teeth: N pitches pass each
-    revolution, N p / (2 pi)."""
-    return a.track.pitch * a.sprocket.teeth / (2.0 * math.pi)
-
-
 def rim_radius(a):
     """Sprocket rim the shoes' chords rest on: 1 mm inside the chords of pins on the pin circle."""
     r, p = pitch_radius(a), a.track.pitch

@@ -23,6 +23,16 @@ def _slip(res) -> np.ndarray:
     return 0.5 * (res["left.slip"] + res["right.slip"])
 
 
+def _slip_eq9(res, a) -> np.ndarray:
+    """The paper's slip, 1 - v / (omega (r_sprocket + s_track)) (eqs. 9-10): against the track's
+    outer face on the sprocket, not its pitch line, which grouser's slip uses (so it reads
+    1 - (r N p / 2 pi) / (r + s), 25 % for farm40, with nothing slipping)."""
+    omega = 0.5 * (res["left.sprocket.speed"] + res["right.sprocket.speed"])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out = 1.0 - res["chassis.vel.x"] / (omega * (a.sprocket.radius + a.track.thickness))
+    return np.where(np.abs(omega) > 0.1, out, 0.0)
+
+
 @experiment("seed003_slip", "003", "Slip on level ground and on a 20 deg slope", PAPER,
             "section 3.1, Fig. 7: a sprocket speed law on level ground, and level ground then a 20 deg "
             "slope; slip i = 1 - v/v_t (eqs. 9-10)")
@@ -31,30 +41,42 @@ def slip_page(ctx):
     flat = ctx.run("flat", ctx.scenario("farm40_slope", terrain={"type": "plane"}, duration=duration))
     slope = ctx.run("flat_then_slope", ctx.scenario("farm40_slope", duration=duration))
     pairs = [(k, r) for k, r in (("flat", flat), ("flat then 20 deg", slope)) if r is not None]
-    ctx.figure("speed", timeseries(pairs, ["chassis.vel.x"], "forward speed [m/s]", "longitudinal speed (Fig. 7a)"),
-               "Fig. 7a: the vehicle's forward speed (the sprocket speed law gives v_t = ω (r + s)).")
+    ctx.figure("speed", timeseries(pairs, ["chassis.vel.x", "left.track.speed"], "speed [m/s]",
+                                   "longitudinal speed (Fig. 7a)"),
+               "Fig. 7a: the vehicle's forward speed and the track speed ω N p / 2π.")
     ctx.figure("slip", timeseries(pairs, ["left.slip"], "slip [-]", "slip coefficient, left track (Fig. 7b)"),
                "Fig. 7b: slip i = 1 - v/v_t of the left track.")
-    s_flat = mean_in(flat.time, _slip(flat), 2.0) if flat is not None else math.nan
-    on_slope = math.nan
+    from ..spec.io import load_vehicle
+
+    a = load_vehicle("farm40").tracks.left
+    s_flat = s9_flat = on_slope = s9_slope = math.nan
+    if flat is not None:
+        s_flat, s9_flat = (mean_in(flat.time, v, 2.0) for v in (_slip(flat), _slip_eq9(flat, a)))
     if slope is not None:
         x0 = slope.poses["chassis"][:, 0]
         mask = (x0 > SLOPE_X[0] + 0.3) & (x0 + LENGTH < SLOPE_X[1] - 0.3)
-        on_slope = float(_slip(slope)[mask].mean()) if mask.any() else math.nan
-    ctx.compare("mean slip on level ground (both tracks, after the 1 s ramp)",
+        if mask.any():
+            on_slope, s9_slope = (float(v[mask].mean()) for v in (_slip(slope), _slip_eq9(slope, a)))
+    ctx.compare("mean slip on level ground, eq. 10 against eq. 9's v_t (both tracks, after the 1 s ramp)",
                 "the slip has a value of 10 % on the horizontal terrain", "section 3.1, Fig. 7b",
-                Value(s_flat * 100, "%"), within_abs(s_flat * 100, 10.0, 5.0, "points"), paper=Value(10.0, "%"))
-    ctx.compare("mean slip with the whole vehicle on the 20 deg slope",
+                Value(s9_flat * 100, "%"), within_abs(s9_flat * 100, 10.0, 5.0, "points"), paper=Value(10.0, "%"),
+                note=f"against the track's own speed omega N p / 2 pi: {s_flat * 100:.3g} %.")
+    ctx.compare("mean slip with the whole vehicle on the 20 deg slope, eq. 10 against eq. 9's v_t",
                 "due to the loss of traction force, the slip increases to 20 % when the terrain changes its slope",
-                "section 3.1, Fig. 7b", Value(on_slope * 100, "%"), within_abs(on_slope * 100, 20.0, 5.0, "points"),
-                paper=Value(20.0, "%"))
+                "section 3.1, Fig. 7b", Value(s9_slope * 100, "%"), within_abs(s9_slope * 100, 20.0, 5.0, "points"),
+                paper=Value(20.0, "%"), note=f"against the track's own speed: {on_slope * 100:.3g} %.")
     rise = (on_slope - s_flat) * 100
     ctx.compare("increase of slip from level ground to the slope", "the slip increases from 10 % to 20 %",
                 "section 3.1", Value(rise, "points"), rule="agree if the slip rises on the slope",
                 verdict="agree" if rise > 0 else "differs", paper=Value(10.0, "points"))
     ctx.note("The paper's contact is ADAMS's standard contact with 'a low friction coefficient' (value not "
              "given) on rubber links; ours is the massless track's regularized Coulomb friction with "
-             "farm40's friction coefficient, so the size of the slip is not expected to match.")
+             "farm40's friction coefficient, so the size of the slip is not expected to match. Eq. 9's "
+             "v_t = omega (r_sprocket + s_track) is the speed of the track's outer face on the sprocket; "
+             "the track itself runs at its pitch line, omega N p / 2 pi, which is what grouser's slip "
+             "channel is measured against. With farm40's representative radius and thickness (the paper "
+             "gives neither) eq. 9 reads 25 % with nothing slipping; on level ground, with no drawbar "
+             "pull, the true slip is near zero.")
     ctx.quick_note("10 s instead of 20 s, so the vehicle is only just on the slope.")
 
 

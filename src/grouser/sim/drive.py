@@ -2,8 +2,8 @@
 with the track's effective inertia) and a vehicle-speed PI controller.
 
 The ground's tangential pull on the track is reacted at the sprocket, so the sprocket torque is
-r_eff * (pull) + internal rolling resistance + J * d(omega)/dt, with r_eff = r_sprocket + track
-thickness (the farming-vehicle paper, eq. 9, defines the theoretical speed with the same radius).
+r_eff * (pull) + internal rolling resistance + J * d(omega)/dt, with r_eff = N p / (2 pi), the
+track's speed per unit sprocket speed (spec/derived.py track_speed_radius), in both track models.
 """
 from __future__ import annotations
 

@@ -227,6 +227,18 @@ def chain_wrap(assembly) -> dict:
             "stretch": g["length"] / (n * assembly.track.pitch)}
 
 
+def track_speed_radius(assembly) -> float:
+    """Track speed over sprocket speed, m: a track that does not skip teeth passes N pitches per
+    revolution of an N-tooth sprocket, so it runs at omega N p / (2 pi) (a little under omega times
+    the pin circle's radius, the chain's polygon). Both track models use it, so one vehicle file
+    drives at one speed for one sprocket speed; slip is measured against it.
+
+    Seed 003's eq. 9 takes v_t = omega (r_sprocket + s_track), the track's outer face on the
+    sprocket; the library's sprocket radii are their pin circles, so that reference runs 25-31 %
+    faster than the chain (farm40: 0.253 m against 0.191 m)."""
+    return assembly.track.pitch * assembly.sprocket.teeth / (2.0 * math.pi)
+
+
 def belt_geometry(assembly) -> dict:
     """The belt the track of ``assembly`` (a ``TrackAssembly``) forms in the design position.
 

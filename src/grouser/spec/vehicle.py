@@ -230,7 +230,7 @@ class SegmentedTrack(Spec):
 
 class Track(Spec):
     width: PositiveLength
-    thickness: PositiveLength = Field(description="shoe height; v_t = omega*(r_sprocket + thickness)")
+    thickness: PositiveLength = Field(description="shoe height, m")
     pitch: PositiveLength
     shoes: Annotated[int, Field(ge=3)]
     shoe_mass: PositiveMass

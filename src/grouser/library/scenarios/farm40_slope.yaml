@@ -1,6 +1,7 @@
 # The farming vehicle paper (seed 003, section 3.1): a forward run with a given sprocket speed law
-# that starts on level ground and then meets a 20 degree slope; the slip i = 1 - v/v_t
-# (v_t = omega*(r_sprocket + s_track), eq. 9) rises on the slope. Here the road is a profile:
+# that starts on level ground and then meets a 20 degree slope; the slip i = 1 - v/v_t rises on
+# the slope (the paper's v_t, eq. 9, is omega (r_sprocket + s_track); grouser's is the track's
+# own speed, omega N p / (2 pi): report/seed003.py converts). Here the road is a profile:
 # level to x = 6 m, then 20 deg (rise tan 20 deg = 0.36397 per metre) for 12 m, then level again.
 name: farm40_slope
 description: >-

@@ -1,7 +1,7 @@
 # Straight-line acceleration of the M113 on flat rigid ground: the sprocket speed is ramped to
 # 270 deg/s in the first second and held, as in Madsen, Heyn & Negrut 2010 (TR-2010-01), section
 # 5.5 (there on soft soil; here on rigid ground, so the hull speed settles at the no-slip track
-# speed omega*(r_sprocket + track thickness) = 4.712 rad/s * 0.3205 m = 1.51 m/s).
+# speed omega N p / (2 pi) = 4.712 rad/s * 0.2451 m = 1.155 m/s).
 name: m113_flat
 description: >-
   M113, massless track, flat rigid ground: sprocket speed ramped to 270 deg/s in 1 s and held for

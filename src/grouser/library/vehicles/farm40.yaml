@@ -3,8 +3,9 @@
 # From the paper: per side a sprocket, an idler and idle (road) wheels on an oscillating arm pinned
 # to the main body (Fig. 4a), a rubber track of 40 links (section 2.1), and a tensioner that pushes
 # the idler's pivot body along a translational joint with a constant 5100 N (Fig. 5); no support
-# rollers are mentioned. v_t = omega (r_sprocket + s_track) (eq. 9) uses the sprocket radius and the
-# track thickness below. The paper gives no masses or dimensions, so these are representative
+# rollers are mentioned. Its v_t = omega (r_sprocket + s_track) (eq. 9) would take the sprocket
+# radius and the track thickness below; the track runs at omega N p / (2 pi) = omega 0.191 m.
+# The paper gives no masses or dimensions, so these are representative
 # (grouser's choice) for a ~1.5 t small farm crawler, and self-consistent:
 #   * mass: 1,030 kg main body + 2 x 235 kg running gear and track = 1,500 kg;
 #   * track: 40 links of pitch 0.10 m = 4.00 m per side; the loop below measures 4.000 m
@@ -69,7 +70,7 @@ tracks:
     support_rollers: []
     track:
       width: 0.30              # representative rubber track width
-      thickness: 0.06          # representative (carcass with lugs): s_track of seed 003 eq. 9
+      thickness: 0.06          # representative (carcass with lugs)
       pitch: 0.10              # representative
       shoes: 40                # seed 003
       shoe_mass: 3.5           # representative: 140 kg of rubber track per side
