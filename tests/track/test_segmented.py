@@ -150,12 +150,14 @@ def test_farm40_slips_more_on_a_slope_than_on_the_flat():
     slope = (x > 8.0) & (x < 16.0)
     s_flat = r["left.slip"][flat].mean()
     s_slope = r["left.slip"][slope].mean()
-    # Slip here is against the chain's own speed, omega N p / (2 pi): a chain that neither
-    # stretches nor slides scores 0, so on rigid flat ground it is within a few per cent of zero
-    # (the bottom run's stretch and its creep over the ground as the wheels pass). Seed 003's
-    # ~10 % is against omega (r + track thickness), which for this geometry reads ~25 % with no
-    # slip at all, so only its rise from flat to 20 deg, ~10 points, compares: at least half.
-    assert abs(s_flat) < 0.05
+    # Slip is against the track's own speed, omega N p / (2 pi). On rigid level ground with no
+    # drawbar pull the ground's net pull on the tracks is zero, so nothing needs to slip: what is
+    # left is the bottom run's stretch (T / k_x = 2.6 kN / 1e7 N/m on a 0.1 m pitch, -0.26 %) and
+    # the shoes' creep (each lift-off lets a shoe's friction spring, 1 mm at its share of the
+    # weight, spring back; measured -0.8 % in all). Seed 003's ~10 % is against eq. 9's
+    # omega (r + s_track), which for this geometry reads 25 % with nothing slipping, so only
+    # its rise from flat to 20 deg, ~10 points, compares: at least half (measured 7.5).
+    assert abs(s_flat) < 0.02
     assert s_slope > s_flat + 0.05
 
 

@@ -213,7 +213,9 @@ class SegmentedTrack(Spec):
         1e-3, description="penetration at which the contact damping is fully on, m (eq. 5.1 d_max)")
     friction: Annotated[float, Field(ge=0)] = Field(0.8, description="shoe-ground friction coefficient")
     stiction_displacement: Annotated[Length, Field(gt=0)] = Field(
-        0.005, description="tangential displacement at which a shoe's ground contact slides, m")
+        0.001, description="tangential displacement at which a shoe's ground contact slides under "
+                           "its average share of the weight, m (a rubber pad's shear; each lift-off "
+                           "lets the pad spring back, so the track creeps by about this much a cycle)")
     grouser_height: NonNegativeLength = Field(0.0, description="grouser below the shoe plate, m")
     ground_points: tuple[Annotated[int, Field(ge=1, le=4)], Annotated[int, Field(ge=1, le=4)]] = Field(
         (2, 2), description="ground contact points per shoe, along and across the shoe")
