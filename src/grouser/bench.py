@@ -50,13 +50,11 @@ CASES: dict[str, dict] = {
     "hsv50_iso_d_massless": _iso_d_ride("hsv50", "massless", 0.004),
     # Issue 3's targets: seed 000's off-line model (the planar half hsv50, 76 shoes + 20 chassis
     # bodies) and the full 3-D M113 with both segmented tracks. The hsv50 runs at 70 % of the
-    # largest step the build allows for its stiffest element (the shoe pitching on its bushings):
-    # its ride converges there, its tensioner's peaks do not (~5 % high; they need 0.165 ms, the
-    # _fine case). The M113 runs at 0.1 ms, a fifth of its limit, where halving the step moves
-    # the ride and the tensioner's peak by under 2 % on four roads (at 0.4 ms the peaks run 5-8 %
-    # high). Checked by tests/sim/test_convergence_segmented.py.
+    # largest step the build allows for its stiffest element (the shoe pitching on its bushings).
+    # The M113 runs at 0.1 ms, a fifth of its limit, where halving the step moves the ride and
+    # the tensioner's peak by under 2 % on four roads (at 0.4 ms the peaks run 5-8 % high).
+    # Checked by tests/sim/test_convergence_segmented.py.
     "hsv50_ride_segmented": _iso_d_ride("hsv50", "segmented", 0.00033, planar=True),
-    "hsv50_ride_segmented_fine": _iso_d_ride("hsv50", "segmented", 0.000165, planar=True),
     "m113_iso_d_segmented": _iso_d_ride("m113", "segmented", 0.0001),
     # Soft soil (issue 4): seed 002's acceleration run on its dry sand (Madsen et al. 2010, section
     # 5.5), the sprocket ramped to 270 deg/s in 1 s. Massless at 5 ms (the build's soil limit for

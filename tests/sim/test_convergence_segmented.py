@@ -9,11 +9,9 @@ largest sample is a matter of where the samples fall. Statistics are taken after
 ramp, over the bench's 20 s (M113) or seed 000's 35 s (hsv50).
 
 The M113 converges at its bench step, 0.1 ms, on every road tried (at 0.4 ms, where its ride has
-long converged, its tensioner's peaks ran 5-8 % high). The hsv50's ride converges at 0.33 ms but
-its tensioner's peaks do not: they run ~5 % high there, and only at 0.165 ms (twice the bench
-case's cost) are they within the scatter that any perturbation gives them (a 0.01 % change of
-the hull's mass moves one road's peak by 1-2 %: the slack the top run carries between its
-rollers wanders from span to span).
+long converged, its tensioner's peaks ran 5-8 % high). The hsv50's peak on one road scatters by
+2-3 % under any perturbation (the slack the top run carries between its rollers wanders from
+span to span), so its peak is checked as a mean over rides whose hull masses differ by 0.01-0.04 %.
 """
 import numpy as np
 import pytest
@@ -69,17 +67,14 @@ def test_hsv50_ride_is_converged_at_the_bench_step():
     assert p2 == pytest.approx(p1, rel=0.02)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "segmented track: at the hsv50's bench step (0.33 ms) the tensioner's peaks run ~5 % high: "
-    "over five rides whose hull mass differs by up to 0.02 % (each ride's peak scattering by "
-    "1-3 %) the mean peak drops 5.6 % when the step is halved, while the ride (mean speed, rms "
-    "pitch) moves under 1 %. At 0.165 ms and 0.0825 ms the mean peaks agree within their "
-    "scatter (59.5 and 61.0 kN), but 0.165 ms costs twice the bench case (rtf ~0.09 against "
-    "the 0.05 target)"))
 def test_hsv50_peak_tension_is_converged_at_the_bench_step():
+    # One ride's peak scatters by 2-3 % under any perturbation (a 0.01 % change of the hull's
+    # mass moves it that much), so the converged quantity is the peak's mean over rides: eight
+    # rides whose hull masses differ by up to 0.04 %. Measured: 60.45 kN at 0.33 ms, 60.33 kN at
+    # 0.165 ms (-0.2 %; with eq. 5.1's d_max at 1 mm instead of 0.2 mm, -5.6 %).
     case = "hsv50_ride_segmented"
     step = CASES[case]["step"]
-    scales = (1.0, 1.0001, 0.9999, 1.0002, 0.9998)
+    scales = (1.0, 1.0001, 0.9999, 1.0002, 0.9998, 1.0003, 0.9997, 1.0004)
     f1 = np.mean([_ride(case, step, 35.0, hull_mass_scale=s)[2] for s in scales])
     f2 = np.mean([_ride(case, step / 2, 35.0, hull_mass_scale=s)[2] for s in scales])
     assert f2 == pytest.approx(f1, rel=0.02)

@@ -210,7 +210,9 @@ class SegmentedTrack(Spec):
         None, description="shoe against rigid ground, N/m for the whole shoe")
     ground_damping: Annotated[Damping, Field(ge=0)] | None = None
     full_damping_depth: Annotated[Length, Field(gt=0)] = Field(
-        1e-3, description="penetration at which the contact damping is fully on, m (eq. 5.1 d_max)")
+        2e-4, description="penetration at which the contact damping is fully on, m (eq. 5.1 d_max); "
+                          "well inside the derived contacts' static 0.5 mm, so that a loaded contact "
+                          "is fully damped")
     friction: Annotated[float, Field(ge=0)] = Field(0.8, description="shoe-ground friction coefficient")
     stiction_displacement: Annotated[Length, Field(gt=0)] = Field(
         0.001, description="tangential displacement at which a shoe's ground contact slides under "
