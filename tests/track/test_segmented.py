@@ -70,9 +70,12 @@ def test_static_wheel_loads_match_the_massless_model():
     # settled at (track.massless.pretension, its pull T (d_out - d_in) on every wheel the belt
     # wraps): the tension pulls the hull down at the sprocket and idler and the end wheels up at
     # the ramps, which a massless track without it has no tension to do (the end wheels then
-    # differed by 13-18 %). Wheel by wheel the hsv50 agrees within 5 % (measured within 3 %); on
-    # the M113, ~4.3 pitches between wheels, the nearest-wheel split of 18 kg shoes leaves wheel
-    # 3 at ~6 % (a smoother split moves the error between wheels, not away), so 7 % there.
+    # differed by 13-18 %). Wheel by wheel the hsv50 agrees within 5 % (measured within 3 %).
+    # The M113 has no return rollers: its chain's top run sags onto the tops of road wheels 3
+    # and 4 (measured 720 and 215 N), whose weight then reaches the ground through those wheels
+    # and not through the hull, while the massless model lumps the whole track into the hull
+    # and spreads its weight over every wheel. Wheel 3 reads +6.5 % for it, so 7 % there (taking
+    # that 935 N evenly off the massless wheels and onto wheels 3 and 4, they agree within 3.5 %).
     from grouser.chassis.rotation import quat_to_matrix
 
     for name, planar, tol in (("hsv50", True, 0.05), ("m113", False, 0.07)):
