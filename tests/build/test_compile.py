@@ -76,3 +76,21 @@ def test_planar_mode_frees_x_z_pitch(planar):
     assert r["chassis.pos.x"][-1] - r["chassis.pos.x"][0] > 1.0
     assert np.ptp(r["chassis.pitch"]) > 1e-3
     assert np.ptp(r["chassis.pos.z"]) > 1e-4
+
+
+@pytest.mark.parametrize("track_model", ["massless", "segmented"])
+def test_drive_inertia_carries_every_spinning_part_at_the_tracks_speed_ratio(track_model):
+    # Rolling with the track at v = omega r (r = N p / 2 pi), a part of spin inertia I and radius
+    # r_i turns at v / r_i, so it adds I (r / r_i)^2 to the sprocket's inertia. The massless
+    # belt's shoes move with it at r (m r^2); the segmented shoes are bodies of their own.
+    from grouser.build.layout import S_J
+    from grouser.spec.derived import track_speed_radius
+
+    sc = _scenario(track_model=track_model, step=0.0004 if track_model == "segmented" else 0.002)
+    a = sc.vehicle.tracks.left
+    r = track_speed_radius(a)
+    J = a.sprocket.inertia[1] + a.idler.inertia[1] * (r / a.idler.radius) ** 2
+    J += sum(w.inertia[1] * (r / w.radius) ** 2 for w in a.roadwheels)
+    if track_model == "massless":
+        J += a.track.shoes * a.track.shoe_mass * r ** 2
+    assert build(sc).model.side[0, S_J] == pytest.approx(J, rel=1e-12)

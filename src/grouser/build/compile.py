@@ -118,7 +118,10 @@ def compile_scenario(scenario, track) -> Built:
             hull.add(sp.mass, (sp.position[0], y, sp.position[1]), sp.inertia)
             for r in a.support_rollers:
                 hull.add(r.mass, (r.position[0], y, r.position[1]))
-            J = sp.inertia[1]
+            # The idler and road wheels have no spin of their own here (their contacts with the
+            # shoes pass no torque), so their spin inertia rides on the sprocket at the chain's
+            # speed ratio, as in the massless model; the shoes' is in their own motion.
+            J = sp.inertia[1] + idl.inertia[1] * (r_eff / idl.radius) ** 2
         else:
             # Lumped into the hull: sprocket, idler (held), rollers, shoes.
             hull.add(sp.mass, (sp.position[0], y, sp.position[1]), sp.inertia)
@@ -159,8 +162,7 @@ def compile_scenario(scenario, track) -> Built:
             wheel["name"].append(f"{sname}.{name}")
             li = -1
             if rw is not None:
-                if not segmented:
-                    J += rw.inertia[1] * (r_eff / rw.radius) ** 2
+                J += rw.inertia[1] * (r_eff / rw.radius) ** 2
                 sus = rw.suspension
                 if sus.type == "rigid":
                     hull.add(rw.mass, c0, rw.inertia)
