@@ -58,8 +58,8 @@ CASES: dict[str, dict] = {
     "m113_iso_d_segmented": _iso_d_ride("m113", "segmented", 0.0001),
     # Soft soil (issue 4): seed 002's acceleration run on its dry sand (Madsen et al. 2010, section
     # 5.5), the sprocket ramped to 270 deg/s in 1 s. Massless at 5 ms (the build's soil limit for
-    # the M113 is 5.2 ms), 10 s; segmented at the M113 ride's step (0.4 ms, 75 % of the chain's
-    # limit), the paper's 5 s.
+    # the M113 is 5.2 ms), 10 s; segmented at 0.4 ms (75 % of the chain's limit; the soil's
+    # plates, not the tensioner's peaks, are what this case times), the paper's 5 s.
     "m113_sand_massless": {
         "vehicle": "m113", "track_model": "massless", "terrain": {"type": "plane", "soil": "dry_sand"},
         "driver": SAND_RUN, "duration": 10.0, "step": 0.005, "output_step": 0.02},
