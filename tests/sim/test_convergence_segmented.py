@@ -48,13 +48,13 @@ def _assert_converged(case, step, duration, seed=None):
 
 
 def test_m113_halving_the_bench_step_changes_the_ride_and_the_peak_tension_by_under_2_percent():
-    # Measured on the bench's road: mean speed 0.00 %, rms pitch -0.8 %, peak -0.3 %.
+    # Measured on the bench's road: mean speed 0.00 %, rms pitch -0.4 %, peak -0.6 %.
     _assert_converged("m113_iso_d_segmented", CASES["m113_iso_d_segmented"]["step"], 20.0)
 
 
 @pytest.mark.parametrize("seed", [2, 4])
 def test_m113_is_converged_on_other_roads_too(seed):
-    # Measured: peak +0.1 and +0.3 %, rms pitch -0.1 and -0.4 % (road 3: -0.9 and +1.7 %).
+    # Measured: peak +0.5 and +0.05 %, rms pitch +0.7 and +0.1 %.
     _assert_converged("m113_iso_d_segmented", CASES["m113_iso_d_segmented"]["step"], 20.0, seed)
 
 
