@@ -1,5 +1,6 @@
 """The `grouser` command: exit codes, no tracebacks for bad input, files written, output formats."""
 import json
+import math
 
 import pytest
 import yaml
@@ -61,6 +62,8 @@ def test_show_vehicle_json_with_mass_properties():
     # rounding of the part masses in the YAML.
     assert data["total_mass"] == pytest.approx(11325.0, abs=1.0)
     assert len(data["cg"]) == 3 and data["hull"]["mass"] == 7819.24
+    # 10 teeth, 0.154 m pitch: 1.54 m of track a sprocket turn.
+    assert data["track_speed_radius"] == pytest.approx(1.54 / (2 * math.pi), rel=1e-12)
 
 
 def test_bad_override_exits_2_naming_the_field(scenario, tmp_path):

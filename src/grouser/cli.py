@@ -171,7 +171,8 @@ def list_(kind: Annotated[str, typer.Argument(help="vehicles | soils | scenarios
 @_command()
 def show(kind: Annotated[str, typer.Argument(help="vehicle | scenario")],
          name: Annotated[str, typer.Argument(help="library name or YAML file")],
-         as_json: Annotated[bool, typer.Option("--json", help="JSON, with derived total_mass (kg) and cg (m)")] = False):
+         as_json: Annotated[bool, typer.Option(
+             "--json", help="JSON, with derived total_mass (kg), cg (m) and track_speed_radius (m)")] = False):
     """Print a resolved vehicle or scenario spec (YAML, or JSON with --json)."""
     import grouser
     from .spec.io import dump_yaml
@@ -185,10 +186,11 @@ def show(kind: Annotated[str, typer.Argument(help="vehicle | scenario")],
         return
     data = spec.model_dump(mode="json", by_alias=True)
     if kind == "vehicle":
-        from .spec.derived import mass_properties
+        from .spec.derived import mass_properties, track_speed_radius
 
         mp = mass_properties(spec)
-        data.update(total_mass=float(mp.total_mass), cg=[float(c) for c in mp.cg])
+        data.update(total_mass=float(mp.total_mass), cg=[float(c) for c in mp.cg],
+                    track_speed_radius=float(track_speed_radius(spec.tracks.left)))
     typer.echo(json.dumps(data, indent=2))
 
 
