@@ -70,15 +70,15 @@ def test_static_wheel_loads_match_the_massless_model():
     # settled at (track.massless.pretension, its pull T (d_out - d_in) on every wheel the belt
     # wraps): the tension pulls the hull down at the sprocket and idler and the end wheels up at
     # the ramps, which a massless track without it has no tension to do (the end wheels then
-    # differed by 13-18 %). Wheel by wheel the hsv50 agrees within 5 % (measured within 3 %).
-    # The M113 has no return rollers: its chain's top run sags onto the tops of road wheels 3
-    # and 4 (measured 720 and 215 N), whose weight then reaches the ground through those wheels
-    # and not through the hull, while the massless model lumps the whole track into the hull
-    # and spreads its weight over every wheel. Wheel 3 reads +6.5 % for it, so 7 % there (taking
-    # that 935 N evenly off the massless wheels and onto wheels 3 and 4, they agree within 3.5 %).
+    # differed by 13-18 %). Wheel by wheel the hsv50 agrees within 3 %. The M113 has no return
+    # rollers: its chain's top run sags onto the tops of road wheels 3 and 4 (~700 and ~200 N),
+    # whose weight reaches the ground through those wheels and not through the hull, while the
+    # massless model lumps the whole track into the hull and spreads its weight over every
+    # wheel: wheel 3 reads +4.7 % for it. (Before the chain settled with its ground stick freed
+    # along the chain, friction locked in bottom-run spans of 3.7 to 6.2 kN and wheel 3 read 6.5 %.)
     from grouser.chassis.rotation import quat_to_matrix
 
-    for name, planar, tol in (("hsv50", True, 0.05), ("m113", False, 0.07)):
+    for name, planar in (("hsv50", True), ("m113", False)):
         rs = run(name, planar=planar, step=0.0002, duration=0.3)
         spans = [c for c in rs.channels if c.startswith("left.span.") and c.endswith(".tension")]
         T = float(np.median([rs[c][-1] for c in spans]))
@@ -98,7 +98,7 @@ def test_static_wheel_loads_match_the_massless_model():
         part = np.array([g[near == k].sum() for k in range(len(wheels))])
         massless = np.array([rm[f"{w}.load"][-1] for w in wheels])
         assert part.sum() == pytest.approx(massless.sum(), rel=0.02)
-        np.testing.assert_allclose(part, massless, rtol=tol)
+        np.testing.assert_allclose(part, massless, rtol=0.05)
 
 
 def test_drop_onto_a_plane_settles_with_a_flat_bottom_span():

@@ -62,7 +62,10 @@ class Workspace(NamedTuple):
     wheel: np.ndarray           # (nwheel, KWHEEL)
     samples: np.ndarray         # (KSAMP, max_samples)
     side: np.ndarray            # (2, KSIDE)
-    mu_scale: np.ndarray        # (1,) 0 while settling: friction off
+    # (2,) friction switches: [0] 0 while settling (the massless patches' friction and the soil's
+    # shear off); [1] 0 in the first phase of settling, which frees the shoes' ground stick along
+    # the chain (sim/run.py _settle).
+    mu_scale: np.ndarray
     counter: np.ndarray         # (1,) int, steps since the run started
     shoe: np.ndarray            # (nshoe, KSHOE) segmented track scratch
     # Soft soil: the memory of the grid's cells is state (carried from settling into the run and
@@ -77,7 +80,7 @@ def make_workspace(nlink: int, nwheel: int, max_samples: int, nshoe: int = 0, so
     z = np.zeros
     return Workspace(m3=z((KM3, 3, 3)), m6=z((KM6, 6, 6)), v6=z((KV6, 6)), i6=z(6, np.int64),
                      link_I=z((nlink, 6, 6)), link=z((nlink, KLINK)), wheel=z((nwheel, KWHEEL)),
-                     samples=z((KSAMP, max_samples)), side=z((2, KSIDE)), mu_scale=np.ones(1),
+                     samples=z((KSAMP, max_samples)), side=z((2, KSIDE)), mu_scale=np.ones(2),
                      counter=z(1, np.int64), shoe=z((nshoe, KSHOE)),
                      soil_window=z(NWINDOW, np.int64) if soil_window is None else soil_window,
                      soil_cells=z((1, NCELL)) if soil_cells is None else soil_cells,

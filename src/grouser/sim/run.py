@@ -19,6 +19,7 @@ from ..spec.scenario import Scenario
 
 SETTLE_MAX = 6.0        # s of simulated settling before giving up
 SETTLE_TOL = 2e-3       # m/s and rad/s: at rest
+SETTLE_RELEASE = 0.5    # s of settling first with the shoes' ground stick along the chain freed
 CHUNK_WALL = 0.25       # s of wall time between progress reports
 
 
@@ -93,21 +94,38 @@ def _run_chunk(b, settle, nsteps, out, poses, rec_index, rec_every, dt):
 
 
 def _settle(b, dt):
-    """Dynamic relaxation with the hull free only in heave, pitch and roll and friction off."""
+    """Dynamic relaxation with the hull free only in heave, pitch and roll: the massless model's
+    friction off; a segmented chain's on, but freed along the chain for its first SETTLE_RELEASE."""
     o, x = b.off, b.state
     scratch = np.zeros((1, _nchannels(b)))
     pscratch = np.zeros((1, 1 + o.nwheel + o.nshoe, 7))
     n = max(1, int(round(0.1 / dt)))
     t = 0.0
-    while t < SETTLE_MAX:
-        status, done, _, body = _run_chunk(b, True, n, scratch, pscratch, 1, 1 << 30, dt)
-        t += done * dt
+
+    def chunk(steps):
+        status, done, _, body = _run_chunk(b, True, steps, scratch, pscratch, 1, 1 << 30, dt)
         if status != 0:
             raise SimulationError(f"the vehicle did not settle: {_body_name(b, body)} diverged at "
-                                  f"t = {t:.3f} s of settling; likely cause: {_cause(b, dt)}", time=0.0,
-                                  body=_body_name(b, body), cause="settling diverged")
+                                  f"t = {t + done * dt:.3f} s of settling; likely cause: {_cause(b, dt)}",
+                                  time=0.0, body=_body_name(b, body), cause="settling diverged")
+        return done * dt
+
+    if b.shoes and b.soil_names is None:
+        # The chain first settles with its ground stick freed along the chain (damped only), so
+        # the tensioner's pull spreads round the whole loop; with the stick on from the start it
+        # stopped where the bottom run touched down, which locked in bottom-run tensions up to
+        # half the top run's (hsv50) and put the M113's wheel loads 6.5 % off the massless
+        # model's. Then the stick holds, and a slope's pull on the chain is friction's.
+        b.workspace.mu_scale[1] = 0.0
+        try:
+            t += chunk(max(1, int(round(SETTLE_RELEASE / dt))))
+        finally:
+            b.workspace.mu_scale[1] = 1.0
+    t0 = t
+    while t < SETTLE_MAX:
+        t += chunk(n)
         v = np.concatenate([x[o.V:o.V + 6], x[o.qd:o.qd + o.nlink], _shoe_velocities(b).ravel()])
-        if t >= 0.3 and np.max(np.abs(v)) < SETTLE_TOL:
+        if t >= t0 + 0.3 and np.max(np.abs(v)) < SETTLE_TOL:
             break
     else:
         _warnings.warn(f"settling stopped after {SETTLE_MAX} s with residual velocity "

@@ -560,6 +560,7 @@ def ground_contacts(model, terrain, ws, x, dt):
     qh, qgx, qgy = smp[P_QH], smp[P_QGX], smp[P_QGY]
     # Friction stays on while settling (unlike the massless model's patches): a free shoe on
     # sloped ground would otherwise slide for ever, and the settled anchors carry into the run.
+    # Only settling's first phase frees it along the chain (ws.mu_scale[1], sim/run.py _settle).
     R = ws.m3[R_HULL]
     for s in range(2):
         if lay[I_SOIL]:
@@ -621,6 +622,10 @@ def ground_contacts(model, terrain, ws, x, dt):
                 v1 = vx * t1x + vy * t1y + vz * t1z
                 v2 = vx * t2x + vy * t2y + vz * t2z
                 f1, f2 = elastic_plastic_friction(x, aidx, mu * f, v1, v2, dt, kt, ct)
+                if ws.mu_scale[1] == 0.0:
+                    # Settling's first phase: free along the chain, damped only.
+                    x[aidx] = 0.0
+                    f1 = -ct * v1
                 add_force(zs, i, px, py, pz, f * nx + f1 * t1x + f2 * t2x,
                            f * ny + f1 * t1y + f2 * t2y, f * nz + f1 * t1z + f2 * t2z)
                 normal_sum += f
