@@ -162,6 +162,12 @@ def test_farm40_slips_more_on_a_slope_than_on_the_flat():
     # its rise from flat to 20 deg, ~10 points, compares: at least half (measured 7.5).
     assert abs(s_flat) < 0.02
     assert s_slope > s_flat + 0.05
+    # In the paper's own terms, eq. 10 against eq. 9's v_t = omega (r_sprocket + s_track), the
+    # slip is positive on the level and larger on the slope, as seed 003 reports (measured 24.0
+    # and 29.6 %: its geometry is not farm40's, so only the signs and the order compare).
+    a = sc.vehicle.tracks.left
+    i9 = 1.0 - r["chassis.vel.x"] / (r["left.sprocket.speed"] * (a.sprocket.radius + a.track.thickness))
+    assert 0.0 < i9[flat].mean() < i9[slope].mean()
 
 
 @pytest.mark.parametrize("vehicle, step, duration", [("farm40", 0.00016, 6.0), ("m113", 0.00025, 4.0)])
