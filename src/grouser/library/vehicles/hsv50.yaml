@@ -16,7 +16,11 @@
 #     tension pulling up on wheels 1 and 6 (ramps at 31 and 30 deg) adds ~0.25 rad there. All
 #     inside the travel -0.35..+0.70 rad;
 #   * tension adjuster: spring preload 9.3e4 N along the idler arm's tangent; the belt wraps the
-#     idler by 142 deg, its pull is 1.893 T, so the track tension is ~49 kN = 10 % of 50 t x g.
+#     idler by 142 deg, its pull is 1.893 T, so the track tension is ~49 kN = 10 % of 50 t x g
+#     at the arm's design angle. The segmented chain stretches as it takes the tension, the arm
+#     swings out 0.07 rad and the 2e6 N/m spring loses most of its preload: it settles at ~20 kN
+#     (a preload of 2.8e5 N would give 49.7 kN, but then road wheel 1's static load sits 8.7 %
+#     off the massless model's, so the value stays until that is understood).
 # The real K1 has hydropneumatic units on wheels 1, 2 and 6; seed 000's models use springs and
 # dampers on all arms, and so does this file.
 # Frame ISO 8855 (x forward, y left, z up), origin at the sprocket axle; road wheel 1 is the front one.
