@@ -230,8 +230,7 @@ def compile_scenario(scenario, track) -> Built:
     rigid = [k for k in range(nw) if wheel["active"][k] and wheel["role"][k] == L.ROLE_ROADWHEEL and wheel["link"][k] < 0]
     if segmented:
         for si, a in enumerate(sides):
-            mu = scenario.terrain.friction if scenario.terrain.friction is not None else a.track.segmented.friction
-            dt_c, what = seg.stable_step(seg_par[si], a, STABLE_OMEGA_DT, planar, mu)
+            dt_c, what = seg.stable_step(seg_par[si], a, STABLE_OMEGA_DT, planar, side_par["mu"][si])
             if dt_c < dt_max:
                 dt_max, stiffest = dt_c, f"the {SIDES[si]} track's {what}"
             if soil_k is not None:
@@ -396,12 +395,11 @@ def compile_scenario(scenario, track) -> Built:
         first = 0
         for si, a in enumerate(sides):
             t = a.track
-            mu = scenario.terrain.friction if scenario.terrain.friction is not None else t.segmented.friction
             w0, wn = wheel_range[si]
             sprocket_row = [k for k in range(w0, w0 + wn) if wheel["role"][k] == L.ROLE_SPROCKET][0]
             design = seg.design_shoes(a, side_par["y"][si])
             chain[si] = seg.chain_row(a, seg_par[si], design, first, sprocket_row, w0, wn, planar,
-                                      1.0 / SETTLE_TIME_CONSTANT, mu)
+                                      1.0 / SETTLE_TIME_CONSTANT, side_par["mu"][si])
             shoes.append(design[:4])
             idler_lift.append((wheel["link"][[k for k in range(w0, w0 + wn) if wheel["role"][k] == L.ROLE_IDLER][0]],
                                design[6]))
