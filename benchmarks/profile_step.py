@@ -8,7 +8,7 @@ import grouser
 from grouser.bench import CASES
 from grouser.sim.run import build, _place, _settle
 from grouser.sim.step import run_steps_entry
-from grouser.build.layout import *
+from grouser.model.layout import *
 CASE = sys.argv[1] if len(sys.argv) > 1 else "m113_iso_d_massless_2planes"
 sc = grouser.load_scenario(dict(CASES[CASE]))
 b = build(sc); _place(b, sc); _settle(b, sc.step)
@@ -22,11 +22,11 @@ def run(model, label, terrain=T):
         t0 = time.perf_counter(); run_steps_entry(model, terrain, inp, ws, x, sc.step, N, 3, 0, out, poses, False); ts.append((time.perf_counter()-t0)/N*1e6)
     print(f"{label:40s} {min(ts):6.2f} us/step")
 run(m, "full")
-lay = m.layout.copy(); lay[I_FACTITIOUS] = 0
+lay = m.layout.copy(); lay[LAYOUT_FACTITIOUS] = 0
 run(m._replace(layout=lay), "no factitious")
-w = m.wheel.copy(); w[:, W_ACTIVE] = 0
+w = m.wheel.copy(); w[:, WHEEL_ACTIVE] = 0
 run(m._replace(layout=lay, wheel=w), "no contacts (sampling + chassis)")
-sd = m.side.copy(); sd[:, S_NPLANE] = 0
+sd = m.side.copy(); sd[:, SIDE_NPLANE] = 0
 run(m._replace(layout=lay, wheel=w, side=sd), "no planes (chassis only)")
 from grouser.terrain import build_terrain
 from grouser.spec.terrain import Plane

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from grouser.soil import closed_form
-from grouser.soil.grid import (C_ZS, C_ZU, NCELL, NGRID, NWINDOW, W_I0, W_J0, W_NX, cell_indices_entry,
+from grouser.soil.grid import (SOILCELL_ZS, SOILCELL_ZU, SOILCELL_NCOL, SOILGRID_NCOL, SOILWIN_NCOL, SOILWIN_I0, SOILWIN_J0, SOILWIN_NX, cell_indices_entry,
                                cell_overlap, fixed_grid, moving_grid)
-from grouser.soil.params import P_AU, P_K0
+from grouser.soil.params import SOIL_AU, SOIL_K0
 from grouser.soil.repetitive import soil_plastic_sinkage, soil_pressure, unload_slope
 
 from ._soil import SAND, SAND_SPEC
@@ -154,7 +154,7 @@ def test_heavier_sinks_more_and_wider_sinks_less():
 
 def _unload_line(z_u, z, b=B):
     p_u = soil_pressure(SAND, b, 0.0, z_u)
-    return p_u - unload_slope(SAND[P_K0], SAND[P_AU], z_u) * (z_u - z)
+    return p_u - unload_slope(SAND[SOIL_K0], SAND[SOIL_AU], z_u) * (z_u - z)
 
 
 def test_unloading_and_reloading_a_committed_plate_follow_eq_4_4():
@@ -171,7 +171,7 @@ def test_unloading_and_reloading_a_committed_plate_follow_eq_4_4():
         assert force == pytest.approx(soil_pressure(SAND, B, 0.0, z) * L * B, rel=EXACT)
     assert g.plate_force(SAND, (0, 0), (1, 0), L, B, 0.0, -(z_p - 1e-4))[0] == 0.0   # above the rut
     # The 12 x 4 cells under the plate remember z_u and the rut; the others are virgin.
-    zu, zs = g.cells[:, C_ZU], g.cells[:, C_ZS]
+    zu, zs = g.cells[:, SOILCELL_ZU], g.cells[:, SOILCELL_ZS]
     assert np.count_nonzero(zu) == 48 and set(zu[zu > 0]) == {z_u} and set(zs[zu > 0]) == {z_p}
     assert g.surface(0.0).min() == -z_p
 
@@ -187,7 +187,7 @@ def test_a_second_pass_sinks_only_by_the_rebound():
     z2 = _equilibrium(g, SAND, W)
     force, _, area, sink2 = g.plate_force(SAND, (0, 0), (1, 0), L, B, 0.0, -z2)
     p_u = W / (L * B)
-    rebound = p_u / unload_slope(SAND[P_K0], SAND[P_AU], z1)
+    rebound = p_u / unload_slope(SAND[SOIL_K0], SAND[SOIL_AU], z1)
     assert z2 == pytest.approx(z1, rel=1e-9)                 # same depth below the virgin surface
     assert sink2 == pytest.approx(rebound, rel=1e-6)
     assert sink2 < 0.06 * sink1
@@ -231,7 +231,7 @@ def test_commit_marks_the_cells_whose_centre_is_under_the_plate_and_is_idempoten
     np.testing.assert_array_equal(g.cells, first)
     g.plate_force(SAND, centre, heading, L, B, 0.0, -2 * z, commit=True)
     assert np.all(g.memory()[under] == 2 * z)
-    assert np.all(g.cells[:, C_ZS][g.cells[:, C_ZU] > 0] == soil_plastic_sinkage(SAND, B, 2 * z))
+    assert np.all(g.cells[:, SOILCELL_ZS][g.cells[:, SOILCELL_ZU] > 0] == soil_plastic_sinkage(SAND, B, 2 * z))
 
 
 def test_outside_a_fixed_grid_the_plate_stands_on_virgin_soil_it_never_marks():
@@ -255,8 +255,8 @@ def test_outside_a_fixed_grid_the_plate_stands_on_virgin_soil_it_never_marks():
 
 def test_arrays_and_shapes():
     g = moving_grid((2.0, 1.0), 0.05)
-    assert g.grid.shape == (NGRID,) and g.window.shape == (NWINDOW,) and g.window.dtype == np.int64
-    assert g.shape == (40, 20) and g.cells.shape == (800, NCELL)
+    assert g.grid.shape == (SOILGRID_NCOL,) and g.window.shape == (SOILWIN_NCOL,) and g.window.dtype == np.int64
+    assert g.shape == (40, 20) and g.cells.shape == (800, SOILCELL_NCOL)
     f = fixed_grid((0.0, 1.0), (0.0, 0.5), 0.1)
     assert f.shape == (10, 5)
 
@@ -290,7 +290,7 @@ def test_a_moving_grid_keeps_what_stays_and_forgets_what_leaves():
 
 def test_moving_by_whole_rows_resets_only_entering_cells():
     g = moving_grid((0.5, 0.5), 0.1)           # 5 x 5 cells, window global (-2..2, -2..2)
-    g.cells[:, C_ZU] = 1.0
+    g.cells[:, SOILCELL_ZU] = 1.0
     g.move(-1, -4)                              # to (-1..3, -4..0): 1 column and 2 rows enter
     mem = g.memory()                            # [a, b] = global (-1 + a, -4 + b)
     assert mem[:4, 2:].min() == 1.0             # kept: i in -1..2, j in -2..0
@@ -305,7 +305,7 @@ def test_lookup_matches_the_lattice_and_is_constant_time():
     got = g.index(x, y)
     i, j = np.floor(x / 0.05).astype(int), np.floor(y / 0.05).astype(int)
     nx, ny = g.shape
-    i0, j0 = g.window[W_I0], g.window[W_J0]
+    i0, j0 = g.window[SOILWIN_I0], g.window[SOILWIN_J0]
     inside = (i >= i0) & (i < i0 + nx) & (j >= j0) & (j < j0 + ny)
     np.testing.assert_array_equal(got[~inside], -1)
     np.testing.assert_array_equal(got[inside], (i[inside] % nx) * ny + j[inside] % ny)
@@ -327,4 +327,4 @@ def test_lookup_matches_the_lattice_and_is_constant_time():
     small = best(np.array([10, 10, 0, 0], np.int64))
     large = best(np.array([1_000_000, 1_000_000, 0, 0], np.int64))
     assert large < 3 * small
-    assert g.window[W_NX] == 40
+    assert g.window[SOILWIN_NX] == 40

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from grouser.soil.bekker import bekker_pressure
-from grouser.soil.params import NPARAM, P_AU, P_K0, P_KC, P_KPHI, P_N, soil_params
+from grouser.soil.params import SOIL_NCOL, SOIL_AU, SOIL_K0, SOIL_KC, SOIL_KPHI, SOIL_N, soil_params
 from grouser.soil.repetitive import (plastic_sinkage, reload_pressure, soil_plastic_sinkage,
                                      soil_pressure, unload_slope)
 from grouser.spec.soil import load_soil
@@ -20,7 +20,7 @@ def _row(name, **repetitive):
 
 
 def _args(p):
-    return p[P_KC], p[P_KPHI], p[P_N], p[P_K0], p[P_AU]
+    return p[SOIL_KC], p[SOIL_KPHI], p[SOIL_N], p[SOIL_K0], p[SOIL_AU]
 
 
 @pytest.mark.parametrize("name, extra", [("dry_sand", {}), ("lete_sand", {"k0": 2e7}),
@@ -52,9 +52,9 @@ def test_unloading_and_reloading_follow_eq_4_4_exactly(name, extra):
 
 def test_virgin_soil_is_the_bekker_curve():
     p = _row("dry_sand")
-    assert p.shape == (NPARAM,)
+    assert p.shape == (SOIL_NCOL,)
     for z in (0.0, 0.003, 0.04):
-        assert soil_pressure(p, B, 0.0, z) == bekker_pressure(p[P_KC], p[P_KPHI], p[P_N], B, z)
+        assert soil_pressure(p, B, 0.0, z) == bekker_pressure(p[SOIL_KC], p[SOIL_KPHI], p[SOIL_N], B, z)
 
 
 def test_the_reload_line_is_stiffer_than_the_virgin_curve_for_dry_sand():
@@ -64,8 +64,8 @@ def test_the_reload_line_is_stiffer_than_the_virgin_curve_for_dry_sand():
     p = _row("dry_sand")
     z_u = 0.05
     p_u = soil_pressure(p, B, 0.0, z_u)
-    k_u = unload_slope(p[P_K0], p[P_AU], z_u)
-    assert k_u > 10 * p[P_N] * p_u / z_u
+    k_u = unload_slope(p[SOIL_K0], p[SOIL_AU], z_u)
+    assert k_u > 10 * p[SOIL_N] * p_u / z_u
     rebound = z_u - soil_plastic_sinkage(p, B, z_u)
     assert rebound == pytest.approx(p_u / k_u, rel=1e-12)
     assert 1e-3 < rebound < 5e-3
@@ -78,7 +78,7 @@ def test_below_the_secant_the_soil_rebounds_to_its_surface_and_no_further(name, 
     # unloads along the secant instead: p = p_u z / z_u, no rut, 0 at z <= 0.
     p = _row(name)
     p_u = soil_pressure(p, B, 0.0, z_u)
-    assert unload_slope(p[P_K0], p[P_AU], z_u) < p_u / z_u
+    assert unload_slope(p[SOIL_K0], p[SOIL_AU], z_u) < p_u / z_u
     assert soil_plastic_sinkage(p, B, z_u) == 0.0
     for z in (0.1 * z_u, 0.5 * z_u, 0.9 * z_u):
         assert soil_pressure(p, B, z_u, z) == pytest.approx(p_u * z / z_u, rel=EXACT)

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from grouser.soil.grid import C_ZS, C_ZU, C_ZUN, fixed_grid
+from grouser.soil.grid import SOILCELL_ZS, SOILCELL_ZU, SOILCELL_ZUN, fixed_grid
 from grouser.soil.repetitive import soil_plastic_sinkage, soil_pressure
 from grouser.soil.strip import strip_force_entry
 
@@ -76,12 +76,12 @@ def test_committed_cells_remember_and_reload_along_eq_4_4():
     z_u = 0.05
     depth = np.full(11, z_u)
     first = _strip(g, depth, commit=True)[0]
-    marked = g.cells[:, C_ZU] > 0
+    marked = g.cells[:, SOILCELL_ZU] > 0
     # The cells under the strip's 1.0 m x 0.4 m: 20 x 8.
     assert np.count_nonzero(marked) == 160
-    assert set(g.cells[marked, C_ZU]) == {z_u}
-    assert g.cells[marked, C_ZUN] == pytest.approx(z_u ** SAND[2], rel=EXACT)
-    assert g.cells[marked, C_ZS] == pytest.approx(soil_plastic_sinkage(SAND, B, z_u), rel=1e-12)
+    assert set(g.cells[marked, SOILCELL_ZU]) == {z_u}
+    assert g.cells[marked, SOILCELL_ZUN] == pytest.approx(z_u ** SAND[2], rel=EXACT)
+    assert g.cells[marked, SOILCELL_ZS] == pytest.approx(soil_plastic_sinkage(SAND, B, z_u), rel=1e-12)
     # Shallower: the unload-reload line; as deep: the same force again.
     z = 0.049
     again = _strip(g, np.full(11, z))[0]
@@ -89,7 +89,7 @@ def test_committed_cells_remember_and_reload_along_eq_4_4():
                                           rel=1e-9)
     assert _strip(g, depth)[0] == pytest.approx(first, rel=EXACT)
     # Above the rut nothing presses.
-    assert _strip(g, np.full(11, 0.99 * g.cells[marked, C_ZS][0]))[0] == 0.0
+    assert _strip(g, np.full(11, 0.99 * g.cells[marked, SOILCELL_ZS][0]))[0] == 0.0
 
 
 def test_a_strip_a_hair_off_the_grid_axis_presses_as_on_it():

@@ -3,10 +3,10 @@ options and defaults, and errors that name the field."""
 import pytest
 
 import grouser
-from grouser.build.layout import I_SOIL_MOVING
+from grouser.model.layout import LAYOUT_SOIL_MOVING
 from grouser.errors import SpecError
 from grouser.sim.run import build
-from grouser.soil.grid import G_DX, W_NX, W_NY
+from grouser.soil.grid import SOILGRID_DX, SOILWIN_NX, SOILWIN_NY
 from grouser.spec.soil import load_soil
 
 
@@ -58,14 +58,14 @@ def test_grid_defaults_come_from_the_vehicle():
     # Massless: cells of the sample spacing (half the 0.154 m pitch); a moving window, square,
     # the footprint's diagonal plus 1 m (M113: 4.47 m x 2.54 m -> 6.1 m).
     b = build(_load({"type": "plane", "soil": "dry_sand"}, step=0.005))
-    assert b.model.soil_grid[G_DX] == pytest.approx(0.077)
-    n = b.workspace.soil_window[W_NX]
-    assert n == b.workspace.soil_window[W_NY] and n * 0.077 == pytest.approx(6.14, abs=0.08)
+    assert b.model.soil_grid[SOILGRID_DX] == pytest.approx(0.077)
+    n = b.workspace.soil_window[SOILWIN_NX]
+    assert n == b.workspace.soil_window[SOILWIN_NY] and n * 0.077 == pytest.approx(6.14, abs=0.08)
     # Segmented: a third of the pitch. A fixed extent is rounded up to whole cells.
     b = build(_load({"type": "plane", "soil": "dry_sand", "soil_grid": {"extent": [[-5, 5], [-2, 2]]}},
                     track_model="segmented", step=0.00025))
-    assert b.model.soil_grid[G_DX] == pytest.approx(0.154 / 3)
-    assert b.workspace.soil_window[W_NX] == 195 and b.model.layout[I_SOIL_MOVING] == 0
+    assert b.model.soil_grid[SOILGRID_DX] == pytest.approx(0.154 / 3)
+    assert b.workspace.soil_window[SOILWIN_NX] == 195 and b.model.layout[LAYOUT_SOIL_MOVING] == 0
 
 
 def test_the_step_limit_names_the_soil():

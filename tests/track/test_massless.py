@@ -14,7 +14,7 @@ import grouser
 from grouser.build import layout as L
 from grouser.sim.run import _place, build
 from grouser.sim.step import kinematics
-from grouser.track.massless import massless_forces
+from grouser.track.massless.forces import massless_forces
 
 from sim._vehicles import symmetric
 
@@ -33,7 +33,7 @@ def _loads(terrain, track_model="massless"):
     kinematics(b.model, b.workspace, x)
     massless_forces(b.model, b.terrain, b.workspace, x, sc.step)
     assert b.wheel_names[2:4] == ["left.roadwheel2", "left.roadwheel3"]
-    return b.workspace.wheel[:, L.X_LOAD].copy()
+    return b.workspace.wheel[:, L.WS_WHEEL_LOAD].copy()
 
 
 def _bump(centre):

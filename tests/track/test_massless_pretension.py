@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import grouser
-from grouser.build.compile import pretension_pulls
+from grouser.compiler.compile import pretension_pulls
 from grouser.spec.io import load_vehicle
 
 T = 20e3

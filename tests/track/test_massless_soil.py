@@ -14,7 +14,7 @@ from grouser.errors import SpecError
 from grouser.sim.run import _place, build
 from grouser.sim.step import kinematics, soil_window
 from grouser.soil import closed_form as cf
-from grouser.track.massless_soil import massless_soil_forces
+from grouser.track.massless.soil import massless_soil_forces
 
 from ._soil import SAND, parked_fixture, soil_scenario, track_closed_form
 
@@ -126,17 +126,17 @@ def _frozen(slip, steps=800, nodes=False):
     kinematics(m, ws, x)
     soil_window(m, ws, x)
     for _ in range(steps):
-        ws.side[0, L.Y_VT] = vt
+        ws.side[0, L.WS_SIDE_VT] = vt
         massless_soil_forces(m, b.terrain, ws, x, sc.step)
     # The nodes are the last track plane's; both planes see the same run on flat ground.
     nd = ws.soil_nodes
-    n = m.layout[L.I_SOIL_NODES]
-    loaded = np.flatnonzero(nd[L.N_F, :n] > 0.0)
+    n = m.layout[L.LAYOUT_SOIL_NODES]
+    loaded = np.flatnonzero(nd[L.WS_NODE_F, :n] > 0.0)
     length = (loaded[-1] - loaded[0]) * m.sample_spacing
-    fv = m.side[0, L.S_NPLANE] * nd[L.N_F, :n].sum()
+    fv = m.side[0, L.SIDE_NPLANE] * nd[L.WS_NODE_F, :n].sum()
     if nodes:
-        return ws.side[0, L.Y_TRACTION], nd[L.N_F, :n].copy(), nd[L.N_A, :n].copy(), m, sc
-    return ws.side[0, L.Y_TRACTION], ws.side[0, L.Y_RESIST], fv, length, sc
+        return ws.side[0, L.WS_SIDE_TRACTION], nd[L.WS_NODE_F, :n].copy(), nd[L.WS_NODE_A, :n].copy(), m, sc
+    return ws.side[0, L.WS_SIDE_TRACTION], ws.side[0, L.WS_SIDE_RESIST], fv, length, sc
 
 
 @pytest.mark.parametrize("slip", [0.002, 0.01, 0.05])
@@ -156,7 +156,7 @@ def test_tractive_effort_follows_janosi_hanamoto_for_a_track(slip):
     k = np.flatnonzero(force > 0.0)
     j = slip * (k - k[0] + 1) * m.sample_spacing
     strength = soil.mohr_coulomb.c * area[k] + force[k] * math.tan(soil.mohr_coulomb.phi)
-    planes = m.side[0, L.S_NPLANE]
+    planes = m.side[0, L.SIDE_NPLANE]
     assert te == pytest.approx(planes * np.sum(strength * -np.expm1(-j / soil.shear_modulus)), rel=1e-3)
 
 

@@ -15,17 +15,17 @@ from __future__ import annotations
 import math
 
 from .._jit import njit
-from ..build.layout import (K_C, K_COM, K_D, K_F, K_QDD, K_TAU, K_U, K_WHEEL, K_u, L_COM0, L_MASS,
-                            L_PIVOT, L_S, L_TYPE, L_WHEEL0, L_AXIS, M_IA, M_L, R_I, R_LINK, R_TMP, V_AHULL,
-                            V_FHULL, V_PA, V_T1, V_T2, V_T3, V_Y)
+from ..model.layout import (WS_LINK_C, WS_LINK_COM, WS_LINK_D, WS_LINK_F, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_U, WS_LINK_WHEEL, K_u, LINK_COM0, LINK_MASS,
+                            LINK_PIVOT, LINK_S, LINK_TYPE, LINK_WHEEL0, LINK_AXIS, WS_M6_IA, WS_M6_L, WS_M3_I, WS_M3_LINK, WS_M3_TMP, WS_V6_AHULL,
+                            WS_V6_FHULL, WS_V6_PA, WS_V6_T1, WS_V6_T2, WS_V6_T3, WS_V6_Y)
 from .spatial import crf, crm, matvec6, spatial_inertia
 
 
 @njit
 def link_pose(row, qj, com_out, rot_out, wheel_out):
     """Centre of mass, rotation (about y for arms) and wheel centre of the link ``row`` at qj."""
-    px, pz = row[L_PIVOT], row[L_PIVOT + 2]
-    if row[L_TYPE] == 0.0:
+    px, pz = row[LINK_PIVOT], row[LINK_PIVOT + 2]
+    if row[LINK_TYPE] == 0.0:
         c, s = math.cos(qj), math.sin(qj)
         rot_out[0, 0] = c
         rot_out[0, 1] = 0.0
@@ -36,21 +36,21 @@ def link_pose(row, qj, com_out, rot_out, wheel_out):
         rot_out[2, 0] = -s
         rot_out[2, 1] = 0.0
         rot_out[2, 2] = c
-        rx, rz = row[L_COM0] - px, row[L_COM0 + 2] - pz
+        rx, rz = row[LINK_COM0] - px, row[LINK_COM0 + 2] - pz
         com_out[0] = px + c * rx + s * rz
-        com_out[1] = row[L_COM0 + 1]
+        com_out[1] = row[LINK_COM0 + 1]
         com_out[2] = pz - s * rx + c * rz
-        wx, wz = row[L_WHEEL0] - px, row[L_WHEEL0 + 2] - pz
+        wx, wz = row[LINK_WHEEL0] - px, row[LINK_WHEEL0 + 2] - pz
         wheel_out[0] = px + c * wx + s * wz
-        wheel_out[1] = row[L_WHEEL0 + 1]
+        wheel_out[1] = row[LINK_WHEEL0 + 1]
         wheel_out[2] = pz - s * wx + c * wz
     else:
         for k in range(3):
             for m in range(3):
                 rot_out[k, m] = 1.0 if k == m else 0.0
-            d = row[L_AXIS + k] * qj
-            com_out[k] = row[L_COM0 + k] + d
-            wheel_out[k] = row[L_WHEEL0 + k] + d
+            d = row[LINK_AXIS + k] * qj
+            com_out[k] = row[LINK_COM0 + k] + d
+            wheel_out[k] = row[LINK_WHEEL0 + k] + d
 
 
 @njit
@@ -88,19 +88,19 @@ def _solve_masked(A, b, mask, L, x, free, y):
 
 @njit
 def articulated_accelerations(hull_I, link, link_I, wl, m6, v6, i6, V, qd, mask):
-    """Hull spatial acceleration (into v6[V_AHULL]) and joint accelerations (wl[:, K_QDD])
+    """Hull spatial acceleration (into v6[WS_V6_AHULL]) and joint accelerations (wl[:, WS_LINK_QDD])
     (Featherstone 2008, Table 7.1, for a floating base whose children are all leaves).
 
     V (6,) hull velocity; qd (nlink,); external spatial forces about O, hull frame, in
-    v6[V_FHULL] and wl[:, K_F]; joint forces in wl[:, K_TAU]; link_I (nlink, 6, 6) already
+    v6[WS_V6_FHULL] and wl[:, WS_LINK_F]; joint forces in wl[:, WS_LINK_TAU]; link_I (nlink, 6, 6) already
     filled for the current configuration; mask (6,) free hull DOFs.
     """
-    IA = m6[M_IA]
-    pA = v6[V_PA]
-    Iv = v6[V_T1]
-    bias = v6[V_T2]
-    tmp = v6[V_T3]
-    f_hull = v6[V_FHULL]
+    IA = m6[WS_M6_IA]
+    pA = v6[WS_V6_PA]
+    Iv = v6[WS_V6_T1]
+    bias = v6[WS_V6_T2]
+    tmp = v6[WS_V6_T3]
+    f_hull = v6[WS_V6_FHULL]
     for i in range(6):
         for k in range(6):
             IA[i, k] = hull_I[i, k]
@@ -111,70 +111,70 @@ def articulated_accelerations(hull_I, link, link_I, wl, m6, v6, i6, V, qd, mask)
         pA[i] = bias[i] - f_hull[i]
 
     for j in range(link.shape[0]):
-        S = link[j, L_S:L_S + 6]
+        S = link[j, LINK_S:LINK_S + 6]
         I = link_I[j]
         w = wl[j]
         # c_j = V x (S qd): the joint axis is fixed in the hull, so this is its only bias term.
         for i in range(6):
             tmp[i] = S[i] * qd[j]
-        crm(V, tmp, w[K_C:K_C + 6])
+        crm(V, tmp, w[WS_LINK_C:WS_LINK_C + 6])
         for i in range(6):
             tmp[i] += V[i]
         matvec6(I, tmp, Iv)
         crf(tmp, Iv, bias)
         # U = I S over S's non-zero entries only (three for an arm, one for a slide).
         for i in range(6):
-            w[K_U + i] = 0.0
+            w[WS_LINK_U + i] = 0.0
         for k in range(6):
             sk = S[k]
             if sk != 0.0:
                 for i in range(6):
-                    w[K_U + i] += I[i, k] * sk
+                    w[WS_LINK_U + i] += I[i, k] * sk
         D = 0.0
         for i in range(6):
-            D += S[i] * w[K_U + i]
-        uj = w[K_TAU]
+            D += S[i] * w[WS_LINK_U + i]
+        uj = w[WS_LINK_TAU]
         for i in range(6):
-            uj -= S[i] * (bias[i] - w[K_F + i])
-        w[K_D] = D
+            uj -= S[i] * (bias[i] - w[WS_LINK_F + i])
+        w[WS_LINK_D] = D
         w[K_u] = uj
         for i in range(6):
             s = 0.0
             for k in range(6):
-                ia = I[i, k] - w[K_U + i] * w[K_U + k] / D
+                ia = I[i, k] - w[WS_LINK_U + i] * w[WS_LINK_U + k] / D
                 IA[i, k] += ia
-                s += ia * w[K_C + k]
-            pA[i] += bias[i] - w[K_F + i] + s + w[K_U + i] * uj / D
+                s += ia * w[WS_LINK_C + k]
+            pA[i] += bias[i] - w[WS_LINK_F + i] + s + w[WS_LINK_U + i] * uj / D
 
     for i in range(6):
         tmp[i] = -pA[i]
-    a_hull = v6[V_AHULL]
-    _solve_masked(IA, tmp, mask, m6[M_L], a_hull, i6, v6[V_Y])
+    a_hull = v6[WS_V6_AHULL]
+    _solve_masked(IA, tmp, mask, m6[WS_M6_L], a_hull, i6, v6[WS_V6_Y])
 
     for j in range(link.shape[0]):
         w = wl[j]
         s = 0.0
         for i in range(6):
-            s += w[K_U + i] * (a_hull[i] + w[K_C + i])
-        w[K_QDD] = (w[K_u] - s) / w[K_D]
+            s += w[WS_LINK_U + i] * (a_hull[i] + w[WS_LINK_C + i])
+        w[WS_LINK_QDD] = (w[K_u] - s) / w[WS_LINK_D]
 
 
 @njit
 def update_link_inertias(link, link_inertia0, link_I, wl, m3, q_links):
     """Spatial inertia of every link about O at its current coordinate (into link_I), and its
-    centre of mass and wheel centre (wl[:, K_COM], wl[:, K_WHEEL])."""
-    R = m3[R_LINK]
-    I3 = m3[R_I]
+    centre of mass and wheel centre (wl[:, WS_LINK_COM], wl[:, WS_LINK_WHEEL])."""
+    R = m3[WS_M3_LINK]
+    I3 = m3[WS_M3_I]
     for j in range(link.shape[0]):
         w = wl[j]
-        link_pose(link[j], q_links[j], w[K_COM:K_COM + 3], R, w[K_WHEEL:K_WHEEL + 3])
+        link_pose(link[j], q_links[j], w[WS_LINK_COM:WS_LINK_COM + 3], R, w[WS_LINK_WHEEL:WS_LINK_WHEEL + 3])
         # Rotate the link's inertia with the arm: R I0 R^T, as two 3x3 products.
         I0 = link_inertia0[j]
-        A = m3[R_TMP]
+        A = m3[WS_M3_TMP]
         for a in range(3):
             for b in range(3):
                 A[a, b] = R[a, 0] * I0[0, b] + R[a, 1] * I0[1, b] + R[a, 2] * I0[2, b]
         for a in range(3):
             for b in range(3):
                 I3[a, b] = A[a, 0] * R[b, 0] + A[a, 1] * R[b, 1] + A[a, 2] * R[b, 2]
-        spatial_inertia(link[j, L_MASS], w[K_COM:K_COM + 3], I3, link_I[j])
+        spatial_inertia(link[j, LINK_MASS], w[WS_LINK_COM:WS_LINK_COM + 3], I3, link_I[j])

@@ -8,20 +8,20 @@ and leading arms alike. Stops are stiff one-sided springs with damping beyond th
 from __future__ import annotations
 
 from .._jit import njit
-from ..build.layout import (K_TAU, L_C, L_HI, L_K, L_LO, L_PRELOAD, L_SIGN, L_STOP_C, L_STOP_K)
+from ..model.layout import (WS_LINK_TAU, LINK_C, LINK_HI, LINK_K, LINK_LO, LINK_PRELOAD, LINK_SIGN, LINK_STOP_C, LINK_STOP_K)
 
 
 @njit
 def suspension_forces(link, wl, q_links, qd_links):
-    """Joint forces of the springs, dampers and stops into wl[:, K_TAU]."""
+    """Joint forces of the springs, dampers and stops into wl[:, WS_LINK_TAU]."""
     for j in range(link.shape[0]):
         row = link[j]
-        s = row[L_SIGN]
+        s = row[LINK_SIGN]
         lift = s * q_links[j]
         rate = s * qd_links[j]
-        f = -(row[L_PRELOAD] + row[L_K] * lift) - row[L_C] * rate
-        if lift > row[L_HI]:
-            f -= row[L_STOP_K] * (lift - row[L_HI]) + row[L_STOP_C] * rate
-        elif lift < row[L_LO]:
-            f -= row[L_STOP_K] * (lift - row[L_LO]) + row[L_STOP_C] * rate
-        wl[j, K_TAU] = s * f
+        f = -(row[LINK_PRELOAD] + row[LINK_K] * lift) - row[LINK_C] * rate
+        if lift > row[LINK_HI]:
+            f -= row[LINK_STOP_K] * (lift - row[LINK_HI]) + row[LINK_STOP_C] * rate
+        elif lift < row[LINK_LO]:
+            f -= row[LINK_STOP_K] * (lift - row[LINK_LO]) + row[LINK_STOP_C] * rate
+        wl[j, WS_LINK_TAU] = s * f

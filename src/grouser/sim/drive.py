@@ -10,8 +10,8 @@ from __future__ import annotations
 import math
 
 from .._jit import njit
-from ..build.layout import (I_CTRL, I_DRIVE, I_TIME, I_V, R_HULL, S_J, S_REFF, S_RR, S_Y, Y_NORMAL,
-                            Y_OMEGA_PREV, Y_PULL, Y_TORQUE, Y_VT)
+from ..model.layout import (LAYOUT_CTRL, LAYOUT_DRIVE, LAYOUT_TIME, LAYOUT_V, WS_M3_HULL, SIDE_J, SIDE_REFF, SIDE_RR, SIDE_Y, WS_SIDE_NORMAL,
+                            WS_SIDE_OMEGA_PREV, WS_SIDE_PULL, WS_SIDE_TORQUE, WS_SIDE_VT)
 
 NONE, SPEED, TORQUE, SPEED_CONTROL = 0, 1, 2, 3
 
@@ -52,11 +52,11 @@ def forward_speed(R, V, c):
 def drive_speeds(model, inputs, ws, x, settle):
     """Sprocket speeds for this step; track speed v_t = omega * r_eff per side into ws.side."""
     lay = model.layout
-    t = x[lay[I_TIME]]
-    od = lay[I_DRIVE]
+    t = x[lay[LAYOUT_TIME]]
+    od = lay[LAYOUT_DRIVE]
     kind = inputs.kind
     for s in range(2):
-        ws.side[s, Y_OMEGA_PREV] = x[od + 2 + s]
+        ws.side[s, WS_SIDE_OMEGA_PREV] = x[od + 2 + s]
     if settle or kind == NONE:
         x[od + 2] = 0.0
         x[od + 3] = 0.0
@@ -65,35 +65,35 @@ def drive_speeds(model, inputs, ws, x, settle):
             x[od + 2 + s] = profile_value(inputs.t[s], inputs.v[s], inputs.n[s], t)
     elif kind == SPEED_CONTROL:
         target = profile_value(inputs.t[0], inputs.v[0], inputs.n[0], t)
-        v = forward_speed(ws.m3[R_HULL], x[lay[I_V]:lay[I_V] + 6], model.hull_com)
-        cmd = target + inputs.kp * (target - v) + inputs.ki * x[lay[I_CTRL]]
+        v = forward_speed(ws.m3[WS_M3_HULL], x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6], model.hull_com)
+        cmd = target + inputs.kp * (target - v) + inputs.ki * x[lay[LAYOUT_CTRL]]
         for s in range(2):
-            x[od + 2 + s] = (cmd - inputs.yaw_rate * model.side[s, S_Y]) / model.side[s, S_REFF]
+            x[od + 2 + s] = (cmd - inputs.yaw_rate * model.side[s, SIDE_Y]) / model.side[s, SIDE_REFF]
     for s in range(2):
-        ws.side[s, Y_VT] = x[od + 2 + s] * model.side[s, S_REFF]
+        ws.side[s, WS_SIDE_VT] = x[od + 2 + s] * model.side[s, SIDE_REFF]
 
 
 @njit(inline="always")
 def drive_torques(model, inputs, ws, x, dt, settle):
     """Sprocket torques; for torque drive, advance the sprocket speed (semi-implicit)."""
     lay = model.layout
-    od = lay[I_DRIVE]
-    t = x[lay[I_TIME]]
+    od = lay[LAYOUT_DRIVE]
+    t = x[lay[LAYOUT_TIME]]
     for s in range(2):
         omega = x[od + 2 + s]
-        r = model.side[s, S_REFF]
-        pull = -r * ws.side[s, Y_PULL]
-        resist = model.side[s, S_RR] * ws.side[s, Y_NORMAL] * r * math.tanh(omega / 0.05)
-        J = model.side[s, S_J]
+        r = model.side[s, SIDE_REFF]
+        pull = -r * ws.side[s, WS_SIDE_PULL]
+        resist = model.side[s, SIDE_RR] * ws.side[s, WS_SIDE_NORMAL] * r * math.tanh(omega / 0.05)
+        J = model.side[s, SIDE_J]
         if inputs.kind == TORQUE and not settle:
             applied = profile_value(inputs.t[s], inputs.v[s], inputs.n[s], t)
             x[od + 2 + s] = omega + (applied - pull - resist) / J * dt
-            ws.side[s, Y_TORQUE] = applied
+            ws.side[s, WS_SIDE_TORQUE] = applied
         else:
-            ws.side[s, Y_TORQUE] = pull + resist + J * (omega - ws.side[s, Y_OMEGA_PREV]) / dt
+            ws.side[s, WS_SIDE_TORQUE] = pull + resist + J * (omega - ws.side[s, WS_SIDE_OMEGA_PREV]) / dt
     if inputs.kind == SPEED_CONTROL and not settle:
         target = profile_value(inputs.t[0], inputs.v[0], inputs.n[0], t)
-        err = target - forward_speed(ws.m3[R_HULL], x[lay[I_V]:lay[I_V] + 6], model.hull_com)
+        err = target - forward_speed(ws.m3[WS_M3_HULL], x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6], model.hull_com)
         # Clamp the integral so a stalled vehicle does not wind the controller up without bound.
         lim = inputs.integral_limit
-        x[lay[I_CTRL]] = min(lim, max(-lim, x[lay[I_CTRL]] + err * dt))
+        x[lay[LAYOUT_CTRL]] = min(lim, max(-lim, x[lay[LAYOUT_CTRL]] + err * dt))

@@ -11,13 +11,13 @@ import math
 
 from .._jit import njit
 from ..chassis.rotation import matrix_to_euler
-from ..build.layout import (C_FIRST, C_HALF_PITCH, C_N, C_NSPAN, C_SPANS, I_DRIVE, I_NLINK, I_NSHOE, I_Q,
-                            I_QD, I_SHOE, I_TIME, I_V, K_C, K_QDD, K_WHEEL, L_C, L_K, L_KIND, L_KIND_IDLER,
-                            L_PIVOT, L_PRELOAD, L_S, L_SIGN, L_TABLE, L_TABLE_N, L_TYPE, L_WHEEL0,
-                            NSHOESTATE, R_HULL, S_Y, V_AHULL, V_T1, V_T2, W_LINK, W_SIDE, X_C, X_LOAD,
-                            Y_NORMAL, Y_TEETH, Y_TORQUE, Y_VT, Z_BUSH, Z_GROUND, Z_R)
-from ..build.layout import (I_SOIL, ROLE_ROADWHEEL, W_ROLE, X_SINK, Y_RESIST, Y_SINK, Y_TRACTION,
-                            Z_SINK)
+from ..model.layout import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_NSPAN, CHAIN_SPANS, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q,
+                            LAYOUT_QD, LAYOUT_SHOE, LAYOUT_TIME, LAYOUT_V, WS_LINK_C, WS_LINK_QDD, WS_LINK_WHEEL, LINK_C, LINK_K, LINK_KIND, LINK_KIND_IDLER,
+                            LINK_PIVOT, LINK_PRELOAD, LINK_S, LINK_SIGN, LINK_TABLE, LINK_TABLE_N, LINK_TYPE, LINK_WHEEL0,
+                            SHOE_NSTATE, WS_M3_HULL, SIDE_Y, WS_V6_AHULL, WS_V6_T1, WS_V6_T2, WHEEL_LINK, WHEEL_SIDE, WS_WHEEL_C, WS_WHEEL_LOAD,
+                            WS_SIDE_NORMAL, WS_SIDE_TEETH, WS_SIDE_TORQUE, WS_SIDE_VT, WS_SHOE_BUSH, WS_SHOE_GROUND, WS_SHOE_R)
+from ..model.layout import (LAYOUT_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_WHEEL_SINK, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION,
+                            WS_SHOE_SINK)
 from .drive import forward_speed, profile_value
 
 SLIP_MIN_SPEED = 0.1   # m/s of track speed below which slip is reported as 0 (0/0 at rest)
@@ -87,8 +87,8 @@ def _point_accel(A, V, px, py, pz):
 @njit
 def record(model, ws, x, row, poses):
     lay = model.layout
-    R = ws.m3[R_HULL]
-    V = x[lay[I_V]:lay[I_V] + 6]
+    R = ws.m3[WS_M3_HULL]
+    V = x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6]
     c = model.hull_com
     px, py, pz = _world(R, c[0], c[1], c[2])
     row[0] = x[0] + px
@@ -103,7 +103,7 @@ def record(model, ws, x, row, poses):
     row[3] = ch * vx + sh * vy
     row[4] = -sh * vx + ch * vy
     row[5] = vz
-    a_hull = ws.v6[V_AHULL]
+    a_hull = ws.v6[WS_V6_AHULL]
     ax, ay, az = _point_accel(a_hull, V, c[0], c[1], c[2])
     ax, ay, az = _world(R, ax, ay, az)
     row[6] = ch * ax + sh * ay
@@ -117,41 +117,41 @@ def record(model, ws, x, row, poses):
     row[14] = V[2]
     row[15] = math.sqrt(vx * vx + vy * vy)
     i = 16
-    od = lay[I_DRIVE]
+    od = lay[LAYOUT_DRIVE]
     v_fwd = forward_speed(R, V, c)
     _, _, yaw_rate = _world(R, V[0], V[1], V[2])
     for s in range(2):
-        vt = ws.side[s, Y_VT]
+        vt = ws.side[s, WS_SIDE_VT]
         row[i] = x[od + 2 + s]
-        row[i + 1] = ws.side[s, Y_TORQUE]
+        row[i + 1] = ws.side[s, WS_SIDE_TORQUE]
         row[i + 2] = vt
-        v_side = v_fwd - yaw_rate * model.side[s, S_Y]
+        v_side = v_fwd - yaw_rate * model.side[s, SIDE_Y]
         # Slip i = 1 - v / v_t (farming-vehicle paper, eq. 10), read only once the track moves.
         row[i + 3] = 1.0 - v_side / vt if abs(vt) > SLIP_MIN_SPEED else 0.0
-        row[i + 4] = ws.side[s, Y_NORMAL]
+        row[i + 4] = ws.side[s, WS_SIDE_NORMAL]
         i += 5
     ww = ws.wheel
     for k in range(model.wheel.shape[0]):
-        wx, wy, wz = _world(R, ww[k, X_C], ww[k, X_C + 1], ww[k, X_C + 2])
+        wx, wy, wz = _world(R, ww[k, WS_WHEEL_C], ww[k, WS_WHEEL_C + 1], ww[k, WS_WHEEL_C + 2])
         row[i] = x[2] + wz
-        row[i + 1] = ww[k, X_LOAD]
+        row[i + 1] = ww[k, WS_WHEEL_LOAD]
         i += 2
         poses[1 + k, 0] = x[0] + wx
         poses[1 + k, 1] = x[1] + wy
         poses[1 + k, 2] = x[2] + wz
         for m in range(4):
             poses[1 + k, 3 + m] = x[3 + m]
-    Aj = ws.v6[V_T1]
-    Vj = ws.v6[V_T2]
+    Aj = ws.v6[WS_V6_T1]
+    Vj = ws.v6[WS_V6_T2]
     wl = ws.link
-    for j in range(lay[I_NLINK]):
-        row[i] = model.link[j, L_SIGN] * x[lay[I_Q] + j]
-        qd = x[lay[I_QD] + j]
+    for j in range(lay[LAYOUT_NLINK]):
+        row[i] = model.link[j, LINK_SIGN] * x[lay[LAYOUT_Q] + j]
+        qd = x[lay[LAYOUT_QD] + j]
         for m in range(6):
-            Sm = model.link[j, L_S + m]
-            Aj[m] = a_hull[m] + Sm * wl[j, K_QDD] + wl[j, K_C + m]
+            Sm = model.link[j, LINK_S + m]
+            Aj[m] = a_hull[m] + Sm * wl[j, WS_LINK_QDD] + wl[j, WS_LINK_C + m]
             Vj[m] = V[m] + Sm * qd
-        ax, ay, az = _point_accel(Aj, Vj, wl[j, K_WHEEL], wl[j, K_WHEEL + 1], wl[j, K_WHEEL + 2])
+        ax, ay, az = _point_accel(Aj, Vj, wl[j, WS_LINK_WHEEL], wl[j, WS_LINK_WHEEL + 1], wl[j, WS_LINK_WHEEL + 2])
         _, _, azw = _world(R, ax, ay, az)
         row[i + 1] = azw
         i += 2
@@ -159,9 +159,9 @@ def record(model, ws, x, row, poses):
         poses[0, m] = x[m]
     for m in range(4):
         poses[0, 3 + m] = x[3 + m]
-    if lay[I_NSHOE] > 0:
+    if lay[LAYOUT_NSHOE] > 0:
         _record_chain(model, ws, x, row, i, poses, 1 + model.wheel.shape[0])
-    if lay[I_SOIL]:
+    if lay[LAYOUT_SOIL]:
         _record_soil(model, ws, row)
 
 
@@ -169,28 +169,28 @@ def record(model, ws, x, row, poses):
 def _record_soil(model, ws, row):
     """The soil channels, the last of the row (channel_layout's ``soil``): per side, then the
     sinkage of each road wheel (massless) or shoe (segmented)."""
-    nshoe = model.layout[I_NSHOE]
+    nshoe = model.layout[LAYOUT_NSHOE]
     nbody = nshoe
     if nshoe == 0:
         for k in range(model.wheel.shape[0]):
-            if model.wheel[k, W_ROLE] == ROLE_ROADWHEEL:
+            if model.wheel[k, WHEEL_ROLE] == ROLE_ROADWHEEL:
                 nbody += 1
     i = row.shape[0] - 8 - nbody
     for s in range(2):
-        te, mr = ws.side[s, Y_TRACTION], ws.side[s, Y_RESIST]
-        row[i] = ws.side[s, Y_SINK]
+        te, mr = ws.side[s, WS_SIDE_TRACTION], ws.side[s, WS_SIDE_RESIST]
+        row[i] = ws.side[s, WS_SIDE_SINK]
         row[i + 1] = te
         row[i + 2] = mr
         row[i + 3] = te - mr
         i += 4
     if nshoe > 0:
         for k in range(nshoe):
-            row[i] = ws.shoe[k, Z_SINK]
+            row[i] = ws.shoe[k, WS_SHOE_SINK]
             i += 1
     else:
         for k in range(model.wheel.shape[0]):
-            if model.wheel[k, W_ROLE] == ROLE_ROADWHEEL:
-                row[i] = ws.wheel[k, X_SINK]
+            if model.wheel[k, WHEEL_ROLE] == ROLE_ROADWHEEL:
+                row[i] = ws.wheel[k, WS_WHEEL_SINK]
                 i += 1
 
 
@@ -198,63 +198,63 @@ def _record_soil(model, ws, row):
 def _record_chain(model, ws, x, row, i, poses, p0):
     """Tensioner forces, teeth torques, span tensions, shoe positions and bushing forces."""
     lay = model.layout
-    o0 = lay[I_SHOE]
-    R = ws.m3[R_HULL]
+    o0 = lay[LAYOUT_SHOE]
+    R = ws.m3[WS_M3_HULL]
     zs = ws.shoe
-    nl = lay[I_NLINK]
-    t = x[lay[I_TIME]]
+    nl = lay[LAYOUT_NLINK]
+    t = x[lay[LAYOUT_TIME]]
     for s in range(2):
         ch = model.chain[s]
-        first, n = int(ch[C_FIRST]), int(ch[C_N])
+        first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
         if n == 0:
             continue
         # The idler link of this side: the tensioner's force along its push.
         f_ten = 0.0
         for j in range(nl):
             lk = model.link[j]
-            if lk[L_KIND] == L_KIND_IDLER and int(model.wheel[_link_wheel(model, j), W_SIDE]) == s:
-                lift = lk[L_SIGN] * x[lay[I_Q] + j]
-                rate = lk[L_SIGN] * x[lay[I_QD] + j]
-                f_ten = lk[L_PRELOAD] + lk[L_K] * lift + lk[L_C] * rate
-                first_t = int(lk[L_TABLE])
+            if lk[LINK_KIND] == LINK_KIND_IDLER and int(model.wheel[_link_wheel(model, j), WHEEL_SIDE]) == s:
+                lift = lk[LINK_SIGN] * x[lay[LAYOUT_Q] + j]
+                rate = lk[LINK_SIGN] * x[lay[LAYOUT_QD] + j]
+                f_ten = lk[LINK_PRELOAD] + lk[LINK_K] * lift + lk[LINK_C] * rate
+                first_t = int(lk[LINK_TABLE])
                 if first_t >= 0:
-                    nt = int(lk[L_TABLE_N])
+                    nt = int(lk[LINK_TABLE_N])
                     f_ten += profile_value(model.tables[first_t:first_t + nt, 0],
                                            model.tables[first_t:first_t + nt, 1], nt, t)
                 lever = _lever(model, j)
                 f_ten /= lever
         row[i] = f_ten
-        row[i + 1] = ws.side[s, Y_TEETH]
+        row[i + 1] = ws.side[s, WS_SIDE_TEETH]
         i += 2
-        for sp in range(int(ch[C_NSPAN])):
-            mx, mz = ch[C_SPANS + 2 * sp], ch[C_SPANS + 2 * sp + 1]
+        for sp in range(int(ch[CHAIN_NSPAN])):
+            mx, mz = ch[CHAIN_SPANS + 2 * sp], ch[CHAIN_SPANS + 2 * sp + 1]
             best, tension = 1e300, 0.0
-            hp = ch[C_HALF_PITCH]
+            hp = ch[CHAIN_HALF_PITCH]
             for k in range(first, first + n):
-                o = o0 + NSHOESTATE * k
+                o = o0 + SHOE_NSTATE * k
                 # Front pin, hull frame.
-                ex = x[o] + hp * zs[k, Z_R] - x[0]
-                ey = x[o + 1] + hp * zs[k, Z_R + 3] - x[1]
-                ez = x[o + 2] + hp * zs[k, Z_R + 6] - x[2]
+                ex = x[o] + hp * zs[k, WS_SHOE_R] - x[0]
+                ey = x[o + 1] + hp * zs[k, WS_SHOE_R + 3] - x[1]
+                ez = x[o + 2] + hp * zs[k, WS_SHOE_R + 6] - x[2]
                 hx = R[0, 0] * ex + R[1, 0] * ey + R[2, 0] * ez
                 hz = R[0, 2] * ex + R[1, 2] * ey + R[2, 2] * ez
                 d = (hx - mx) ** 2 + (hz - mz) ** 2
                 if d < best:
                     best = d
-                    tension = -zs[k, Z_BUSH]
+                    tension = -zs[k, WS_SHOE_BUSH]
             row[i] = tension
             i += 1
         for k in range(first, first + n):
-            o = o0 + NSHOESTATE * k
+            o = o0 + SHOE_NSTATE * k
             row[i] = x[o]
             row[i + 1] = x[o + 1]
             row[i + 2] = x[o + 2]
-            fx, fy, fz = zs[k, Z_BUSH], zs[k, Z_BUSH + 1], zs[k, Z_BUSH + 2]
+            fx, fy, fz = zs[k, WS_SHOE_BUSH], zs[k, WS_SHOE_BUSH + 1], zs[k, WS_SHOE_BUSH + 2]
             row[i + 3] = fx
             row[i + 4] = fy
             row[i + 5] = fz
             row[i + 6] = math.sqrt(fx * fx + fy * fy + fz * fz)
-            row[i + 7] = zs[k, Z_GROUND]
+            row[i + 7] = zs[k, WS_SHOE_GROUND]
             i += 8
             pk = p0 + k
             for m in range(7):
@@ -264,7 +264,7 @@ def _record_chain(model, ws, x, row, i, poses, p0):
 @njit
 def _link_wheel(model, j):
     for k in range(model.wheel.shape[0]):
-        if int(model.wheel[k, W_LINK]) == j:
+        if int(model.wheel[k, WHEEL_LINK]) == j:
             return k
     return 0
 
@@ -272,8 +272,8 @@ def _link_wheel(model, j):
 @njit
 def _lever(model, j):
     lk = model.link[j]
-    if lk[L_TYPE] != 0.0:
+    if lk[LINK_TYPE] != 0.0:
         return 1.0
-    dx = lk[L_WHEEL0] - lk[L_PIVOT]
-    dz = lk[L_WHEEL0 + 2] - lk[L_PIVOT + 2]
+    dx = lk[LINK_WHEEL0] - lk[LINK_PIVOT]
+    dz = lk[LINK_WHEEL0 + 2] - lk[LINK_PIVOT + 2]
     return math.sqrt(dx * dx + dz * dz)

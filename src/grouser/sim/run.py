@@ -14,7 +14,7 @@ import numpy as np
 
 from .. import __version__
 from ..errors import SimulationError
-from ..build import layout as L
+from ..model import layout as L
 from ..spec.scenario import Scenario
 
 SETTLE_MAX = 6.0        # s of simulated settling before giving up
@@ -32,7 +32,7 @@ def _as_scenario(scenario) -> Scenario:
 
 
 def build(scenario):
-    from ..build.compile import compile_scenario
+    from ..compiler.compile import compile_scenario
     from ..track.registry import track_model
 
     scenario = _as_scenario(scenario)
@@ -60,9 +60,9 @@ def _place(b, scenario):
     c, s = math.cos(ini.yaw), math.sin(ini.yaw)
     centres = []
     for k, row in enumerate(m.wheel):
-        if row[L.W_ACTIVE]:
-            j = int(row[L.W_LINK])
-            centres.append((k, m.link[j, L.L_WHEEL0:L.L_WHEEL0 + 3] if j >= 0 else row[L.W_C0:L.W_C0 + 3]))
+        if row[L.WHEEL_ACTIVE]:
+            j = int(row[L.WHEEL_LINK])
+            centres.append((k, m.link[j, L.LINK_WHEEL0:L.LINK_WHEEL0 + 3] if j >= 0 else row[L.WHEEL_C0:L.WHEEL_C0 + 3]))
     # Ground plane z = a + b*u + c*v in the heading frame (u forward, v left), least squares.
     rows, hs = [], []
     for k, (cx, cy, cz) in centres:
@@ -82,7 +82,7 @@ def _place(b, scenario):
         w = R @ np.asarray(cen)
         h = float(height(b.terrain, x[0] + w[0], x[1] + w[1], 1e6))
         # Lowest point of the wheel's circle in its tilted plane: centre minus r along hull z.
-        lift = max(lift, h + (m.wheel[k, L.W_RADIUS] + b.ground_depth) / max(R[2, 2], 1e-6) - w[2])
+        lift = max(lift, h + (m.wheel[k, L.WHEEL_RADIUS] + b.ground_depth) / max(R[2, 2], 1e-6) - w[2])
     x[2] = lift + (0.0 if ini.settle else ini.drop_height)
 
 
@@ -148,11 +148,11 @@ def _settle(b, dt):
 def _shoe_states(b):
     """(nshoe, 13) view of the shoe states in the state vector."""
     o = b.off
-    return b.state[o.shoe:o.shoe + L.NSHOESTATE * o.nshoe].reshape(o.nshoe, L.NSHOESTATE)
+    return b.state[o.shoe:o.shoe + L.SHOE_NSTATE * o.nshoe].reshape(o.nshoe, L.SHOE_NSTATE)
 
 
 def _shoe_velocities(b):
-    return _shoe_states(b)[:, L.SH_VEL:L.SH_VEL + 6]
+    return _shoe_states(b)[:, L.SHOE_VEL:L.SHOE_VEL + 6]
 
 
 def _init_shoes(b):
@@ -163,7 +163,7 @@ def _init_shoes(b):
         return
     x = b.state
     for j, lift in b.idler_lift:
-        x[b.off.q + j] = lift * b.model.link[j, L.L_SIGN]
+        x[b.off.q + j] = lift * b.model.link[j, L.LINK_SIGN]
     R = np.eye(3)
     quat_to_matrix(x[3:7], R)
     qh = x[3:7].copy()
@@ -172,13 +172,13 @@ def _init_shoes(b):
     for centres, angles, _, _ in b.shoes:
         for c, a in zip(centres, angles):
             st = states[i]
-            st[L.SH_POS:L.SH_POS + 3] = x[0:3] + R @ np.asarray(c)
+            st[L.SHOE_POS:L.SHOE_POS + 3] = x[0:3] + R @ np.asarray(c)
             ca, sa = np.cos(a / 2), np.sin(a / 2)
             # q_hull * q_y(a)
             w0, x0, y0, z0 = qh
-            st[L.SH_QUAT:L.SH_QUAT + 4] = (w0 * ca - y0 * sa, x0 * ca - z0 * sa, y0 * ca + w0 * sa,
+            st[L.SHOE_QUAT:L.SHOE_QUAT + 4] = (w0 * ca - y0 * sa, x0 * ca - z0 * sa, y0 * ca + w0 * sa,
                                             z0 * ca + x0 * sa)
-            st[L.SH_VEL:] = 0.0
+            st[L.SHOE_VEL:] = 0.0
             i += 1
 
 
@@ -201,8 +201,8 @@ def _start_shoes_rolling(b, speed):
     i = 0
     for _, _, vel, omega in b.shoes:
         for v, w in zip(vel, omega):
-            states[i, L.SH_VEL:L.SH_VEL + 3] = v_hull + speed * (R @ np.asarray(v))
-            states[i, L.SH_W:L.SH_W + 3] = (0.0, speed * w, 0.0)
+            states[i, L.SHOE_VEL:L.SHOE_VEL + 3] = v_hull + speed * (R @ np.asarray(v))
+            states[i, L.SHOE_W:L.SHOE_W + 3] = (0.0, speed * w, 0.0)
             i += 1
 
 
@@ -237,7 +237,7 @@ def simulate(scenario, progress=None):
     if scenario.initial.speed:
         # Rolling start: hull and tracks at the initial speed along the heading.
         x[o.V + 3] = scenario.initial.speed
-        x[o.drive + 2:o.drive + 4] = scenario.initial.speed / b.model.side[:, L.S_REFF]
+        x[o.drive + 2:o.drive + 4] = scenario.initial.speed / b.model.side[:, L.SIDE_REFF]
         if b.shoes:
             _start_shoes_rolling(b, scenario.initial.speed)
     b.workspace.counter[0] = 0
@@ -332,7 +332,7 @@ def _result(b, scenario, layout, out, poses, out_dt, steps, dt, run_wall, wall, 
             "output_step": out_dt, "vehicle": scenario.vehicle.name, "scenario": scenario.name,
             "created": _time.strftime("%Y-%m-%dT%H:%M:%S%z"), "planar": scenario.planar}
     ground = _ground(b, data)
-    from ..build.soil import soil_map
+    from ..compiler.soil import soil_map
 
     return Result(t, data, units=units, poses=pose, bodies=b.body_geometry,
                   scenario=scenario.model_dump(mode="json", by_alias=True), meta=meta, stats=stats,

@@ -10,17 +10,17 @@ undamped system keeps its energy bounded rather than gaining it. Nothing here al
 from __future__ import annotations
 
 from .._jit import njit
-from ..build.layout import (D_DAMP, D_RUN, D_SETTLE, I_DRIVE, I_NLINK, I_NSHOE, I_Q, I_QD, I_TIME, I_V, K_F,
-                            K_COM, K_QDD, K_TAU, K_WHEEL, L_MASS, L_S, L_SETTLE, L_SIGN, L_TABLE, L_TABLE_N,
-                            R_HULL, V_AHULL, V_FHULL, W_C0, W_LINK, X_C, X_F, X_V, I_SOIL, I_SOIL_MOVING)
+from ..model.layout import (DOF_DAMP, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F,
+                            WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, LINK_SIGN, LINK_TABLE, LINK_TABLE_N,
+                            WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WHEEL_C0, WHEEL_LINK, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING)
 from ..chassis.dynamics import articulated_accelerations, update_link_inertias
 from ..chassis.rotation import quat_integrate, quat_to_matrix
 from ..chassis.spatial import add_point_force
 from ..chassis.suspension import suspension_forces
 from ..soil.grid import grid_follow
-from ..track.massless import massless_forces
-from ..track.massless_soil import massless_soil_forces
-from ..track.segmented import integrate_shoes, segmented_forces
+from ..track.massless.forces import massless_forces
+from ..track.massless.soil import massless_soil_forces
+from ..track.segmented.forces import integrate_shoes, segmented_forces
 from .drive import drive_speeds, drive_torques, profile_value
 from .recorder import record
 
@@ -31,40 +31,40 @@ OK, DIVERGED = 0, 1
 def kinematics(model, ws, x):
     """Hull rotation, link poses and inertias, wheel centres and their velocities (hull frame)."""
     lay = model.layout
-    nl = lay[I_NLINK]
-    quat_to_matrix(x[3:7], ws.m3[R_HULL])
+    nl = lay[LAYOUT_NLINK]
+    quat_to_matrix(x[3:7], ws.m3[WS_M3_HULL])
     update_link_inertias(model.link, model.link_inertia0, ws.link_I, ws.link, ws.m3,
-                         x[lay[I_Q]:lay[I_Q] + nl])
-    ov, oqd = lay[I_V], lay[I_QD]
+                         x[lay[LAYOUT_Q]:lay[LAYOUT_Q] + nl])
+    ov, oqd = lay[LAYOUT_V], lay[LAYOUT_QD]
     wx, wy, wz, vx, vy, vz = x[ov], x[ov + 1], x[ov + 2], x[ov + 3], x[ov + 4], x[ov + 5]
     wheel, ww, wl, link = model.wheel, ws.wheel, ws.link, model.link
     for k in range(wheel.shape[0]):
-        j = int(wheel[k, W_LINK])
+        j = int(wheel[k, WHEEL_LINK])
         if j >= 0:
-            cx, cy, cz = wl[j, K_WHEEL], wl[j, K_WHEEL + 1], wl[j, K_WHEEL + 2]
+            cx, cy, cz = wl[j, WS_LINK_WHEEL], wl[j, WS_LINK_WHEEL + 1], wl[j, WS_LINK_WHEEL + 2]
         else:
-            cx, cy, cz = wheel[k, W_C0], wheel[k, W_C0 + 1], wheel[k, W_C0 + 2]
-        ww[k, X_C] = cx
-        ww[k, X_C + 1] = cy
-        ww[k, X_C + 2] = cz
-        ww[k, X_V] = vx + wy * cz - wz * cy
-        ww[k, X_V + 1] = vy + wz * cx - wx * cz
-        ww[k, X_V + 2] = vz + wx * cy - wy * cx
+            cx, cy, cz = wheel[k, WHEEL_C0], wheel[k, WHEEL_C0 + 1], wheel[k, WHEEL_C0 + 2]
+        ww[k, WS_WHEEL_C] = cx
+        ww[k, WS_WHEEL_C + 1] = cy
+        ww[k, WS_WHEEL_C + 2] = cz
+        ww[k, WS_WHEEL_V] = vx + wy * cz - wz * cy
+        ww[k, WS_WHEEL_V + 1] = vy + wz * cx - wx * cz
+        ww[k, WS_WHEEL_V + 2] = vz + wx * cy - wy * cx
         if j >= 0:
             qd = x[oqd + j]
-            S = link[j, L_S:L_S + 6]
+            S = link[j, LINK_S:LINK_S + 6]
             # The joint's own motion S*qd seen at the wheel centre.
-            ww[k, X_V] += qd * (S[1] * cz - S[2] * cy + S[3])
-            ww[k, X_V + 1] += qd * (S[2] * cx - S[0] * cz + S[4])
-            ww[k, X_V + 2] += qd * (S[0] * cy - S[1] * cx + S[5])
+            ww[k, WS_WHEEL_V] += qd * (S[1] * cz - S[2] * cy + S[3])
+            ww[k, WS_WHEEL_V + 1] += qd * (S[2] * cx - S[0] * cz + S[4])
+            ww[k, WS_WHEEL_V + 2] += qd * (S[0] * cy - S[1] * cx + S[5])
 
 
 @njit
 def soil_window(model, ws, x):
     """Soft soil: a moving window re-centred on the vehicle (whole cells; soil/grid.py)."""
-    if model.layout[I_SOIL_MOVING] == 0:
+    if model.layout[LAYOUT_SOIL_MOVING] == 0:
         return
-    R = ws.m3[R_HULL]
+    R = ws.m3[WS_M3_HULL]
     c = model.soil_follow
     grid_follow(model.soil_grid, ws.soil_window, ws.soil_cells,
                 x[0] + R[0, 0] * c[0] + R[0, 1] * c[1] + R[0, 2] * c[2],
@@ -73,12 +73,12 @@ def soil_window(model, ws, x):
 
 @njit(inline="always")
 def running_gear_forces(model, ws, x, settle):
-    """Gravity, wheel normal forces and suspension joint forces (ws.v6[V_FHULL], ws.link)."""
+    """Gravity, wheel normal forces and suspension joint forces (ws.v6[WS_V6_FHULL], ws.link)."""
     lay = model.layout
-    nl = lay[I_NLINK]
-    R = ws.m3[R_HULL]
+    nl = lay[LAYOUT_NLINK]
+    R = ws.m3[WS_M3_HULL]
     g = model.gravity
-    f_hull = ws.v6[V_FHULL]
+    f_hull = ws.v6[WS_V6_FHULL]
     wl = ws.link
     # Gravity in hull coordinates: R^T g.
     gbx = R[0, 0] * g[0] + R[1, 0] * g[1] + R[2, 0] * g[2]
@@ -88,38 +88,38 @@ def running_gear_forces(model, ws, x, settle):
     c = model.hull_com
     add_point_force(f_hull, c[0], c[1], c[2], m * gbx, m * gby, m * gbz)
     for j in range(nl):
-        f = wl[j, K_F:K_F + 6]
+        f = wl[j, WS_LINK_F:WS_LINK_F + 6]
         for i in range(6):
             f[i] = 0.0
-        m = model.link[j, L_MASS]
-        add_point_force(f, wl[j, K_COM], wl[j, K_COM + 1], wl[j, K_COM + 2], m * gbx, m * gby, m * gbz)
+        m = model.link[j, LINK_MASS]
+        add_point_force(f, wl[j, WS_LINK_COM], wl[j, WS_LINK_COM + 1], wl[j, WS_LINK_COM + 2], m * gbx, m * gby, m * gbz)
     ww = ws.wheel
     for k in range(model.wheel.shape[0]):
-        j = int(model.wheel[k, W_LINK])
-        cx, cy, cz = ww[k, X_C], ww[k, X_C + 1], ww[k, X_C + 2]
-        fx, fy, fz = ww[k, X_F], ww[k, X_F + 1], ww[k, X_F + 2]
+        j = int(model.wheel[k, WHEEL_LINK])
+        cx, cy, cz = ww[k, WS_WHEEL_C], ww[k, WS_WHEEL_C + 1], ww[k, WS_WHEEL_C + 2]
+        fx, fy, fz = ww[k, WS_WHEEL_F], ww[k, WS_WHEEL_F + 1], ww[k, WS_WHEEL_F + 2]
         if j >= 0:
-            add_point_force(wl[j, K_F:K_F + 6], cx, cy, cz, fx, fy, fz)
+            add_point_force(wl[j, WS_LINK_F:WS_LINK_F + 6], cx, cy, cz, fx, fy, fz)
         else:
             add_point_force(f_hull, cx, cy, cz, fx, fy, fz)
-    q = x[lay[I_Q]:lay[I_Q] + nl]
-    qd = x[lay[I_QD]:lay[I_QD] + nl]
+    q = x[lay[LAYOUT_Q]:lay[LAYOUT_Q] + nl]
+    qd = x[lay[LAYOUT_QD]:lay[LAYOUT_QD] + nl]
     suspension_forces(model.link, wl, q, qd)
-    t = x[lay[I_TIME]]
+    t = x[lay[LAYOUT_TIME]]
     for j in range(nl):
         # Hydraulic tension adjusters: the set-point force from its table, pushing the idler out.
-        first = int(model.link[j, L_TABLE])
+        first = int(model.link[j, LINK_TABLE])
         if first >= 0:
-            n = int(model.link[j, L_TABLE_N])
+            n = int(model.link[j, LINK_TABLE_N])
             f_set = profile_value(model.tables[first:first + n, 0], model.tables[first:first + n, 1], n, t)
-            wl[j, K_TAU] -= model.link[j, L_SIGN] * f_set
+            wl[j, WS_LINK_TAU] -= model.link[j, LINK_SIGN] * f_set
     if settle:
         # Dynamic relaxation towards static equilibrium: mass-proportional damping on every DOF.
-        ov = lay[I_V]
+        ov = lay[LAYOUT_V]
         for i in range(6):
-            f_hull[i] -= model.dof[D_DAMP, i] * x[ov + i]
+            f_hull[i] -= model.dof[DOF_DAMP, i] * x[ov + i]
         for j in range(nl):
-            wl[j, K_TAU] -= model.link[j, L_SETTLE] * qd[j]
+            wl[j, WS_LINK_TAU] -= model.link[j, LINK_SETTLE] * qd[j]
 
 
 @njit(inline="always")
@@ -127,27 +127,27 @@ def integrate(model, ws, x, dt, mask):
     """Semi-implicit Euler: v += a dt, then q += v dt with the new v; quaternion on the group.
     Returns the first diverging shoe (integrate_shoes), else -1."""
     lay = model.layout
-    nl = lay[I_NLINK]
-    ov, oq, oqd = lay[I_V], lay[I_Q], lay[I_QD]
-    a = ws.v6[V_AHULL]
+    nl = lay[LAYOUT_NLINK]
+    ov, oq, oqd = lay[LAYOUT_V], lay[LAYOUT_Q], lay[LAYOUT_QD]
+    a = ws.v6[WS_V6_AHULL]
     for i in range(6):
         if mask[i] != 0.0:
             x[ov + i] += a[i] * dt
         else:
             x[ov + i] = 0.0
     for j in range(nl):
-        x[oqd + j] += ws.link[j, K_QDD] * dt
+        x[oqd + j] += ws.link[j, WS_LINK_QDD] * dt
         x[oq + j] += x[oqd + j] * dt
-    R = ws.m3[R_HULL]
+    R = ws.m3[WS_M3_HULL]
     vx, vy, vz = x[ov + 3], x[ov + 4], x[ov + 5]
     for i in range(3):
         x[i] += (R[i, 0] * vx + R[i, 1] * vy + R[i, 2] * vz) * dt
     quat_integrate(x[3:7], x[ov], x[ov + 1], x[ov + 2], dt)
-    od = lay[I_DRIVE]
+    od = lay[LAYOUT_DRIVE]
     for s in range(2):
         x[od + s] += x[od + 2 + s] * dt
-    bad = integrate_shoes(model, ws, x, dt) if lay[I_NSHOE] > 0 else -1
-    x[lay[I_TIME]] += dt
+    bad = integrate_shoes(model, ws, x, dt) if lay[LAYOUT_NSHOE] > 0 else -1
+    x[lay[LAYOUT_TIME]] += dt
     return bad
 
 
@@ -157,13 +157,13 @@ def _diverged(model, x, bad_shoe):
     finite or absurd (the shoes' found while integrating them)."""
     lay = model.layout
     for i in range(6):
-        if not (abs(x[lay[I_V] + i]) < 1e3):
+        if not (abs(x[lay[LAYOUT_V] + i]) < 1e3):
             return -1
-    for j in range(lay[I_NLINK]):
-        if not (abs(x[lay[I_QD] + j]) < 1e3):
+    for j in range(lay[LAYOUT_NLINK]):
+        if not (abs(x[lay[LAYOUT_QD] + j]) < 1e3):
             return j
     if bad_shoe >= 0:
-        return lay[I_NLINK] + bad_shoe
+        return lay[LAYOUT_NLINK] + bad_shoe
     return -2
 
 
@@ -175,26 +175,26 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
     or nlink + a shoe index.
     """
     lay = model.layout
-    nl = lay[I_NLINK]
-    mask = model.dof[D_SETTLE] if settle else model.dof[D_RUN]
+    nl = lay[LAYOUT_NLINK]
+    mask = model.dof[DOF_SETTLE] if settle else model.dof[DOF_RUN]
     ws.mu_scale[0] = 0.0 if settle else 1.0
-    f_hull = ws.v6[V_FHULL]
+    f_hull = ws.v6[WS_V6_FHULL]
     for n in range(nsteps):
         for i in range(6):
             f_hull[i] = 0.0
         kinematics(model, ws, x)
         drive_speeds(model, inputs, ws, x, settle)
-        if lay[I_SOIL]:
+        if lay[LAYOUT_SOIL]:
             soil_window(model, ws, x)
-        if lay[I_NSHOE] > 0:
+        if lay[LAYOUT_NSHOE] > 0:
             segmented_forces(model, terrain, ws, x, dt, settle)
-        elif lay[I_SOIL]:
+        elif lay[LAYOUT_SOIL]:
             massless_soil_forces(model, terrain, ws, x, dt)
         else:
             massless_forces(model, terrain, ws, x, dt)
         running_gear_forces(model, ws, x, settle)
         articulated_accelerations(model.hull_I, model.link, ws.link_I, ws.link, ws.m6, ws.v6, ws.i6,
-                                  x[lay[I_V]:lay[I_V] + 6], x[lay[I_QD]:lay[I_QD] + nl], mask)
+                                  x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6], x[lay[LAYOUT_QD]:lay[LAYOUT_QD] + nl], mask)
         drive_torques(model, inputs, ws, x, dt, settle)
         if (ws.counter[0] % rec_every) == 0 and rec_index < out.shape[0]:
             record(model, ws, x, out[rec_index], poses[rec_index])

@@ -1,10 +1,10 @@
 """A soil grid with memory (Madsen et al. 2010, section 5.2.1 and Fig. 13) and the force of soft
 soil on a flat rectangular plate (eqs. 4.1, 4.4, 4.5).
 
-Equally sized rectangular cells lie on a lattice anchored at the world point (G_X0, G_Y0); global
+Equally sized rectangular cells lie on a lattice anchored at the world point (SOILGRID_X0, SOILGRID_Y0); global
 cell (i, j) spans x in [x0 + i dx, x0 + (i+1) dx), y likewise. Each cell remembers the deepest
-sinkage it has reached, z_u (C_ZU), and the depth of its surface below the undisturbed one, the
-rut z_s (C_ZS, the plastic part of z_u, repetitive.py); the cell's surface lies at z_ref - z_s.
+sinkage it has reached, z_u (SOILCELL_ZU), and the depth of its surface below the undisturbed one, the
+rut z_s (SOILCELL_ZS, the plastic part of z_u, repetitive.py); the cell's surface lies at z_ref - z_s.
 Sinkage is measured down from the undisturbed surface, whose elevation z_ref the caller passes
 (one value per plate: flat soil, or the rigid terrain's height under the plate's centre).
 
@@ -27,11 +27,11 @@ nothing after the first): z_u = max(z_u, z), z_s = max(z_s, plastic part of z_u)
 be no larger than about half the plate's smaller dimension, or a plate may cover no centre.
 
 Arrays (plain NumPy, part of the simulation state; kernels allocate nothing):
-  grid (NGRID,) float     G_X0, G_Y0 lattice anchor (m), G_DX, G_DY cell size (m)
-  window (NWINDOW,) int64 W_NX, W_NY cells held, W_I0, W_J0 global index of the first
-  cells (nx*ny, NCELL)    C_ZU deepest sinkage reached (m), C_ZS rut depth (m), C_ZUN z_u^n
+  grid (SOILGRID_NCOL,) float     SOILGRID_X0, SOILGRID_Y0 lattice anchor (m), SOILGRID_DX, SOILGRID_DY cell size (m)
+  window (SOILWIN_NCOL,) int64 SOILWIN_NX, SOILWIN_NY cells held, SOILWIN_I0, SOILWIN_J0 global index of the first
+  cells (nx*ny, SOILCELL_NCOL)    SOILCELL_ZU deepest sinkage reached (m), SOILCELL_ZS rut depth (m), SOILCELL_ZUN z_u^n
                           (kept so a kernel reads p_u = (k_c/b + k_phi) z_u^n without a power)
-``params`` is the soil row of ``soil.params`` (NPARAM,).
+``params`` is the soil row of ``soil.params`` (SOIL_NCOL,).
 """
 from __future__ import annotations
 
@@ -41,28 +41,28 @@ from typing import NamedTuple
 import numpy as np
 
 from .._jit import njit
-from .params import P_N
+from .params import SOIL_N
 from .repetitive import soil_plastic_sinkage, soil_pressure
 
-# grid (NGRID,) float: the lattice.
-G_X0 = 0              # world x of global cell (0, 0)'s low corner, m
-G_Y0 = 1
-G_DX = 2              # cell size along x, m
-G_DY = 3
-NGRID = 4
+# grid (SOILGRID_NCOL,) float: the lattice.
+SOILGRID_X0 = 0              # world x of global cell (0, 0)'s low corner, m
+SOILGRID_Y0 = 1
+SOILGRID_DX = 2              # cell size along x, m
+SOILGRID_DY = 3
+SOILGRID_NCOL = 4
 
-# window (NWINDOW,) int64: which cells are held.
-W_NX = 0
-W_NY = 1
-W_I0 = 2              # global index of the window's first cell along x
-W_J0 = 3
-NWINDOW = 4
+# window (SOILWIN_NCOL,) int64: which cells are held.
+SOILWIN_NX = 0
+SOILWIN_NY = 1
+SOILWIN_I0 = 2              # global index of the window's first cell along x
+SOILWIN_J0 = 3
+SOILWIN_NCOL = 4
 
-# cells (nx * ny, NCELL) float: the memory.
-C_ZU = 0              # deepest sinkage reached, m (0: virgin)
-C_ZS = 1              # depth of the current surface below the undisturbed one, m
-C_ZUN = 2             # z_u ** n (Bekker's exponent), m^n
-NCELL = 3
+# cells (nx * ny, SOILCELL_NCOL) float: the memory.
+SOILCELL_ZU = 0              # deepest sinkage reached, m (0: virgin)
+SOILCELL_ZS = 1              # depth of the current surface below the undisturbed one, m
+SOILCELL_ZUN = 2             # z_u ** n (Bekker's exponent), m^n
+SOILCELL_NCOL = 3
 
 
 # --- lookup ------------------------------------------------------------------------------------
@@ -70,15 +70,15 @@ NCELL = 3
 @njit
 def cell_of(grid, x, y):
     """Global lattice cell (i, j) holding the point (x, y), m."""
-    return (int(math.floor((x - grid[G_X0]) / grid[G_DX])),
-            int(math.floor((y - grid[G_Y0]) / grid[G_DY])))
+    return (int(math.floor((x - grid[SOILGRID_X0]) / grid[SOILGRID_DX])),
+            int(math.floor((y - grid[SOILGRID_Y0]) / grid[SOILGRID_DY])))
 
 
 @njit
 def cell_slot(window, i, j):
     """Row of ``cells`` holding global cell (i, j), or -1 outside the window."""
-    nx, ny = window[W_NX], window[W_NY]
-    di, dj = i - window[W_I0], j - window[W_J0]
+    nx, ny = window[SOILWIN_NX], window[SOILWIN_NY]
+    di, dj = i - window[SOILWIN_I0], j - window[SOILWIN_J0]
     if di < 0 or di >= nx or dj < 0 or dj >= ny:
         return -1
     return (i % nx) * ny + (j % ny)
@@ -95,17 +95,17 @@ def cell_index(grid, window, x, y):
 
 @njit
 def _reset(cells, k):
-    cells[k, C_ZU] = 0.0
-    cells[k, C_ZS] = 0.0
-    cells[k, C_ZUN] = 0.0
+    cells[k, SOILCELL_ZU] = 0.0
+    cells[k, SOILCELL_ZS] = 0.0
+    cells[k, SOILCELL_ZUN] = 0.0
 
 
 @njit
 def grid_move(window, cells, i0, j0):
     """Move the window so that its first cell is global (i0, j0); cells entering it start
     virgin, cells staying keep their memory, nothing is copied."""
-    nx, ny = window[W_NX], window[W_NY]
-    oi, oj = window[W_I0], window[W_J0]
+    nx, ny = window[SOILWIN_NX], window[SOILWIN_NY]
+    oi, oj = window[SOILWIN_I0], window[SOILWIN_J0]
     di, dj = i0 - oi, j0 - oj
     if abs(di) >= nx or abs(dj) >= ny:
         for k in range(nx * ny):
@@ -120,15 +120,15 @@ def grid_move(window, cells, i0, j0):
         for j in range(lo, hi):
             for r in range(nx):
                 _reset(cells, r * ny + j % ny)
-    window[W_I0] = i0
-    window[W_J0] = j0
+    window[SOILWIN_I0] = i0
+    window[SOILWIN_J0] = j0
 
 
 @njit
 def grid_follow(grid, window, cells, x, y):
     """Centre the window on the point (x, y) (m), whole cells at a time (see ``grid_move``)."""
     i, j = cell_of(grid, x, y)
-    grid_move(window, cells, i - window[W_NX] // 2, j - window[W_NY] // 2)
+    grid_move(window, cells, i - window[SOILWIN_NX] // 2, j - window[SOILWIN_NY] // 2)
 
 
 # --- exact overlap of a cell with the plate ----------------------------------------------------
@@ -209,7 +209,7 @@ def cell_overlap(qx, qy, bx0, bx1, by0, by1):
 def plate_force(params, grid, window, cells, cx, cy, ux, uy, length, width, z_ref, z_bottom, commit):
     """Soil force on a flat horizontal plate; optionally marks the soil under it.
 
-    params (NPARAM,) soil row; grid, window, cells the soil grid (module docstring);
+    params (SOIL_NCOL,) soil row; grid, window, cells the soil grid (module docstring);
     (cx, cy) the plate's centre (m); (ux, uy) its heading, a unit vector; ``length`` (m) along
     it, ``width`` (m) across; z_ref the undisturbed surface's elevation (m); z_bottom the
     plate's bottom elevation (m); ``commit``: update the memory of the cells under it.
@@ -237,8 +237,8 @@ def plate_force_b(params, grid, window, cells, cx, cy, ux, uy, length, width, b,
     qx = (ax - bx, ax + bx, -ax + bx, -ax - bx)
     qy = (ay - by, ay + by, -ay + by, -ay - by)
     ex, ey = hl * abs(ux) + hw * abs(uy), hl * abs(uy) + hw * abs(ux)
-    gx0, gy0, dx, dy = grid[G_X0], grid[G_Y0], grid[G_DX], grid[G_DY]
-    nx, ny, i0, j0 = window[W_NX], window[W_NY], window[W_I0], window[W_J0]
+    gx0, gy0, dx, dy = grid[SOILGRID_X0], grid[SOILGRID_Y0], grid[SOILGRID_DX], grid[SOILGRID_DY]
+    nx, ny, i0, j0 = window[SOILWIN_NX], window[SOILWIN_NY], window[SOILWIN_I0], window[SOILWIN_J0]
     ia = max(int(math.floor((cx - ex - gx0) / dx)), i0)
     ib = min(int(math.floor((cx + ex - gx0) / dx)), i0 + nx - 1)
     ja = max(int(math.floor((cy - ey - gy0) / dy)), j0)
@@ -268,7 +268,7 @@ def plate_force_b(params, grid, window, cells, cx, cy, ux, uy, length, width, b,
                     continue
                 m_along = amx * ux + amy * uy
             k = row + j % ny
-            z_u = cells[k, C_ZU]
+            z_u = cells[k, SOILCELL_ZU]
             p = p_virgin if z >= z_u else soil_pressure(params, b, z_u, z)
             area_in += a
             along_in += m_along
@@ -276,11 +276,11 @@ def plate_force_b(params, grid, window, cells, cx, cy, ux, uy, length, width, b,
                 force += p * a
                 moment += p * m_along
                 contact += a
-                sink += a * max(z - cells[k, C_ZS], 0.0)
+                sink += a * max(z - cells[k, SOILCELL_ZS], 0.0)
             if commit and z > z_u and abs(s) <= hl and abs(t) <= hw:
-                cells[k, C_ZU] = z
-                cells[k, C_ZS] = max(cells[k, C_ZS], soil_plastic_sinkage(params, b, z))
-                cells[k, C_ZUN] = z ** params[P_N]
+                cells[k, SOILCELL_ZU] = z
+                cells[k, SOILCELL_ZS] = max(cells[k, SOILCELL_ZS], soil_plastic_sinkage(params, b, z))
+                cells[k, SOILCELL_ZUN] = z ** params[SOIL_N]
     # The part outside the window stands on virgin soil; its moment is what the inside lacks.
     a_out = length * width - area_in
     if a_out > 1e-12 * length * width and p_virgin > 0.0:
@@ -327,13 +327,13 @@ def grid_follow_entry(grid, window, cells, x, y):
 class SoilGrid(NamedTuple):
     """The three arrays of a soil grid, with Python conveniences (kernels take the arrays)."""
 
-    grid: np.ndarray      # (NGRID,) float
-    window: np.ndarray    # (NWINDOW,) int64
-    cells: np.ndarray     # (nx * ny, NCELL) float
+    grid: np.ndarray      # (SOILGRID_NCOL,) float
+    window: np.ndarray    # (SOILWIN_NCOL,) int64
+    cells: np.ndarray     # (nx * ny, SOILCELL_NCOL) float
 
     @property
     def shape(self) -> tuple[int, int]:
-        return int(self.window[W_NX]), int(self.window[W_NY])
+        return int(self.window[SOILWIN_NX]), int(self.window[SOILWIN_NY])
 
     def index(self, x, y) -> np.ndarray:
         """Rows of ``cells`` under the points (x, y) (broadcast), -1 outside the window."""
@@ -360,24 +360,24 @@ class SoilGrid(NamedTuple):
     def _field(self, column) -> np.ndarray:
         # (nx, ny) in window order: [a, b] is global cell (i0 + a, j0 + b).
         nx, ny = self.shape
-        i = (self.window[W_I0] + np.arange(nx)) % nx
-        j = (self.window[W_J0] + np.arange(ny)) % ny
+        i = (self.window[SOILWIN_I0] + np.arange(nx)) % nx
+        j = (self.window[SOILWIN_J0] + np.arange(ny)) % ny
         return self.cells[:, column].reshape(nx, ny)[np.ix_(i, j)]
 
     def memory(self) -> np.ndarray:
         """Deepest sinkage z_u (m) of each cell, (nx, ny), window order."""
-        return self._field(C_ZU)
+        return self._field(SOILCELL_ZU)
 
     def surface(self, z_ref=0.0) -> np.ndarray:
         """Elevation (m) of each cell's current surface, (nx, ny), window order."""
-        return z_ref - self._field(C_ZS)
+        return z_ref - self._field(SOILCELL_ZS)
 
     def cell_centres(self) -> tuple[np.ndarray, np.ndarray]:
         """World (x, y) of the cell centres along x (nx,) and y (ny,), window order."""
         nx, ny = self.shape
         g = self.grid
-        x = g[G_X0] + (self.window[W_I0] + np.arange(nx) + 0.5) * g[G_DX]
-        y = g[G_Y0] + (self.window[W_J0] + np.arange(ny) + 0.5) * g[G_DY]
+        x = g[SOILGRID_X0] + (self.window[SOILWIN_I0] + np.arange(nx) + 0.5) * g[SOILGRID_DX]
+        y = g[SOILGRID_Y0] + (self.window[SOILWIN_J0] + np.arange(ny) + 0.5) * g[SOILGRID_DY]
         return x, y
 
 
@@ -391,7 +391,7 @@ def _cell_size(cell) -> tuple[float, float]:
 def _make(x0, y0, dx, dy, nx, ny, i0, j0) -> SoilGrid:
     grid = np.array([x0, y0, dx, dy], float)
     window = np.array([nx, ny, i0, j0], np.int64)
-    return SoilGrid(grid, window, np.zeros((nx * ny, NCELL)))
+    return SoilGrid(grid, window, np.zeros((nx * ny, SOILCELL_NCOL)))
 
 
 def fixed_grid(x_range, y_range, cell) -> SoilGrid:
@@ -411,5 +411,5 @@ def moving_grid(size, cell, centre=(0.0, 0.0)) -> SoilGrid:
     ny = max(1, math.ceil(size[1] / dy - 1e-9))
     g = _make(0.0, 0.0, dx, dy, nx, ny, 0, 0)
     i, j = math.floor(centre[0] / dx), math.floor(centre[1] / dy)
-    g.window[W_I0], g.window[W_J0] = i - nx // 2, j - ny // 2
+    g.window[SOILWIN_I0], g.window[SOILWIN_J0] = i - nx // 2, j - ny // 2
     return g

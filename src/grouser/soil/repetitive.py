@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from .._jit import njit
 from .bekker import bekker_pressure
-from .params import P_AU, P_K0, P_KC, P_KPHI, P_N
+from .params import SOIL_AU, SOIL_K0, SOIL_KC, SOIL_KPHI, SOIL_N
 
 
 @njit
@@ -59,13 +59,13 @@ def plastic_sinkage(k_c, k_phi, n, k0, A_u, b, z_u):
 
 @njit
 def soil_pressure(params, b, z_u, z):
-    """``reload_pressure`` for the packed soil row ``params`` (NPARAM,)."""
-    return reload_pressure(params[P_KC], params[P_KPHI], params[P_N], params[P_K0], params[P_AU],
+    """``reload_pressure`` for the packed soil row ``params`` (SOIL_NCOL,)."""
+    return reload_pressure(params[SOIL_KC], params[SOIL_KPHI], params[SOIL_N], params[SOIL_K0], params[SOIL_AU],
                            b, z_u, z)
 
 
 @njit
 def soil_plastic_sinkage(params, b, z_u):
-    """``plastic_sinkage`` for the packed soil row ``params`` (NPARAM,)."""
-    return plastic_sinkage(params[P_KC], params[P_KPHI], params[P_N], params[P_K0], params[P_AU],
+    """``plastic_sinkage`` for the packed soil row ``params`` (SOIL_NCOL,)."""
+    return plastic_sinkage(params[SOIL_KC], params[SOIL_KPHI], params[SOIL_N], params[SOIL_K0], params[SOIL_AU],
                            b, z_u)

@@ -16,7 +16,7 @@ the track's width: the contact patch is the track, of which a shoe is a piece. T
 committed every step but while settling (which finds the static sinkage on the virgin curve).
 
 Shear: each shoe carries the horizontal shear force tau of the soil under its face (world x
-and y, N) in the state (layout I_SOIL_J, 2 per shoe), advanced by the face's slip each step in
+and y, N) in the state (layout LAYOUT_SOIL_J, 2 per shoe), advanced by the face's slip each step in
 the rate form of Janosi-Hanamoto (soil/shear.py ``shear_force_step``, eq. 4.3 with tau_max =
 c A + F tan(phi), eq. 4.2); the force on the shoe is -tau. Written as tau_max(F) (1 - exp(-j/K))
 of a stored displacement j instead, the force at a fixed j followed the normal load, a spring
@@ -29,14 +29,14 @@ from __future__ import annotations
 import math
 
 from .._jit import njit
-from ..build.layout import (C_FIRST, C_HALF_PITCH, C_N, C_PTS, C_WIDTH, I_SHOE, I_SOIL_J, NSHOESTATE,
-                            P_QGX, P_QGY, P_QH, P_QX, P_QY, P_QZ, R_HULL, SH_VEL, Y_AREA, Y_RESIST, Y_SINK,
-                            Y_TRACTION, Z_GROUND, Z_R, Z_SINK, Z_T, Z_WW)
+from ..model.layout import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_PTS, CHAIN_WIDTH, LAYOUT_SHOE, LAYOUT_SOIL_J, SHOE_NSTATE,
+                            WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ, WS_M3_HULL, SHOE_VEL, WS_SIDE_AREA, WS_SIDE_RESIST, WS_SIDE_SINK,
+                            WS_SIDE_TRACTION, WS_SHOE_GROUND, WS_SHOE_R, WS_SHOE_SINK, WS_SHOE_T, WS_SHOE_WW)
 from ..contact.shoe_point import add_force
 from ..terrain.query import heights_slopes
 from .grid import plate_force_b
 from .shear import shear_force_step
-from .params import P_C, P_K, P_N, P_TANPHI
+from .params import SOIL_C, SOIL_K, SOIL_N, SOIL_TANPHI
 
 #: A face whose inward normal is flatter than this from the vertical (cos 72 deg) presses no
 #: soil: the top run, and the shoes standing up on the sprocket and idler.
@@ -57,29 +57,29 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
     channels into ws.side. Returns the side's total normal force (N)."""
     lay = model.layout
     ch = model.chain[s]
-    first, n = int(ch[C_FIRST]), int(ch[C_N])
-    o0, oj = lay[I_SHOE], lay[I_SOIL_J]
+    first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
+    o0, oj = lay[LAYOUT_SHOE], lay[LAYOUT_SOIL_J]
     zs = ws.shoe
     smp = ws.samples
-    qx, qy, qz, qh, qgx, qgy = smp[P_QX], smp[P_QY], smp[P_QZ], smp[P_QH], smp[P_QGX], smp[P_QGY]
+    qx, qy, qz, qh, qgx, qgy = smp[WS_SAMPLE_QX], smp[WS_SAMPLE_QY], smp[WS_SAMPLE_QZ], smp[WS_SAMPLE_QH], smp[WS_SAMPLE_QGX], smp[WS_SAMPLE_QGY]
     params = model.soil
     grid, window, cells = model.soil_grid, ws.soil_window, ws.soil_cells
-    c_soil, tan_phi, k_shear, n_exp = params[P_C], params[P_TANPHI], params[P_K], params[P_N]
-    width = ch[C_WIDTH]
+    c_soil, tan_phi, k_shear, n_exp = params[SOIL_C], params[SOIL_TANPHI], params[SOIL_K], params[SOIL_N]
+    width = ch[CHAIN_WIDTH]
     ncol = PLATES
-    face = ch[C_PTS + 2]
-    seg = 2.0 * ch[C_HALF_PITCH] / ncol
+    face = ch[CHAIN_PTS + 2]
+    seg = 2.0 * ch[CHAIN_HALF_PITCH] / ncol
     commit = ws.mu_scale[0] > 0.0
-    R = ws.m3[R_HULL]
+    R = ws.m3[WS_M3_HULL]
     hx, hy = R[0, 0], R[1, 0]
     hn = math.sqrt(hx * hx + hy * hy)
     hx, hy = hx / hn, hy / hn
     # The plates' centres (shoes facing the ground only), for one batch of terrain queries.
     m = 0
     for i in range(first, first + n):
-        o = o0 + NSHOESTATE * i
-        R9 = zs[i, Z_R:Z_R + 9]
-        zs[i, Z_SINK] = 0.0
+        o = o0 + SHOE_NSTATE * i
+        R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
+        zs[i, WS_SHOE_SINK] = 0.0
         if -R9[8] < MIN_NORMAL_Z:
             continue
         for a in range(ncol):
@@ -92,8 +92,8 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
     normal = traction = resist = area_sum = sink_sum = 0.0
     m = 0
     for i in range(first, first + n):
-        o = o0 + NSHOESTATE * i
-        R9 = zs[i, Z_R:Z_R + 9]
+        o = o0 + SHOE_NSTATE * i
+        R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
         ji = oj + 2 * i
         nzi = -R9[8]
         if nzi < MIN_NORMAL_Z:
@@ -108,9 +108,9 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
         # The face's horizontal slip over the ground (the plates share it): shoe centre velocity
         # plus omega x (face centre offset).
         rx, ry, rz = R9[2] * face, R9[5] * face, R9[8] * face
-        wx, wy, wz = zs[i, Z_WW], zs[i, Z_WW + 1], zs[i, Z_WW + 2]
-        vx = x[o + SH_VEL] + wy * rz - wz * ry
-        vy = x[o + SH_VEL + 1] + wz * rx - wx * rz
+        wx, wy, wz = zs[i, WS_SHOE_WW], zs[i, WS_SHOE_WW + 1], zs[i, WS_SHOE_WW + 2]
+        vx = x[o + SHOE_VEL] + wy * rz - wz * ry
+        vy = x[o + SHOE_VEL + 1] + wz * rx - wx * rz
         m0 = m
         touching = False
         for a in range(ncol):
@@ -125,7 +125,7 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
             qh[m] = z
             if f > 0.0:
                 touching = True
-                zs[i, Z_SINK] = max(zs[i, Z_SINK], z)
+                zs[i, WS_SHOE_SINK] = max(zs[i, WS_SHOE_SINK], z)
                 area_sum += area
                 sink_sum += area * z
             m += 1
@@ -171,16 +171,16 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
                 zc = qh[m] if qh[m] > ROLL_MIN_SINKAGE else ROLL_MIN_SINKAGE
                 kroll = n_exp * f / zc * width * width / 12.0
                 tr = -kroll * R9[7]
-                zs[i, Z_T] += tr * R9[4]
-                zs[i, Z_T + 1] -= tr * R9[1]
+                zs[i, WS_SHOE_T] += tr * R9[4]
+                zs[i, WS_SHOE_T + 1] -= tr * R9[1]
                 fn = math.sqrt(fhx * fhx + fhy * fhy + f * f)
-                zs[i, Z_GROUND] += fn
+                zs[i, WS_SHOE_GROUND] += fn
                 normal += fn
                 traction += fsx * hx + fsy * hy
                 resist -= fhx * hx + fhy * hy
             m += 1
-    ws.side[s, Y_TRACTION] = traction
-    ws.side[s, Y_RESIST] = resist
-    ws.side[s, Y_AREA] = area_sum
-    ws.side[s, Y_SINK] = sink_sum / area_sum if area_sum > 0.0 else 0.0
+    ws.side[s, WS_SIDE_TRACTION] = traction
+    ws.side[s, WS_SIDE_RESIST] = resist
+    ws.side[s, WS_SIDE_AREA] = area_sum
+    ws.side[s, WS_SIDE_SINK] = sink_sum / area_sum if area_sum > 0.0 else 0.0
     return normal

@@ -30,8 +30,8 @@ from __future__ import annotations
 import math
 
 from .._jit import njit
-from .grid import C_ZS, C_ZU, C_ZUN, G_DX, G_DY, G_X0, G_Y0, W_I0, W_J0, W_NX, W_NY
-from .params import P_AU, P_K0, P_KC, P_KPHI, P_N
+from .grid import SOILCELL_ZS, SOILCELL_ZU, SOILCELL_ZUN, SOILGRID_DX, SOILGRID_DY, SOILGRID_X0, SOILGRID_Y0, SOILWIN_I0, SOILWIN_J0, SOILWIN_NX, SOILWIN_NY
+from .params import SOIL_AU, SOIL_K0, SOIL_KC, SOIL_KPHI, SOIL_N
 
 
 @njit
@@ -45,7 +45,7 @@ def strip_force(params, grid, window, cells, ox, oy, ux, uy, hw, hs, n, depth, b
     The virgin pressure is linear between the nodes' (one power per node rather than per cell;
     for dry sand, n = 1.1, this differs from the power of the interpolated depth by 1e-4 of it
     between nodes 4 and 4.4 cm deep) and the unload-reload line reads p_u from the cell's stored
-    z_u^n (grid.C_ZUN), so a cell costs no power unless it is committed."""
+    z_u^n (grid.SOILCELL_ZUN), so a cell costs no power unless it is committed."""
     # The nodes in contact, and one on either side, where the profile comes out of the soil.
     k_lo, k_hi = n, -1
     for k in range(n):
@@ -59,12 +59,12 @@ def strip_force(params, grid, window, cells, ox, oy, ux, uy, hw, hs, n, depth, b
     k_hi = min(k_hi + 1, n - 1)
     if k_hi == k_lo:
         return 0.0
-    kb = params[P_KC] / b + params[P_KPHI]
-    n_exp, k0, a_u = params[P_N], params[P_K0], params[P_AU]
+    kb = params[SOIL_KC] / b + params[SOIL_KPHI]
+    n_exp, k0, a_u = params[SOIL_N], params[SOIL_K0], params[SOIL_AU]
     for k in range(k_lo, k_hi + 1):
         pv[k] = kb * depth[k] ** n_exp if depth[k] > 0.0 else 0.0
-    gx0, gy0, dx, dy = grid[G_X0], grid[G_Y0], grid[G_DX], grid[G_DY]
-    nx, ny, i0, j0 = window[W_NX], window[W_NY], window[W_I0], window[W_J0]
+    gx0, gy0, dx, dy = grid[SOILGRID_X0], grid[SOILGRID_Y0], grid[SOILGRID_DX], grid[SOILGRID_DY]
+    nx, ny, i0, j0 = window[SOILWIN_NX], window[SOILWIN_NY], window[SOILWIN_I0], window[SOILWIN_J0]
     vx, vy = -uy, ux
     # Bounding box of the strip's part in contact; cells outside the window are virgin soil
     # that is never marked.
@@ -129,10 +129,10 @@ def strip_force(params, grid, window, cells, ox, oy, ux, uy, hw, hs, n, depth, b
             z_u = 0.0
             if row >= 0 and j0 <= j < j0 + ny:
                 c = row + js
-                z_u = cells[c, C_ZU]
+                z_u = cells[c, SOILCELL_ZU]
                 if z < z_u:
                     # Eq. 4.4 from the cell's memory (with repetitive.py's secant guard).
-                    p_u = kb * cells[c, C_ZUN]
+                    p_u = kb * cells[c, SOILCELL_ZUN]
                     p = p_u - max(k0 + a_u * z_u, p_u / z_u) * (z_u - z)
             if p > 0.0:
                 # The cell's share of the strip's width.
@@ -147,13 +147,13 @@ def strip_force(params, grid, window, cells, ox, oy, ux, uy, hw, hs, n, depth, b
                 total += fa
             if commit and c >= 0 and z > z_u and abs(t) <= hw:
                 zn = z ** n_exp
-                cells[c, C_ZU] = z
-                cells[c, C_ZUN] = zn
+                cells[c, SOILCELL_ZU] = z
+                cells[c, SOILCELL_ZUN] = zn
                 # The rut: where eq. 4.4 from z meets p = 0 (repetitive.plastic_sinkage).
                 p_u = kb * zn
                 z_p = z - p_u / max(k0 + a_u * z, p_u / z)
-                if z_p > cells[c, C_ZS]:
-                    cells[c, C_ZS] = z_p
+                if z_p > cells[c, SOILCELL_ZS]:
+                    cells[c, SOILCELL_ZS] = z_p
     return total
 
 

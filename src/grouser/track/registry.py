@@ -15,11 +15,11 @@ def track_model(name: str):
 
         return wheeled
     if name == "massless":
-        from . import massless_spec
+        from . import massless as massless_spec
 
         return massless_spec
     if name == "segmented":
-        from . import segmented_spec
+        from . import segmented as segmented_spec
 
         return segmented_spec
     raise SpecError("track_model", name, f"allowed: {', '.join(MODELS)}")

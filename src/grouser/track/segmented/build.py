@@ -14,9 +14,9 @@ import math
 
 import numpy as np
 
-from ..spec.derived import belt_geometry, belt_points, loop_geometry
-from . import layout as L
-from .bodies import Lump
+from ...spec.derived import belt_geometry, belt_points, loop_geometry
+from ...model import layout as L
+from ...compiler.bodies import Lump
 
 DESIGN_TENSION = 0.1       # of the vehicle's weight (Kim et al.: pre-tension about 10 %)
 BUSHING_STRETCH = 1e-3     # m under the design tension
@@ -82,7 +82,7 @@ def idler_link(link, a, y, sname):
     link["name"].append(f"{sname}.tensioner.travel")
     link["coord_unit"].append(unit)
     link["accel"].append(f"{sname}.idler.acc.z")
-    link["kind"].append(L.L_KIND_IDLER)
+    link["kind"].append(L.LINK_KIND_IDLER)
     link["lever"].append(lever)
     link["table"].append(list(ten.set_point) if ten.type == "hydraulic" and isinstance(ten.set_point, list)
                          else ([(0.0, float(ten.set_point))] if ten.type == "hydraulic" else None))
@@ -163,59 +163,59 @@ def ground_friction_spring(par, sg, npts, mu):
 def chain_row(a, par, shoes, first, sprocket_row, wheel_first, wheel_n, planar, settle_rate, mu) -> np.ndarray:
     """One row of Model.chain; ``shoes`` is design_shoes' result."""
     t, sg = a.track, a.track.segmented
-    row = np.zeros(L.NCHAIN)
-    row[L.C_FIRST] = first
-    row[L.C_N] = t.shoes
-    row[L.C_MASS] = par["mass"]
-    row[L.C_I:L.C_I + 3] = par["inertia"]
+    row = np.zeros(L.CHAIN_NCOL)
+    row[L.CHAIN_FIRST] = first
+    row[L.CHAIN_N] = t.shoes
+    row[L.CHAIN_MASS] = par["mass"]
+    row[L.CHAIN_I:L.CHAIN_I + 3] = par["inertia"]
     pins, chord = shoes[4], shoes[5]
     # Pins at the wrap's chord: the chain starts unstretched on the design belt and the
     # tensioner's preload then stretches it to the working tension.
-    row[L.C_HALF_PITCH] = 0.5 * chord
-    row[L.C_KB:L.C_KB + 3] = par["kb"]
-    row[L.C_CB:L.C_CB + 3] = par["cb"]
-    row[L.C_KR:L.C_KR + 3] = par["kr"]
-    row[L.C_CR:L.C_CR + 3] = par["cr"]
-    row[L.C_THETA0] = sg.zero_torque_angle
-    row[L.C_PIN_FRICTION] = sg.pin_friction
-    row[L.C_KW] = par["kw"]
-    row[L.C_CW] = par["cw"]
-    row[L.C_DMAX] = sg.full_damping_depth
-    row[L.C_GUIDE_CLEAR] = sg.guide_clearance
-    row[L.C_GUIDE_K] = par["kw"]
-    row[L.C_GUIDE_C] = par["cw"]
-    row[L.C_GUIDE_H] = sg.guide_height or GUIDE_HEIGHT * t.pitch
+    row[L.CHAIN_HALF_PITCH] = 0.5 * chord
+    row[L.CHAIN_KB:L.CHAIN_KB + 3] = par["kb"]
+    row[L.CHAIN_CB:L.CHAIN_CB + 3] = par["cb"]
+    row[L.CHAIN_KR:L.CHAIN_KR + 3] = par["kr"]
+    row[L.CHAIN_CR:L.CHAIN_CR + 3] = par["cr"]
+    row[L.CHAIN_THETA0] = sg.zero_torque_angle
+    row[L.CHAIN_PIN_FRICTION] = sg.pin_friction
+    row[L.CHAIN_KW] = par["kw"]
+    row[L.CHAIN_CW] = par["cw"]
+    row[L.CHAIN_DMAX] = sg.full_damping_depth
+    row[L.CHAIN_GUIDE_CLEAR] = sg.guide_clearance
+    row[L.CHAIN_GUIDE_K] = par["kw"]
+    row[L.CHAIN_GUIDE_C] = par["cw"]
+    row[L.CHAIN_GUIDE_H] = sg.guide_height or GUIDE_HEIGHT * t.pitch
     pts = ground_points(t, planar)
-    row[L.C_KG] = par["kg"] / len(pts)
-    row[L.C_CG] = par["cg"] / len(pts)
-    row[L.C_MU] = mu
-    row[L.C_KT], row[L.C_CT] = ground_friction_spring(par, sg, len(pts), mu)
-    row[L.C_NPT] = len(pts)
+    row[L.CHAIN_KG] = par["kg"] / len(pts)
+    row[L.CHAIN_CG] = par["cg"] / len(pts)
+    row[L.CHAIN_MU] = mu
+    row[L.CHAIN_KT], row[L.CHAIN_CT] = ground_friction_spring(par, sg, len(pts), mu)
+    row[L.CHAIN_NPT] = len(pts)
     for i, p in enumerate(pts):
-        row[L.C_PTS + 3 * i:L.C_PTS + 3 * i + 3] = p
+        row[L.CHAIN_PTS + 3 * i:L.CHAIN_PTS + 3 * i + 3] = p
     sp = a.sprocket
     n = sp.teeth
     pin_r = sg.pin_radius or TOOTH_PIN_RADIUS * t.pitch
     rp = pitch_radius(a)
     arc = rp * 2 * math.pi / n
-    row[L.C_TEETH] = n
-    row[L.C_TOOTH_HALF] = max(0.1 * arc, 0.5 * arc - pin_r - sg.tooth_clearance)
-    row[L.C_TOOTH_ROOT] = rp - 0.3 * t.pitch
-    row[L.C_TOOTH_TIP] = rp + 0.25 * t.pitch
-    row[L.C_PITCH_R] = rp
-    row[L.C_PIN_R] = pin_r
-    row[L.C_PHASE] = _tooth_phase(pins, sp, rp, n, chord)
-    row[L.C_SPROCKET] = sprocket_row
-    row[L.C_REACH] = 0.5 * chord + 1e-3
-    row[L.C_SETTLE] = settle_rate
-    row[L.C_WHEEL_FIRST] = wheel_first
-    row[L.C_WHEEL_N] = wheel_n
-    row[L.C_WIDTH] = t.width
-    row[L.C_RIM] = rim_radius(a)
+    row[L.CHAIN_TEETH] = n
+    row[L.CHAIN_TOOTH_HALF] = max(0.1 * arc, 0.5 * arc - pin_r - sg.tooth_clearance)
+    row[L.CHAIN_TOOTH_ROOT] = rp - 0.3 * t.pitch
+    row[L.CHAIN_TOOTH_TIP] = rp + 0.25 * t.pitch
+    row[L.CHAIN_PITCH_R] = rp
+    row[L.CHAIN_PIN_R] = pin_r
+    row[L.CHAIN_PHASE] = _tooth_phase(pins, sp, rp, n, chord)
+    row[L.CHAIN_SPROCKET] = sprocket_row
+    row[L.CHAIN_REACH] = 0.5 * chord + 1e-3
+    row[L.CHAIN_SETTLE] = settle_rate
+    row[L.CHAIN_WHEEL_FIRST] = wheel_first
+    row[L.CHAIN_WHEEL_N] = wheel_n
+    row[L.CHAIN_WIDTH] = t.width
+    row[L.CHAIN_RIM] = rim_radius(a)
     spans = free_spans(a)
-    row[L.C_NSPAN] = len(spans)
+    row[L.CHAIN_NSPAN] = len(spans)
     for i, (_, (mx, mz)) in enumerate(spans):
-        row[L.C_SPANS + 2 * i:L.C_SPANS + 2 * i + 2] = (mx, mz)
+        row[L.CHAIN_SPANS + 2 * i:L.CHAIN_SPANS + 2 * i + 2] = (mx, mz)
     return row
 
 

@@ -83,7 +83,7 @@ def test_drive_inertia_carries_every_spinning_part_at_the_tracks_speed_ratio(tra
     # Rolling with the track at v = omega r (r = N p / 2 pi), a part of spin inertia I and radius
     # r_i turns at v / r_i, so it adds I (r / r_i)^2 to the sprocket's inertia. The massless
     # belt's shoes move with it at r (m r^2); the segmented shoes are bodies of their own.
-    from grouser.build.layout import S_J
+    from grouser.model.layout import SIDE_J
     from grouser.spec.derived import track_speed_radius
 
     sc = _scenario(track_model=track_model, step=0.0004 if track_model == "segmented" else 0.002)
@@ -93,4 +93,4 @@ def test_drive_inertia_carries_every_spinning_part_at_the_tracks_speed_ratio(tra
     J += sum(w.inertia[1] * (r / w.radius) ** 2 for w in a.roadwheels)
     if track_model == "massless":
         J += a.track.shoes * a.track.shoe_mass * r ** 2
-    assert build(sc).model.side[0, S_J] == pytest.approx(J, rel=1e-12)
+    assert build(sc).model.side[0, SIDE_J] == pytest.approx(J, rel=1e-12)

@@ -19,9 +19,9 @@ import numpy as np
 
 from ..errors import SpecError
 from ..soil import closed_form
-from ..soil.grid import C_ZS, C_ZU, SoilGrid, fixed_grid, moving_grid
+from ..soil.grid import SOILCELL_ZS, SOILCELL_ZU, SoilGrid, fixed_grid, moving_grid
 from ..soil.params import soil_params
-from . import layout as L
+from ..model import layout as L
 
 WINDOW_MARGIN = 1.0      # m added to the footprint's diagonal for the default moving window
 NODE_MARGIN = 0.5        # of the largest wheel radius beyond the run's ends (arms move the wheels)
@@ -29,10 +29,10 @@ NODE_MARGIN = 0.5        # of the largest wheel radius beyond the run's ends (ar
 
 @dataclass
 class SoilBuild:
-    params: np.ndarray            # (NPARAM,)
-    grid: np.ndarray              # (NGRID,)
-    window: np.ndarray            # (NWINDOW,) int64
-    cells: np.ndarray             # (ncell, NCELL)
+    params: np.ndarray            # (SOIL_NCOL,)
+    grid: np.ndarray              # (SOILGRID_NCOL,)
+    window: np.ndarray            # (SOILWIN_NCOL,) int64
+    cells: np.ndarray             # (ncell, SOILCELL_NCOL)
     follow: np.ndarray            # (3,) hull-frame point the moving window is centred on
     moving: bool
     u0: list                      # massless: hull x of each side's first node
@@ -50,7 +50,7 @@ class SoilStiffness:
 def soil_stiffness(scenario, sides, weight) -> SoilStiffness | None:
     """The soil's stiffness under a road wheel and a shoe for the build's step limit
     (``_stiffness``); None on rigid ground. Refuses a track model without soil contact."""
-    from ..track.massless_soil import SOIL_TRACK_MODELS
+    from ..track.massless.soil import SOIL_TRACK_MODELS
 
     soil = scenario.terrain.soil
     if soil is None:
@@ -141,8 +141,8 @@ def node_count(soil: SoilBuild, spacing: float) -> int:
 def soil_map(workspace, model) -> dict | None:
     """The grid's memory as the sinkage map a Result keeps: cell centres x (nx,), y (ny,) and
     z_u, z_s (nx, ny), the deepest sinkage and the rut depth (m, below the undisturbed surface)."""
-    if model.layout[L.I_SOIL] == 0:
+    if model.layout[L.LAYOUT_SOIL] == 0:
         return None
     g = SoilGrid(model.soil_grid, workspace.soil_window, workspace.soil_cells)
     x, y = g.cell_centres()
-    return {"x": x, "y": y, "z_u": g._field(C_ZU), "z_s": g._field(C_ZS)}
+    return {"x": x, "y": y, "z_u": g._field(SOILCELL_ZU), "z_s": g._field(SOILCELL_ZS)}

@@ -12,9 +12,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..soil.grid import NCELL, NGRID, NWINDOW
-from ..soil.params import NPARAM
-from .layout import KLINK, KM3, KM6, KNODE, KSAMP, KSHOE, KSIDE, KV6, KWHEEL, NCHAIN
+from ..soil.grid import SOILCELL_NCOL, SOILGRID_NCOL, SOILWIN_NCOL
+from ..soil.params import SOIL_NCOL
+from .layout import WS_LINK_NCOL, WS_M3_NROW, WS_M6_NROW, WS_NODE_NROW, WS_SAMPLE_NROW, WS_SHOE_NCOL, WS_SIDE_NCOL, WS_V6_NROW, WS_WHEEL_NCOL, CHAIN_NCOL
 
 
 class Model(NamedTuple):
@@ -22,20 +22,20 @@ class Model(NamedTuple):
     hull_com: np.ndarray        # (3,) centre of mass of the hull body, hull frame
     hull_I: np.ndarray          # (6, 6) spatial inertia about O (hull reference point)
     gravity: np.ndarray         # (3,) world
-    dof: np.ndarray             # (3, 6) D_RUN / D_SETTLE masks, D_DAMP settling damping
-    link: np.ndarray            # (nlink, NLINK)
+    dof: np.ndarray             # (3, 6) DOF_RUN / DOF_SETTLE masks, DOF_DAMP settling damping
+    link: np.ndarray            # (nlink, LINK_NCOL)
     link_inertia0: np.ndarray   # (nlink, 3, 3) about the link's centre of mass at q = 0
-    wheel: np.ndarray           # (nwheel, NWHEEL)
-    side: np.ndarray            # (2, NSIDE)
+    wheel: np.ndarray           # (nwheel, WHEEL_NCOL)
+    side: np.ndarray            # (2, SIDE_NCOL)
     plane_offset: np.ndarray    # (2, max_planes) lateral offsets of the track planes
-    layout: np.ndarray          # (NLAYOUT,) int
+    layout: np.ndarray          # (LAYOUT_NCOL,) int
     sample_spacing: float       # m between terrain samples along a track plane
-    chain: np.ndarray           # (2, NCHAIN) segmented track per side (zeros otherwise)
+    chain: np.ndarray           # (2, CHAIN_NCOL) segmented track per side (zeros otherwise)
     tables: np.ndarray          # (m, 2) (time, value) rows of the idlers' set-point tables
-    # Soft soil (layout I_SOIL; zeros on rigid ground): the soil row (soil/params.py), the grid's
+    # Soft soil (layout LAYOUT_SOIL; zeros on rigid ground): the soil row (soil/params.py), the grid's
     # lattice (soil/grid.py) and the hull-frame point its moving window is centred on.
-    soil: np.ndarray = np.zeros(NPARAM)          # (NPARAM,)
-    soil_grid: np.ndarray = np.ones(NGRID)       # (NGRID,)
+    soil: np.ndarray = np.zeros(SOIL_NCOL)          # (SOIL_NCOL,)
+    soil_grid: np.ndarray = np.ones(SOILGRID_NCOL)       # (SOILGRID_NCOL,)
     soil_follow: np.ndarray = np.zeros(3)        # (3,) hull frame, m
 
 
@@ -53,39 +53,39 @@ class Inputs(NamedTuple):
 
 
 class Workspace(NamedTuple):
-    m3: np.ndarray              # (KM3, 3, 3) hull rotation, link rotation, rotated inertia
-    m6: np.ndarray              # (KM6, 6, 6) Cholesky factor, articulated hull inertia
-    v6: np.ndarray              # (KV6, 6) hull-level spatial vectors
+    m3: np.ndarray              # (WS_M3_NROW, 3, 3) hull rotation, link rotation, rotated inertia
+    m6: np.ndarray              # (WS_M6_NROW, 6, 6) Cholesky factor, articulated hull inertia
+    v6: np.ndarray              # (WS_V6_NROW, 6) hull-level spatial vectors
     i6: np.ndarray              # (6,) int, free DOF indices
     link_I: np.ndarray          # (nlink, 6, 6) spatial inertia about O, current configuration
-    link: np.ndarray            # (nlink, KLINK)
-    wheel: np.ndarray           # (nwheel, KWHEEL)
-    samples: np.ndarray         # (KSAMP, max_samples)
-    side: np.ndarray            # (2, KSIDE)
+    link: np.ndarray            # (nlink, WS_LINK_NCOL)
+    wheel: np.ndarray           # (nwheel, WS_WHEEL_NCOL)
+    samples: np.ndarray         # (WS_SAMPLE_NROW, max_samples)
+    side: np.ndarray            # (2, WS_SIDE_NCOL)
     # (2,) friction switches: [0] 0 while settling (the massless patches' friction and the soil's
     # shear off); [1] 0 in the first phase of settling, which frees the shoes' ground stick along
     # the chain (sim/run.py _settle).
     mu_scale: np.ndarray
     counter: np.ndarray         # (1,) int, steps since the run started
-    shoe: np.ndarray            # (nshoe, KSHOE) segmented track scratch
+    shoe: np.ndarray            # (nshoe, WS_SHOE_NCOL) segmented track scratch
     # Soft soil: the memory of the grid's cells is state (carried from settling into the run and
     # saved as the sinkage map); the window says which cells are held; the nodes are scratch.
-    soil_window: np.ndarray = np.zeros(NWINDOW, np.int64)   # (NWINDOW,) int
-    soil_cells: np.ndarray = np.zeros((1, NCELL))          # (ncell, NCELL)
-    soil_nodes: np.ndarray = np.zeros((KNODE, 1))          # (KNODE, max_nodes)
+    soil_window: np.ndarray = np.zeros(SOILWIN_NCOL, np.int64)   # (SOILWIN_NCOL,) int
+    soil_cells: np.ndarray = np.zeros((1, SOILCELL_NCOL))          # (ncell, SOILCELL_NCOL)
+    soil_nodes: np.ndarray = np.zeros((WS_NODE_NROW, 1))          # (WS_NODE_NROW, max_nodes)
 
 
 def make_workspace(nlink: int, nwheel: int, max_samples: int, nshoe: int = 0, soil_window=None,
                    soil_cells=None, soil_nodes: int = 1) -> Workspace:
     z = np.zeros
-    return Workspace(m3=z((KM3, 3, 3)), m6=z((KM6, 6, 6)), v6=z((KV6, 6)), i6=z(6, np.int64),
-                     link_I=z((nlink, 6, 6)), link=z((nlink, KLINK)), wheel=z((nwheel, KWHEEL)),
-                     samples=z((KSAMP, max_samples)), side=z((2, KSIDE)), mu_scale=np.ones(2),
-                     counter=z(1, np.int64), shoe=z((nshoe, KSHOE)),
-                     soil_window=z(NWINDOW, np.int64) if soil_window is None else soil_window,
-                     soil_cells=z((1, NCELL)) if soil_cells is None else soil_cells,
-                     soil_nodes=z((KNODE, max(1, soil_nodes))))
+    return Workspace(m3=z((WS_M3_NROW, 3, 3)), m6=z((WS_M6_NROW, 6, 6)), v6=z((WS_V6_NROW, 6)), i6=z(6, np.int64),
+                     link_I=z((nlink, 6, 6)), link=z((nlink, WS_LINK_NCOL)), wheel=z((nwheel, WS_WHEEL_NCOL)),
+                     samples=z((WS_SAMPLE_NROW, max_samples)), side=z((2, WS_SIDE_NCOL)), mu_scale=np.ones(2),
+                     counter=z(1, np.int64), shoe=z((nshoe, WS_SHOE_NCOL)),
+                     soil_window=z(SOILWIN_NCOL, np.int64) if soil_window is None else soil_window,
+                     soil_cells=z((1, SOILCELL_NCOL)) if soil_cells is None else soil_cells,
+                     soil_nodes=z((WS_NODE_NROW, max(1, soil_nodes))))
 
 
 def no_chain() -> np.ndarray:
-    return np.zeros((2, NCHAIN))
+    return np.zeros((2, CHAIN_NCOL))

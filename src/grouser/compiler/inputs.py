@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..spec.driver import profile_points
-from .model import Inputs
+from ..model.arrays import Inputs
 
 
 def driver_inputs(scenario) -> Inputs:

@@ -17,11 +17,11 @@ import numpy as np
 from ..chassis.spatial import spatial_inertia_np
 from ..errors import SpecError
 from ..spec.derived import belt_geometry, track_speed_radius
-from . import layout as L
-from . import segmented as seg
+from ..model import layout as L
+from ..track.segmented import build as seg
 from .bodies import Lump, add_link, joint_inertia, lever2, track_ring_inertia
 from .inputs import driver_inputs
-from .model import Inputs, Model, Workspace, make_workspace, no_chain
+from ..model.arrays import Inputs, Model, Workspace, make_workspace, no_chain
 from .soil import build_soil, node_count, soil_stiffness
 
 SIDES = ("left", "right")
@@ -54,12 +54,12 @@ class Built:
     def off(self) -> SimpleNamespace:
         """The state layout (Model.layout) by name, for Python code."""
         lay = self.model.layout
-        return SimpleNamespace(nlink=int(lay[L.I_NLINK]), nwheel=int(lay[L.I_NWHEEL]), q=int(lay[L.I_Q]),
-                               V=int(lay[L.I_V]), qd=int(lay[L.I_QD]), drive=int(lay[L.I_DRIVE]),
-                               ctrl=int(lay[L.I_CTRL]), time=int(lay[L.I_TIME]),
-                               anchor=int(lay[L.I_ANCHOR]), nshoe=int(lay[L.I_NSHOE]),
-                               shoe=int(lay[L.I_SHOE]), ganchor=int(lay[L.I_GANCHOR]),
-                               soil_j=int(lay[L.I_SOIL_J]))
+        return SimpleNamespace(nlink=int(lay[L.LAYOUT_NLINK]), nwheel=int(lay[L.LAYOUT_NWHEEL]), q=int(lay[L.LAYOUT_Q]),
+                               V=int(lay[L.LAYOUT_V]), qd=int(lay[L.LAYOUT_QD]), drive=int(lay[L.LAYOUT_DRIVE]),
+                               ctrl=int(lay[L.LAYOUT_CTRL]), time=int(lay[L.LAYOUT_TIME]),
+                               anchor=int(lay[L.LAYOUT_ANCHOR]), nshoe=int(lay[L.LAYOUT_NSHOE]),
+                               shoe=int(lay[L.LAYOUT_SHOE]), ganchor=int(lay[L.LAYOUT_GANCHOR]),
+                               soil_j=int(lay[L.LAYOUT_SOIL_J]))
 
 
 def compile_scenario(scenario, track) -> Built:
@@ -273,7 +273,7 @@ def compile_scenario(scenario, track) -> Built:
     off_shoe = anchor_offset + 2 * 8 * max_patches * 2
     nshoe = sum(a.track.shoes for a in sides) if segmented else 0
     npts = [len(seg.ground_points(a.track, planar)) for a in sides] if segmented else [0]
-    off_ganchor = off_shoe + L.NSHOESTATE * nshoe
+    off_ganchor = off_shoe + L.SHOE_NSTATE * nshoe
     state_size = off_ganchor + 2 * max(npts) * nshoe
     off_soil_j = state_size
 
@@ -294,7 +294,7 @@ def compile_scenario(scenario, track) -> Built:
     soil_nodes = node_count(soil, spacing) if soil is not None and not segmented else 0
     if soil is not None:
         # Shear displacements: 2 per node of each track plane (massless), 2 per shoe (segmented).
-        state_size += 2 * (nshoe if segmented else 2 * 8 * soil_nodes)    # 8: I_MAXPLANES
+        state_size += 2 * (nshoe if segmented else 2 * 8 * soil_nodes)    # 8: LAYOUT_MAXPLANES
 
     dof_mask = np.array([0, 1, 0, 1, 0, 1] if planar else [1] * 6, np.int64)
     settle_mask = np.array([0, 1, 0, 0, 0, 1] if planar else [1, 1, 0, 0, 0, 1], np.int64)
@@ -305,89 +305,89 @@ def compile_scenario(scenario, track) -> Built:
         settle_mask = dof_mask.copy()
     settle_damping = np.concatenate([np.diag(hull_I[:3, :3]), [mH] * 3]) / SETTLE_TIME_CONSTANT
 
-    link_arr = np.zeros((nl, L.NLINK))
+    link_arr = np.zeros((nl, L.LINK_NCOL))
     tables = []
     for j in range(nl):
         row = link_arr[j]
-        row[L.L_TYPE] = link["type"][j]
-        row[L.L_PIVOT:L.L_PIVOT + 3] = link["pivot"][j]
-        row[L.L_AXIS:L.L_AXIS + 3] = link["axis"][j]
-        row[L.L_S:L.L_S + 6] = link["S"][j]
-        row[L.L_MASS] = link["mass"][j]
-        row[L.L_COM0:L.L_COM0 + 3] = link["com0"][j]
-        row[L.L_WHEEL0:L.L_WHEEL0 + 3] = link["wheel0"][j]
-        row[L.L_SIGN] = link["sign"][j]
-        row[L.L_K] = link["k"][j]
-        row[L.L_C] = link["c"][j]
-        row[L.L_PRELOAD] = link["preload"][j]
-        row[L.L_LO] = link["lo"][j]
-        row[L.L_HI] = link["hi"][j]
-        row[L.L_STOP_K] = stop_k[j]
-        row[L.L_STOP_C] = stop_c[j]
-        row[L.L_SETTLE] = J_joint[j] / SETTLE_TIME_CONSTANT
-        row[L.L_KIND] = link["kind"][j]
-        row[L.L_TABLE] = -1
+        row[L.LINK_TYPE] = link["type"][j]
+        row[L.LINK_PIVOT:L.LINK_PIVOT + 3] = link["pivot"][j]
+        row[L.LINK_AXIS:L.LINK_AXIS + 3] = link["axis"][j]
+        row[L.LINK_S:L.LINK_S + 6] = link["S"][j]
+        row[L.LINK_MASS] = link["mass"][j]
+        row[L.LINK_COM0:L.LINK_COM0 + 3] = link["com0"][j]
+        row[L.LINK_WHEEL0:L.LINK_WHEEL0 + 3] = link["wheel0"][j]
+        row[L.LINK_SIGN] = link["sign"][j]
+        row[L.LINK_K] = link["k"][j]
+        row[L.LINK_C] = link["c"][j]
+        row[L.LINK_PRELOAD] = link["preload"][j]
+        row[L.LINK_LO] = link["lo"][j]
+        row[L.LINK_HI] = link["hi"][j]
+        row[L.LINK_STOP_K] = stop_k[j]
+        row[L.LINK_STOP_C] = stop_c[j]
+        row[L.LINK_SETTLE] = J_joint[j] / SETTLE_TIME_CONSTANT
+        row[L.LINK_KIND] = link["kind"][j]
+        row[L.LINK_TABLE] = -1
         if link["table"][j] is not None:
-            row[L.L_TABLE] = len(tables)
-            row[L.L_TABLE_N] = len(link["table"][j])
+            row[L.LINK_TABLE] = len(tables)
+            row[L.LINK_TABLE_N] = len(link["table"][j])
             # Set-point forces in joint units, like the preload.
             tables.extend((tt, f * link["lever"][j]) for tt, f in link["table"][j])
-    wheel_arr = np.zeros((nw, L.NWHEEL))
+    wheel_arr = np.zeros((nw, L.WHEEL_NCOL))
     for k in range(nw):
         row = wheel_arr[k]
-        row[L.W_SIDE] = wheel["side"][k]
-        row[L.W_ROLE] = wheel["role"][k]
-        row[L.W_LINK] = wheel["link"][k]
-        row[L.W_RADIUS] = wheel["radius"][k]
-        row[L.W_C0:L.W_C0 + 3] = wheel["c0"][k]
-        row[L.W_ACTIVE] = wheel["active"][k]
+        row[L.WHEEL_SIDE] = wheel["side"][k]
+        row[L.WHEEL_ROLE] = wheel["role"][k]
+        row[L.WHEEL_LINK] = wheel["link"][k]
+        row[L.WHEEL_RADIUS] = wheel["radius"][k]
+        row[L.WHEEL_C0:L.WHEEL_C0 + 3] = wheel["c0"][k]
+        row[L.WHEEL_ACTIVE] = wheel["active"][k]
     if getattr(track, "FACTITIOUS", False):       # the massless track (not wheeled, not segmented)
         for si, a in enumerate(sides):
             pulls = pretension_pulls(a)
             for k in range(nw):
                 short = wheel["name"][k].split(".", 1)[1]
                 if wheel["side"][k] == si and short in pulls:
-                    wheel_arr[k, L.W_PULL:L.W_PULL + 2] = pulls[short]
-    side_arr = np.zeros((2, L.NSIDE))
+                    wheel_arr[k, L.WHEEL_PULL:L.WHEEL_PULL + 2] = pulls[short]
+    side_arr = np.zeros((2, L.SIDE_NCOL))
     for si in range(2):
         row = side_arr[si]
-        row[L.S_Y] = side_par["y"][si]
-        row[L.S_NPLANE] = nplane[si]
-        row[L.S_KAPPA] = side_par["kappa"][si]
-        row[L.S_HC] = side_par["hc"][si]
-        row[L.S_MU] = side_par["mu"][si]
-        row[L.S_S0] = side_par["s0"][si] or 1.0
-        row[L.S_TAU] = side_par["tau"][si]
-        row[L.S_RR] = side_par["rr"][si]
-        row[L.S_REFF] = side_par["r_eff"][si] or 1.0
-        row[L.S_J] = side_par["J"][si] or 1.0
-        row[L.S_START] = side_start[si]
-        row[L.S_COUNT] = side_count[si]
+        row[L.SIDE_Y] = side_par["y"][si]
+        row[L.SIDE_NPLANE] = nplane[si]
+        row[L.SIDE_KAPPA] = side_par["kappa"][si]
+        row[L.SIDE_HC] = side_par["hc"][si]
+        row[L.SIDE_MU] = side_par["mu"][si]
+        row[L.SIDE_S0] = side_par["s0"][si] or 1.0
+        row[L.SIDE_TAU] = side_par["tau"][si]
+        row[L.SIDE_RR] = side_par["rr"][si]
+        row[L.SIDE_REFF] = side_par["r_eff"][si] or 1.0
+        row[L.SIDE_J] = side_par["J"][si] or 1.0
+        row[L.SIDE_START] = side_start[si]
+        row[L.SIDE_COUNT] = side_count[si]
         if soil is not None and si < len(sides):
-            row[L.S_SOIL_U0] = soil.u0[si]
-            row[L.S_WIDTH] = soil.width[si]
-    layout = np.zeros(L.NLAYOUT, np.int64)
-    layout[L.I_NLINK] = nl
-    layout[L.I_NWHEEL] = nw
-    layout[L.I_Q] = off_q
-    layout[L.I_V] = off_V
-    layout[L.I_QD] = off_qd
-    layout[L.I_DRIVE] = off_drive
-    layout[L.I_CTRL] = off_ctrl
-    layout[L.I_TIME] = off_time
-    layout[L.I_ANCHOR] = anchor_offset
-    layout[L.I_SIZE] = state_size
-    layout[L.I_FACTITIOUS] = int(track.FACTITIOUS)
-    layout[L.I_MAXPLANES] = 8
-    layout[L.I_MAXPATCHES] = max_patches
-    layout[L.I_NSHOE] = nshoe
-    layout[L.I_SHOE] = off_shoe
-    layout[L.I_GANCHOR] = off_ganchor
-    layout[L.I_PLANAR] = int(planar)
-    layout[L.I_SOIL] = int(soil is not None)
-    layout[L.I_SOIL_J] = off_soil_j
-    layout[L.I_SOIL_NODES] = soil_nodes
-    layout[L.I_SOIL_MOVING] = int(soil is not None and soil.moving)
+            row[L.SIDE_SOIL_U0] = soil.u0[si]
+            row[L.SIDE_WIDTH] = soil.width[si]
+    layout = np.zeros(L.LAYOUT_NCOL, np.int64)
+    layout[L.LAYOUT_NLINK] = nl
+    layout[L.LAYOUT_NWHEEL] = nw
+    layout[L.LAYOUT_Q] = off_q
+    layout[L.LAYOUT_V] = off_V
+    layout[L.LAYOUT_QD] = off_qd
+    layout[L.LAYOUT_DRIVE] = off_drive
+    layout[L.LAYOUT_CTRL] = off_ctrl
+    layout[L.LAYOUT_TIME] = off_time
+    layout[L.LAYOUT_ANCHOR] = anchor_offset
+    layout[L.LAYOUT_SIZE] = state_size
+    layout[L.LAYOUT_FACTITIOUS] = int(track.FACTITIOUS)
+    layout[L.LAYOUT_MAXPLANES] = 8
+    layout[L.LAYOUT_MAXPATCHES] = max_patches
+    layout[L.LAYOUT_NSHOE] = nshoe
+    layout[L.LAYOUT_SHOE] = off_shoe
+    layout[L.LAYOUT_GANCHOR] = off_ganchor
+    layout[L.LAYOUT_PLANAR] = int(planar)
+    layout[L.LAYOUT_SOIL] = int(soil is not None)
+    layout[L.LAYOUT_SOIL_J] = off_soil_j
+    layout[L.LAYOUT_SOIL_NODES] = soil_nodes
+    layout[L.LAYOUT_SOIL_MOVING] = int(soil is not None and soil.moving)
     chain = no_chain()
     shoes = chain_names = idler_lift = None
     if segmented:

@@ -31,24 +31,24 @@ Per track plane (track/massless.py's planes: the track's width split in ``planes
 
 Channels (ws.side): tractive effort (the shear's forward part), motion resistance (the normal
 forces' backward part), mean sinkage and loaded area; per road wheel the sinkage under
-it (ws.wheel[:, X_SINK], the sinkage of the run under its centre, the deeper plane's). Bekker's
+it (ws.wheel[:, WS_WHEEL_SINK], the sinkage of the run under its centre, the deeper plane's). Bekker's
 b is the track's width.
 """
 from __future__ import annotations
 
 import math
 
-from .._jit import njit
-from ..build.layout import (I_MAXPLANES, I_SOIL_J, I_SOIL_NODES, I_V, N_A, N_D, N_F, N_JL, N_JT, N_NX, N_NZ, N_QGX, N_QGY, N_QH,
-                            N_QX, N_QY, N_QZ, N_W, N_WHEEL, N_XI, R_HULL, S_COUNT, S_HC, S_NPLANE, S_SOIL_U0,
-                            S_START, S_WIDTH, S_Y, V_FHULL, W_RADIUS, X_C, X_DELTA, X_F, X_LOAD, X_PAIR,
-                            X_SINK, Y_AREA, Y_NORMAL, Y_PULL, Y_RESIST, Y_SINK, Y_TRACTION, Y_VT)
-from ..chassis.spatial import add_point_force
-from ..soil.params import P_C, P_K, P_TANPHI
-from ..soil.strip import strip_force
-from ..terrain.query import heights_slopes
-from .massless import _pair_lines, start_wheel_force
-from .registry import MODELS, track_model
+from ..._jit import njit
+from ...model.layout import (LAYOUT_MAXPLANES, LAYOUT_SOIL_J, LAYOUT_SOIL_NODES, LAYOUT_V, WS_NODE_A, WS_NODE_D, WS_NODE_F, WS_NODE_JL, WS_NODE_JT, WS_NODE_NX, WS_NODE_NZ, WS_NODE_QGX, WS_NODE_QGY, WS_NODE_QH,
+                            WS_NODE_QX, WS_NODE_QY, WS_NODE_QZ, WS_NODE_W, WS_NODE_WHEEL, WS_NODE_XI, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_NPLANE, SIDE_SOIL_U0,
+                            SIDE_START, SIDE_WIDTH, SIDE_Y, WS_V6_FHULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_PAIR,
+                            WS_WHEEL_SINK, WS_SIDE_AREA, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION, WS_SIDE_VT)
+from ...chassis.spatial import add_point_force
+from ...soil.params import SOIL_C, SOIL_K, SOIL_TANPHI
+from ...soil.strip import strip_force
+from ...terrain.query import heights_slopes
+from .forces import _pair_lines, start_wheel_force
+from ..registry import MODELS, track_model
 
 #: Track models that press into soft soil, those whose SUPPORTS["deformable"] is set (build/soil.py
 #: refuses the others).
@@ -64,14 +64,14 @@ def shear_damping_time(params, g):
     """Damping time of the shear (s): 0.7 of critical for a vehicle on the initial shear stiffness
     (c + p tan(phi)) / K of its soil, taken at tan(phi) (at least 0.1) and p = its weight over
     its area: 1.4 sqrt(K / (g tan(phi))), as contact/friction.py's anchors."""
-    return 1.4 * math.sqrt(params[P_K] / (g * max(params[P_TANPHI], 0.1)))
+    return 1.4 * math.sqrt(params[SOIL_K] / (g * max(params[SOIL_TANPHI], 0.1)))
 
 
 @njit
 def bottom_run(ww, radius, first, count, u0, h, nn, nd):
-    """The bottom run at the nodes u_k = u0 - k h (hull frame) into nd: its height N_W, unit
-    normal (N_NX, N_NZ), and the wheel row it lies under (N_XI = -1) or the first wheel of the
-    span it lies on with the fraction N_XI along it; N_WHEEL = -1 beyond the wheels."""
+    """The bottom run at the nodes u_k = u0 - k h (hull frame) into nd: its height WS_NODE_W, unit
+    normal (WS_NODE_NX, WS_NODE_NZ), and the wheel row it lies under (WS_NODE_XI = -1) or the first wheel of the
+    span it lies on with the fraction WS_NODE_XI along it; WS_NODE_WHEEL = -1 beyond the wheels."""
     last = first + count - 1
     wi = first
     on_line = False
@@ -81,37 +81,37 @@ def bottom_run(ww, radius, first, count, u0, h, nn, nd):
         # wheel, the line of the pair down to its tangent point on that wheel, the next arc ...
         while True:
             if not on_line:
-                if wi < last and u < ww[wi, X_PAIR + 2]:
+                if wi < last and u < ww[wi, WS_WHEEL_PAIR + 2]:
                     on_line = True
                     continue
                 break
-            t2x = ww[wi, X_PAIR + 2] + ww[wi, X_PAIR + 6] * ww[wi, X_PAIR + 4]
+            t2x = ww[wi, WS_WHEEL_PAIR + 2] + ww[wi, WS_WHEEL_PAIR + 6] * ww[wi, WS_WHEEL_PAIR + 4]
             if u < t2x:
                 on_line = False
                 wi += 1
                 continue
             break
         if on_line:
-            t1x, t1z = ww[wi, X_PAIR + 2], ww[wi, X_PAIR + 3]
-            lx, lz, span = ww[wi, X_PAIR + 4], ww[wi, X_PAIR + 5], ww[wi, X_PAIR + 6]
+            t1x, t1z = ww[wi, WS_WHEEL_PAIR + 2], ww[wi, WS_WHEEL_PAIR + 3]
+            lx, lz, span = ww[wi, WS_WHEEL_PAIR + 4], ww[wi, WS_WHEEL_PAIR + 5], ww[wi, WS_WHEEL_PAIR + 6]
             along = (t1x - u) / -lx if lx < 0.0 else 0.0
-            nd[N_W, k] = t1z + along * lz
-            nd[N_NX, k] = ww[wi, X_PAIR]
-            nd[N_NZ, k] = ww[wi, X_PAIR + 1]
-            nd[N_WHEEL, k] = wi
-            nd[N_XI, k] = min(max(along / span, 0.0), 1.0) if span > 1e-9 else 0.0
+            nd[WS_NODE_W, k] = t1z + along * lz
+            nd[WS_NODE_NX, k] = ww[wi, WS_WHEEL_PAIR]
+            nd[WS_NODE_NZ, k] = ww[wi, WS_WHEEL_PAIR + 1]
+            nd[WS_NODE_WHEEL, k] = wi
+            nd[WS_NODE_XI, k] = min(max(along / span, 0.0), 1.0) if span > 1e-9 else 0.0
         else:
-            cx, cz, r = ww[wi, X_C], ww[wi, X_C + 2], radius[wi]
+            cx, cz, r = ww[wi, WS_WHEEL_C], ww[wi, WS_WHEEL_C + 2], radius[wi]
             du = u - cx
             if abs(du) >= r:
-                nd[N_WHEEL, k] = -1.0
+                nd[WS_NODE_WHEEL, k] = -1.0
                 continue
             a = math.sqrt(r * r - du * du)
-            nd[N_W, k] = cz - a
-            nd[N_NX, k] = -du / r
-            nd[N_NZ, k] = a / r
-            nd[N_WHEEL, k] = wi
-            nd[N_XI, k] = -1.0
+            nd[WS_NODE_W, k] = cz - a
+            nd[WS_NODE_NX, k] = -du / r
+            nd[WS_NODE_NZ, k] = a / r
+            nd[WS_NODE_WHEEL, k] = wi
+            nd[WS_NODE_XI, k] = -1.0
 
 
 @njit
@@ -138,21 +138,21 @@ def _advect(x, oj, nn, c):
 
 @njit
 def massless_soil_forces(model, terrain, ws, x, dt):
-    """Normal forces on the wheels (ws.wheel[:, X_F], hull frame), traction on the hull
-    (ws.v6[V_FHULL]); per side the pull along the track, the normal load and the soil channels."""
+    """Normal forces on the wheels (ws.wheel[:, WS_WHEEL_F], hull frame), traction on the hull
+    (ws.v6[WS_V6_FHULL]); per side the pull along the track, the normal load and the soil channels."""
     lay = model.layout
-    R = ws.m3[R_HULL]
-    f_hull = ws.v6[V_FHULL]
+    R = ws.m3[WS_M3_HULL]
+    f_hull = ws.v6[WS_V6_FHULL]
     ww = ws.wheel
     nd = ws.soil_nodes
-    radius = model.wheel[:, W_RADIUS]
+    radius = model.wheel[:, WHEEL_RADIUS]
     params = model.soil
     grid, window, cells = model.soil_grid, ws.soil_window, ws.soil_cells
-    c_soil, tan_phi, k_shear = params[P_C], params[P_TANPHI], params[P_K]
+    c_soil, tan_phi, k_shear = params[SOIL_C], params[SOIL_TANPHI], params[SOIL_K]
     tau_d = shear_damping_time(params, -model.gravity[2])
     h = model.sample_spacing
-    nn = lay[I_SOIL_NODES]
-    ov = lay[I_V]
+    nn = lay[LAYOUT_SOIL_NODES]
+    ov = lay[LAYOUT_V]
     wx, wy, wz = x[ov], x[ov + 1], x[ov + 2]
     vx, vy, vz = x[ov + 3], x[ov + 4], x[ov + 5]
     mu_scale = ws.mu_scale[0]
@@ -161,8 +161,8 @@ def massless_soil_forces(model, terrain, ws, x, dt):
     commit = mu_scale > 0.0
     for k in range(ww.shape[0]):
         start_wheel_force(model, ww, k)
-        ww[k, X_DELTA] = 0.0
-        ww[k, X_SINK] = 0.0
+        ww[k, WS_WHEEL_DELTA] = 0.0
+        ww[k, WS_WHEEL_SINK] = 0.0
     # The heading: hull x on the horizontal. Nodes are h apart along hull x, hs horizontally.
     ex, ey = R[0, 0], R[1, 0]
     cu = math.sqrt(ex * ex + ey * ey)
@@ -170,64 +170,64 @@ def massless_soil_forces(model, terrain, ws, x, dt):
     hs = h * cu
     for side in range(2):
         sp = model.side[side]
-        first, count = int(sp[S_START]), int(sp[S_COUNT])
-        for col in (Y_PULL, Y_NORMAL, Y_TRACTION, Y_RESIST, Y_SINK, Y_AREA):
+        first, count = int(sp[SIDE_START]), int(sp[SIDE_COUNT])
+        for col in (WS_SIDE_PULL, WS_SIDE_NORMAL, WS_SIDE_TRACTION, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_AREA):
             ws.side[side, col] = 0.0
         if count == 0:
             continue
         _pair_lines(ww, radius, first, count)
-        u0 = sp[S_SOIL_U0]
+        u0 = sp[SIDE_SOIL_U0]
         bottom_run(ww, radius, first, count, u0, h, nn, nd)
         w_min = 1e300
         for k in range(nn):
-            if nd[N_WHEEL, k] >= 0.0 and nd[N_W, k] < w_min:
-                w_min = nd[N_W, k]
-        vt = ws.side[side, Y_VT]
-        hc = sp[S_HC]
-        npl = int(sp[S_NPLANE])
-        width = sp[S_WIDTH]
+            if nd[WS_NODE_WHEEL, k] >= 0.0 and nd[WS_NODE_W, k] < w_min:
+                w_min = nd[WS_NODE_W, k]
+        vt = ws.side[side, WS_SIDE_VT]
+        hc = sp[SIDE_HC]
+        npl = int(sp[SIDE_NPLANE])
+        width = sp[SIDE_WIDTH]
         hw = 0.5 * width / npl
         pull = normal = traction = resist = area_sum = sink_sum = 0.0
         for plane in range(npl):
-            yp = sp[S_Y] + model.plane_offset[side, plane]
+            yp = sp[SIDE_Y] + model.plane_offset[side, plane]
             # The strip's origin: node 0 at the level of the run's lowest point (the nodes'
             # horizontal offsets from the hull's tilt are then exact where the run is flat).
             ox = x[0] + R[0, 0] * u0 + R[0, 1] * yp + R[0, 2] * w_min
             oy = x[1] + R[1, 0] * u0 + R[1, 1] * yp + R[1, 2] * w_min
             for k in range(nn):
-                w = nd[N_W, k]
+                w = nd[WS_NODE_W, k]
                 u = u0 - k * h
-                nd[N_QX, k] = ox - k * hs * ux
-                nd[N_QY, k] = oy - k * hs * uy
-                nd[N_QZ, k] = x[2] + R[2, 0] * u + R[2, 1] * yp + R[2, 2] * w
-            heights_slopes(terrain, nd[N_QX], nd[N_QY], nd[N_QZ], nn, nd[N_QH], nd[N_QGX], nd[N_QGY])
+                nd[WS_NODE_QX, k] = ox - k * hs * ux
+                nd[WS_NODE_QY, k] = oy - k * hs * uy
+                nd[WS_NODE_QZ, k] = x[2] + R[2, 0] * u + R[2, 1] * yp + R[2, 2] * w
+            heights_slopes(terrain, nd[WS_NODE_QX], nd[WS_NODE_QY], nd[WS_NODE_QZ], nn, nd[WS_NODE_QH], nd[WS_NODE_QGX], nd[WS_NODE_QGY])
             for k in range(nn):
-                nd[N_D, k] = nd[N_QH, k] - nd[N_QZ, k] if nd[N_WHEEL, k] >= 0.0 else -1.0
-                nd[N_F, k] = 0.0
-                nd[N_A, k] = 0.0
-            # (N_QGX, the terrain's slope, serves as the strip's scratch from here on.)
-            strip_force(params, grid, window, cells, ox, oy, ux, uy, hw, hs, nn, nd[N_D], width, commit,
-                        nd[N_F], nd[N_A], nd[N_QGX])
+                nd[WS_NODE_D, k] = nd[WS_NODE_QH, k] - nd[WS_NODE_QZ, k] if nd[WS_NODE_WHEEL, k] >= 0.0 else -1.0
+                nd[WS_NODE_F, k] = 0.0
+                nd[WS_NODE_A, k] = 0.0
+            # (WS_NODE_QGX, the terrain's slope, serves as the strip's scratch from here on.)
+            strip_force(params, grid, window, cells, ox, oy, ux, uy, hw, hs, nn, nd[WS_NODE_D], width, commit,
+                        nd[WS_NODE_F], nd[WS_NODE_A], nd[WS_NODE_QGX])
             # A wheel's sinkage: the run's under its centre (the node nearest below it), in contact.
             for kk in range(first, first + count):
-                k = int(math.floor((u0 - ww[kk, X_C]) / h + 0.5))
-                if 0 <= k < nn and nd[N_F, k] > 0.0 and nd[N_D, k] > ww[kk, X_SINK]:
-                    ww[kk, X_SINK] = nd[N_D, k]
+                k = int(math.floor((u0 - ww[kk, WS_WHEEL_C]) / h + 0.5))
+                if 0 <= k < nn and nd[WS_NODE_F, k] > 0.0 and nd[WS_NODE_D, k] > ww[kk, WS_WHEEL_SINK]:
+                    ww[kk, WS_WHEEL_SINK] = nd[WS_NODE_D, k]
             # Shear displacements of this plane's nodes: carried back with the material.
-            oj = lay[I_SOIL_J] + 2 * nn * (side * lay[I_MAXPLANES] + plane)
+            oj = lay[LAYOUT_SOIL_J] + 2 * nn * (side * lay[LAYOUT_MAXPLANES] + plane)
             for k in range(nn):
-                nd[N_JL, k] = x[oj + 2 * k]
-                nd[N_JT, k] = x[oj + 2 * k + 1]
+                nd[WS_NODE_JL, k] = x[oj + 2 * k]
+                nd[WS_NODE_JT, k] = x[oj + 2 * k + 1]
             _advect(x, oj, nn, vt * dt / h)
             for k in range(nn):
-                fv = nd[N_F, k]
+                fv = nd[WS_NODE_F, k]
                 if fv <= 0.0:
                     x[oj + 2 * k] = 0.0
                     x[oj + 2 * k + 1] = 0.0
                     continue
                 u = u0 - k * h
-                w = nd[N_W, k]
-                nx, nz = nd[N_NX, k], nd[N_NZ, k]
+                w = nd[WS_NODE_W, k]
+                nx, nz = nd[WS_NODE_NX, k], nd[WS_NODE_NZ, k]
                 # Hull point velocity (hull frame) and its world vertical part.
                 pvx = vx + wy * w - wz * yp
                 pvy = vy + wz * u - wx * w
@@ -241,24 +241,24 @@ def massless_soil_forces(model, terrain, ws, x, dt):
                 nwz = R[2, 0] * nx + R[2, 2] * nz
                 fn = fv / max(nwz, MIN_NORMAL_Z)
                 fnx, fnz = fn * nx, fn * nz
-                kw = int(nd[N_WHEEL, k])
-                xi = nd[N_XI, k]
+                kw = int(nd[WS_NODE_WHEEL, k])
+                xi = nd[WS_NODE_XI, k]
                 if xi < 0.0:
-                    ww[kw, X_F] += fnx
-                    ww[kw, X_F + 2] += fnz
-                    ww[kw, X_LOAD] += fn
+                    ww[kw, WS_WHEEL_F] += fnx
+                    ww[kw, WS_WHEEL_F + 2] += fnz
+                    ww[kw, WS_WHEEL_LOAD] += fn
                 else:
-                    ww[kw, X_F] += (1.0 - xi) * fnx
-                    ww[kw, X_F + 2] += (1.0 - xi) * fnz
-                    ww[kw, X_LOAD] += (1.0 - xi) * fn
-                    ww[kw + 1, X_F] += xi * fnx
-                    ww[kw + 1, X_F + 2] += xi * fnz
-                    ww[kw + 1, X_LOAD] += xi * fn
+                    ww[kw, WS_WHEEL_F] += (1.0 - xi) * fnx
+                    ww[kw, WS_WHEEL_F + 2] += (1.0 - xi) * fnz
+                    ww[kw, WS_WHEEL_LOAD] += (1.0 - xi) * fn
+                    ww[kw + 1, WS_WHEEL_F] += xi * fnx
+                    ww[kw + 1, WS_WHEEL_F + 2] += xi * fnz
+                    ww[kw + 1, WS_WHEEL_LOAD] += xi * fn
                 normal += fn
                 # Forward (horizontal heading) part of a hull-frame x-z vector: R row 0/1 . v.
                 resist -= (R[0, 0] * fnx + R[0, 2] * fnz) * ux + (R[1, 0] * fnx + R[1, 2] * fnz) * uy
-                area_sum += nd[N_A, k]
-                sink_sum += nd[N_A, k] * nd[N_D, k]
+                area_sum += nd[WS_NODE_A, k]
+                sink_sum += nd[WS_NODE_A, k] * nd[WS_NODE_D, k]
                 # Slip of the track material over the ground, in the hull's x-y plane (the ground's,
                 # give or take the pitch): the hull point's velocity less the track speed, the
                 # track's slip velocity v - v_t wherever the node lies on the run.
@@ -271,21 +271,21 @@ def massless_soil_forces(model, terrain, ws, x, dt):
                 # profile j(x) stands still under the nodes and this adds nothing; when the hull
                 # surges on the soil's shear stiffness it damps that near 0.7 of critical
                 # (tau_d as the friction anchors', from K and tan(phi)).
-                j_long += tau_d * (j_long - nd[N_JL, k]) / dt
-                j_lat += tau_d * (j_lat - nd[N_JT, k]) / dt
+                j_long += tau_d * (j_long - nd[WS_NODE_JL, k]) / dt
+                j_lat += tau_d * (j_lat - nd[WS_NODE_JT, k]) / dt
                 jm = math.sqrt(j_long * j_long + j_lat * j_lat)
                 if jm <= 0.0 or mu_scale == 0.0:
                     continue
                 # Janosi-Hanamoto (eq. 4.3) over the node's area, opposing the displacement.
-                tau_a = mu_scale * (c_soil * nd[N_A, k] + fv * tan_phi) * -math.expm1(-jm / k_shear)
+                tau_a = mu_scale * (c_soil * nd[WS_NODE_A, k] + fv * tan_phi) * -math.expm1(-jm / k_shear)
                 f_long = -tau_a * j_long / jm
                 f_lat = -tau_a * j_lat / jm
                 add_point_force(f_hull, u, yp, w, f_long, f_lat, 0.0)
                 pull -= f_long
                 traction += (R[0, 0] * f_long + R[0, 1] * f_lat) * ux + (R[1, 0] * f_long + R[1, 1] * f_lat) * uy
-        ws.side[side, Y_PULL] = pull
-        ws.side[side, Y_NORMAL] = normal
-        ws.side[side, Y_TRACTION] = traction
-        ws.side[side, Y_RESIST] = resist
-        ws.side[side, Y_AREA] = area_sum
-        ws.side[side, Y_SINK] = sink_sum / area_sum if area_sum > 0.0 else 0.0
+        ws.side[side, WS_SIDE_PULL] = pull
+        ws.side[side, WS_SIDE_NORMAL] = normal
+        ws.side[side, WS_SIDE_TRACTION] = traction
+        ws.side[side, WS_SIDE_RESIST] = resist
+        ws.side[side, WS_SIDE_AREA] = area_sum
+        ws.side[side, WS_SIDE_SINK] = sink_sum / area_sum if area_sum > 0.0 else 0.0

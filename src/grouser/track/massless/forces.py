@@ -24,25 +24,25 @@ from __future__ import annotations
 
 import math
 
-from .._jit import njit
-from ..chassis.spatial import add_point_force
-from ..contact.area_law import flat_force, polyline_overlap
-from ..contact.friction import anchor_friction
-from ..build.layout import (I_ANCHOR, I_FACTITIOUS, I_MAXPATCHES, I_MAXPLANES, I_V, P_QGX, P_QGY,
-                            P_QH, P_QX, P_QY, P_QZ, P_U, P_W, R_HULL, S_COUNT, S_HC, S_KAPPA,
-                            S_MU, S_NPLANE, S_S0, S_START, S_TAU, S_Y, V_FHULL, W_ACTIVE, W_PULL, W_RADIUS,
-                            X_C, X_DELTA, X_F, X_LOAD, X_PAIR, X_V, Y_NORMAL, Y_PULL, Y_VT)
-from ..terrain.query import heights_slopes
+from ..._jit import njit
+from ...chassis.spatial import add_point_force
+from ...contact.area_law import flat_force, polyline_overlap
+from ...contact.friction import anchor_friction
+from ...model.layout import (LAYOUT_ANCHOR, LAYOUT_FACTITIOUS, LAYOUT_MAXPATCHES, LAYOUT_MAXPLANES, LAYOUT_V, WS_SAMPLE_QGX, WS_SAMPLE_QGY,
+                            WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ, WS_SAMPLE_U, WS_SAMPLE_W, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_KAPPA,
+                            SIDE_MU, SIDE_NPLANE, SIDE_S0, SIDE_START, SIDE_TAU, SIDE_Y, WS_V6_FHULL, WHEEL_ACTIVE, WHEEL_PULL, WHEEL_RADIUS,
+                            WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_PAIR, WS_WHEEL_V, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_VT)
+from ...terrain.query import heights_slopes
 
 @njit
 def _sample_plane(terrain, ww, radius, first, last, spacing, smp, yp, pos, R):
     """Ground polyline (u, w) in the plane y = yp, hull frame, under the bottom run of the wheels
-    first..last (rows of ww, hull frame), at u = u0 - i*h, into smp[P_U], smp[P_W].
+    first..last (rows of ww, hull frame), at u = u0 - i*h, into smp[WS_SAMPLE_U], smp[WS_SAMPLE_W].
     Returns (n, u0, h)."""
-    ug, wg = smp[P_U], smp[P_W]
-    qx, qy, qz = smp[P_QX], smp[P_QY], smp[P_QZ]
-    front = ww[first, X_C] + radius[first]
-    rear = ww[last, X_C] - radius[last]
+    ug, wg = smp[WS_SAMPLE_U], smp[WS_SAMPLE_W]
+    qx, qy, qz = smp[WS_SAMPLE_QX], smp[WS_SAMPLE_QY], smp[WS_SAMPLE_QZ]
+    front = ww[first, WS_WHEEL_C] + radius[first]
+    rear = ww[last, WS_WHEEL_C] - radius[last]
     # Samples on a lattice fixed in the world along the heading, so the polyline a wheel meets
     # stays put as the vehicle moves and a sharp edge does not flicker between samples.
     ex, ey = R[0, 0], R[1, 0]
@@ -57,15 +57,15 @@ def _sample_plane(terrain, ww, radius, first, last, spacing, smp, yp, pos, R):
     for i in range(n):
         u = u0 - i * h
         # Guess the ground at the bottom of the nearest wheel ...
-        while k < last and abs(ww[k + 1, X_C] - u) < abs(ww[k, X_C] - u):
+        while k < last and abs(ww[k + 1, WS_WHEEL_C] - u) < abs(ww[k, WS_WHEEL_C] - u):
             k += 1
-        w = ww[k, X_C + 2] - radius[k]
+        w = ww[k, WS_WHEEL_C + 2] - radius[k]
         ug[i] = u
         wg[i] = w
         qx[i] = pos[0] + R[0, 0] * u + R[0, 1] * yp + R[0, 2] * w
         qy[i] = pos[1] + R[1, 0] * u + R[1, 1] * yp + R[1, 2] * w
         qz[i] = pos[2] + R[2, 0] * u + R[2, 1] * yp + R[2, 2] * w
-    qh, qgx, qgy = smp[P_QH], smp[P_QGX], smp[P_QGY]
+    qh, qgx, qgy = smp[WS_SAMPLE_QH], smp[WS_SAMPLE_QGX], smp[WS_SAMPLE_QGY]
     heights_slopes(terrain, qx, qy, qz, n, qh, qgx, qgy)
     # ... then one Newton step along the plane's vertical (hull z) with the terrain's slope: exact
     # on planar ground whatever the hull's tilt, second order in the guess's error elsewhere.
@@ -78,14 +78,14 @@ def _sample_plane(terrain, ww, radius, first, last, spacing, smp, yp, pos, R):
 @njit
 def _pair_lines(ww, radius, first, count):
     """Lower common tangent of each pair of adjacent wheels (the straight track between them),
-    into ww[k, X_PAIR:]: unit normal towards the wheels, first tangent point, unit direction
+    into ww[k, WS_WHEEL_PAIR:]: unit normal towards the wheels, first tangent point, unit direction
     and length. The same for every track plane of a side."""
     for kk in range(count - 1):
         k1 = first + kk
         k2 = k1 + 1
         r1, r2 = radius[k1], radius[k2]
-        c1x, c1z = ww[k1, X_C], ww[k1, X_C + 2]
-        ex, ez = ww[k2, X_C] - c1x, ww[k2, X_C + 2] - c1z
+        c1x, c1z = ww[k1, WS_WHEEL_C], ww[k1, WS_WHEEL_C + 2]
+        ex, ez = ww[k2, WS_WHEEL_C] - c1x, ww[k2, WS_WHEEL_C + 2] - c1z
         dist = math.sqrt(ex * ex + ez * ez)
         ex /= dist
         ez /= dist
@@ -97,16 +97,16 @@ def _pair_lines(ww, radius, first, count):
             qx, qz = -qx, -qz
         nx, nz = ca * qx + sa * ex, ca * qz + sa * ez
         t1x, t1z = c1x - r1 * nx, c1z - r1 * nz
-        lx = ww[k2, X_C] - r2 * nx - t1x
-        lz = ww[k2, X_C + 2] - r2 * nz - t1z
+        lx = ww[k2, WS_WHEEL_C] - r2 * nx - t1x
+        lz = ww[k2, WS_WHEEL_C + 2] - r2 * nz - t1z
         span = math.sqrt(lx * lx + lz * lz)
-        ww[k1, X_PAIR] = nx
-        ww[k1, X_PAIR + 1] = nz
-        ww[k1, X_PAIR + 2] = t1x
-        ww[k1, X_PAIR + 3] = t1z
-        ww[k1, X_PAIR + 4] = lx / span if span > 1e-9 else 0.0
-        ww[k1, X_PAIR + 5] = lz / span if span > 1e-9 else 0.0
-        ww[k1, X_PAIR + 6] = span
+        ww[k1, WS_WHEEL_PAIR] = nx
+        ww[k1, WS_WHEEL_PAIR + 1] = nz
+        ww[k1, WS_WHEEL_PAIR + 2] = t1x
+        ww[k1, WS_WHEEL_PAIR + 3] = t1z
+        ww[k1, WS_WHEEL_PAIR + 4] = lx / span if span > 1e-9 else 0.0
+        ww[k1, WS_WHEEL_PAIR + 5] = lz / span if span > 1e-9 else 0.0
+        ww[k1, WS_WHEEL_PAIR + 6] = span
 
 
 @njit
@@ -127,61 +127,61 @@ def start_wheel_force(model, ww, k):
     """Wheel k's force for this step starts at its pull from the track's static pre-tension
     (track.massless.pretension, on the wheels the belt wraps); its load channel, the ground's
     force alone, at 0."""
-    ww[k, X_F] = model.wheel[k, W_PULL]
-    ww[k, X_F + 1] = 0.0
-    ww[k, X_F + 2] = model.wheel[k, W_PULL + 1]
-    ww[k, X_LOAD] = 0.0
+    ww[k, WS_WHEEL_F] = model.wheel[k, WHEEL_PULL]
+    ww[k, WS_WHEEL_F + 1] = 0.0
+    ww[k, WS_WHEEL_F + 2] = model.wheel[k, WHEEL_PULL + 1]
+    ww[k, WS_WHEEL_LOAD] = 0.0
 
 
 @njit(inline="always")
 def massless_forces(model, terrain, ws, state, dt):
-    """Normal forces on the wheels (ws.wheel[:, X_F], hull frame) and traction on the hull
-    (ws.v6[V_FHULL]); per side the ground's pull along the track and the total normal load."""
+    """Normal forces on the wheels (ws.wheel[:, WS_WHEEL_F], hull frame) and traction on the hull
+    (ws.v6[WS_V6_FHULL]); per side the ground's pull along the track and the total normal load."""
     lay = model.layout
-    R = ws.m3[R_HULL]
+    R = ws.m3[WS_M3_HULL]
     pos = state[0:3]
-    f_hull = ws.v6[V_FHULL]
+    f_hull = ws.v6[WS_V6_FHULL]
     ww = ws.wheel
     smp = ws.samples
-    ug, wg = smp[P_U], smp[P_W]
-    wheel_radius = model.wheel[:, W_RADIUS]
+    ug, wg = smp[WS_SAMPLE_U], smp[WS_SAMPLE_W]
+    wheel_radius = model.wheel[:, WHEEL_RADIUS]
     spacing = model.sample_spacing
     for k in range(ww.shape[0]):
         start_wheel_force(model, ww, k)
-    ov = lay[I_V]
+    ov = lay[LAYOUT_V]
     wx, wy, wz = state[ov], state[ov + 1], state[ov + 2]
     for side in range(2):
         sp = model.side[side]
-        mu = sp[S_MU] * ws.mu_scale[0]
-        kappa = sp[S_KAPPA]
-        hc = sp[S_HC]
-        first = int(sp[S_START])
-        count = int(sp[S_COUNT])
-        ws.side[side, Y_NORMAL] = 0.0
-        ws.side[side, Y_PULL] = 0.0
+        mu = sp[SIDE_MU] * ws.mu_scale[0]
+        kappa = sp[SIDE_KAPPA]
+        hc = sp[SIDE_HC]
+        first = int(sp[SIDE_START])
+        count = int(sp[SIDE_COUNT])
+        ws.side[side, WS_SIDE_NORMAL] = 0.0
+        ws.side[side, WS_SIDE_PULL] = 0.0
         if count == 0:
             continue
-        s0 = sp[S_S0]
-        tau = sp[S_TAU]
-        vt = ws.side[side, Y_VT]
+        s0 = sp[SIDE_S0]
+        tau = sp[SIDE_TAU]
+        vt = ws.side[side, WS_SIDE_VT]
         pull = 0.0
         normal = 0.0
-        if lay[I_FACTITIOUS]:
+        if lay[LAYOUT_FACTITIOUS]:
             _pair_lines(ww, wheel_radius, first, count)
-        for plane in range(int(sp[S_NPLANE])):
-            yp = sp[S_Y] + model.plane_offset[side, plane]
+        for plane in range(int(sp[SIDE_NPLANE])):
+            yp = sp[SIDE_Y] + model.plane_offset[side, plane]
             n, u0, h = _sample_plane(terrain, ww, wheel_radius, first, first + count - 1, spacing, smp, yp,
                                      pos, R)
             inv_h = 1.0 / h
-            abase = lay[I_ANCHOR] + ((side * lay[I_MAXPLANES] + plane) * lay[I_MAXPATCHES]) * 2
+            abase = lay[LAYOUT_ANCHOR] + ((side * lay[LAYOUT_MAXPLANES] + plane) * lay[LAYOUT_MAXPATCHES]) * 2
             # Direct wheel-terrain contacts.
             for kk in range(count):
                 k = first + kk
-                ww[k, X_DELTA] = 0.0
-                if model.wheel[k, W_ACTIVE] == 0.0:
+                ww[k, WS_WHEEL_DELTA] = 0.0
+                if model.wheel[k, WHEEL_ACTIVE] == 0.0:
                     continue
                 r = wheel_radius[k]
-                cx, cz = ww[k, X_C], ww[k, X_C + 2]
+                cx, cz = ww[k, WS_WHEEL_C], ww[k, WS_WHEEL_C + 2]
                 # Only the segments under the wheel's chord: samples are evenly spaced in u.
                 i0 = max(0, int((u0 - (cx + r)) * inv_h) - 1)
                 i1 = min(n - 1, int((u0 - (cx - r)) * inv_h) + 1)
@@ -198,19 +198,19 @@ def massless_forces(model, terrain, ws, state, dt):
                     i0 = max(i0, int((u0 - (cx + a)) * inv_h) - 1)
                     i1 = min(i1, int((u0 - (cx - a)) * inv_h) + 1)
                 area, sx, sz, dmax = polyline_overlap(ug, wg, i0, i1, cx, cz, r)
-                ww[k, X_DELTA] = dmax
+                ww[k, WS_WHEEL_DELTA] = dmax
                 if area <= 0.0:
                     continue
                 smag = math.sqrt(sx * sx + sz * sz)
                 nx, nz = (sx / smag, sz / smag) if smag > 0.0 else (0.0, 1.0)
-                vx, vy, vz = ww[k, X_V], ww[k, X_V + 1], ww[k, X_V + 2]
+                vx, vy, vz = ww[k, WS_WHEEL_V], ww[k, WS_WHEEL_V + 1], ww[k, WS_WHEEL_V + 2]
                 rate = -(vx * nx + vz * nz)
                 fn = kappa * area * (1.0 + hc * rate)
                 if fn <= 0.0:
                     continue
-                ww[k, X_F] += fn * nx
-                ww[k, X_F + 2] += fn * nz
-                ww[k, X_LOAD] += fn
+                ww[k, WS_WHEEL_F] += fn * nx
+                ww[k, WS_WHEEL_F + 2] += fn * nz
+                ww[k, WS_WHEEL_LOAD] += fn
                 normal += fn
                 # Patch at the wheel's lowest point along the normal; its velocity on the hull side.
                 px, pz = cx - r * nx, cz - r * nz
@@ -219,7 +219,7 @@ def massless_forces(model, terrain, ws, state, dt):
                 pvz = vz - wy * (px - cx)
                 pull += _patch(state, abase + 2 * kk, fn, nx, nz, px, pz, pvx, pvy, pvz, yp, mu, dt,
                                s0, tau, vt, f_hull)
-            if lay[I_FACTITIOUS] == 0:
+            if lay[LAYOUT_FACTITIOUS] == 0:
                 continue
             # Factitious irregularities between adjacent wheels (RobSim Fig. 8).
             for kk in range(count - 1):
@@ -227,15 +227,15 @@ def massless_forces(model, terrain, ws, state, dt):
                 k1 = first + kk
                 k2 = k1 + 1
                 r1, r2 = wheel_radius[k1], wheel_radius[k2]
-                nx, nz = ww[k1, X_PAIR], ww[k1, X_PAIR + 1]
-                t1x, t1z = ww[k1, X_PAIR + 2], ww[k1, X_PAIR + 3]
-                lx, lz, span = ww[k1, X_PAIR + 4], ww[k1, X_PAIR + 5], ww[k1, X_PAIR + 6]
+                nx, nz = ww[k1, WS_WHEEL_PAIR], ww[k1, WS_WHEEL_PAIR + 1]
+                t1x, t1z = ww[k1, WS_WHEEL_PAIR + 2], ww[k1, WS_WHEEL_PAIR + 3]
+                lx, lz, span = ww[k1, WS_WHEEL_PAIR + 4], ww[k1, WS_WHEEL_PAIR + 5], ww[k1, WS_WHEEL_PAIR + 6]
                 if span <= 1e-9:
                     state[aidx] = 0.0
                     state[aidx + 1] = 0.0
                     continue
                 t2x = t1x + span * lx
-                d1, d2 = ww[k1, X_DELTA], ww[k2, X_DELTA]
+                d1, d2 = ww[k1, WS_WHEEL_DELTA], ww[k2, WS_WHEEL_DELTA]
                 umax = max(t1x, t2x)
                 umin = min(t1x, t2x)
                 dsum = 0.0
@@ -275,8 +275,8 @@ def massless_forces(model, terrain, ws, state, dt):
                 # adds nothing: continuous as sample points start and stop piercing the line.
                 depth = d2sum / dsum
                 xi = xsum / dsum / span
-                v1x, v1y, v1z = ww[k1, X_V], ww[k1, X_V + 1], ww[k1, X_V + 2]
-                v2x, v2y, v2z = ww[k2, X_V], ww[k2, X_V + 1], ww[k2, X_V + 2]
+                v1x, v1y, v1z = ww[k1, WS_WHEEL_V], ww[k1, WS_WHEEL_V + 1], ww[k1, WS_WHEEL_V + 2]
+                v2x, v2y, v2z = ww[k2, WS_WHEEL_V], ww[k2, WS_WHEEL_V + 1], ww[k2, WS_WHEEL_V + 2]
                 pvx = (1.0 - xi) * v1x + xi * v2x
                 pvy = (1.0 - xi) * v1y + xi * v2y
                 pvz = (1.0 - xi) * v1z + xi * v2z
@@ -285,16 +285,16 @@ def massless_forces(model, terrain, ws, state, dt):
                     continue
                 f1 = flat_force(kappa * (1.0 - xi), r1, depth) * damp
                 f2 = flat_force(kappa * xi, r2, depth) * damp
-                ww[k1, X_F] += f1 * nx
-                ww[k1, X_F + 2] += f1 * nz
-                ww[k2, X_F] += f2 * nx
-                ww[k2, X_F + 2] += f2 * nz
-                ww[k1, X_LOAD] += f1
-                ww[k2, X_LOAD] += f2
+                ww[k1, WS_WHEEL_F] += f1 * nx
+                ww[k1, WS_WHEEL_F + 2] += f1 * nz
+                ww[k2, WS_WHEEL_F] += f2 * nx
+                ww[k2, WS_WHEEL_F + 2] += f2 * nz
+                ww[k1, WS_WHEEL_LOAD] += f1
+                ww[k2, WS_WHEEL_LOAD] += f2
                 normal += f1 + f2
                 px = t1x + xi * span * lx
                 pz = t1z + xi * span * lz
                 pull += _patch(state, aidx, f1 + f2, nx, nz, px, pz, pvx, pvy, pvz, yp, mu, dt, s0, tau,
                                vt, f_hull)
-        ws.side[side, Y_PULL] = pull
-        ws.side[side, Y_NORMAL] = normal
+        ws.side[side, WS_SIDE_PULL] = pull
+        ws.side[side, WS_SIDE_NORMAL] = normal

@@ -41,20 +41,20 @@ from __future__ import annotations
 
 import math
 
-from .._jit import njit
-from ..build.layout import (ROLE_ROADWHEEL, W_ROLE, C_CB, C_CG, C_CR, C_CW, C_DMAX, C_FIRST, C_GUIDE_C, C_GUIDE_CLEAR, C_GUIDE_H, C_GUIDE_K, C_HALF_PITCH,
-                            C_I, C_KB, C_KG, C_KR, C_KW, C_MASS, C_MU, C_N, C_NPT, C_PHASE, C_PIN_FRICTION,
-                            C_PIN_R, C_PTS, C_PITCH_R, C_REACH, C_RIM, C_KT, C_CT, C_SETTLE, C_SPROCKET, C_TEETH, C_THETA0,
-                            C_TOOTH_HALF, C_TOOTH_ROOT, C_TOOTH_TIP, C_WHEEL_FIRST, C_WHEEL_N, C_WIDTH, I_DRIVE,
-                            I_GANCHOR, I_PLANAR, I_SHOE, NSHOESTATE, P_QGX, P_QGY, P_QH, P_QX,
-                            P_QY, P_QZ, R_HULL, SH_POS, SH_QUAT, SH_VEL, SH_W, W_RADIUS, X_C, X_CW, X_F,
-                            X_FW, X_HI, X_LO, X_LOAD, X_V, X_VW, Y_NORMAL, Y_PULL, Y_TEETH, Z_BUSH, Z_F, Z_R, Z_T,
-                            Z_TOOTH, Z_GROUND, Z_WW, Z_CL, Z_CR, S_REFF, V_FHULL)
-from ..build.layout import I_SOIL
-from ..contact.friction import elastic_plastic_friction
-from ..contact.shoe_point import add_force, point_velocity
-from ..soil.shoe import shoes_on_soil
-from ..terrain.query import heights_slopes
+from ..._jit import njit
+from ...model.layout import (ROLE_ROADWHEEL, WHEEL_ROLE, CHAIN_CB, CHAIN_CG, CHAIN_CR, CHAIN_CW, CHAIN_DMAX, CHAIN_FIRST, CHAIN_GUIDE_C, CHAIN_GUIDE_CLEAR, CHAIN_GUIDE_H, CHAIN_GUIDE_K, CHAIN_HALF_PITCH,
+                            CHAIN_I, CHAIN_KB, CHAIN_KG, CHAIN_KR, CHAIN_KW, CHAIN_MASS, CHAIN_MU, CHAIN_N, CHAIN_NPT, CHAIN_PHASE, CHAIN_PIN_FRICTION,
+                            CHAIN_PIN_R, CHAIN_PTS, CHAIN_PITCH_R, CHAIN_REACH, CHAIN_RIM, CHAIN_KT, CHAIN_CT, CHAIN_SETTLE, CHAIN_SPROCKET, CHAIN_TEETH, CHAIN_THETA0,
+                            CHAIN_TOOTH_HALF, CHAIN_TOOTH_ROOT, CHAIN_TOOTH_TIP, CHAIN_WHEEL_FIRST, CHAIN_WHEEL_N, CHAIN_WIDTH, LAYOUT_DRIVE,
+                            LAYOUT_GANCHOR, LAYOUT_PLANAR, LAYOUT_SHOE, SHOE_NSTATE, WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX,
+                            WS_SAMPLE_QY, WS_SAMPLE_QZ, WS_M3_HULL, SHOE_POS, SHOE_QUAT, SHOE_VEL, SHOE_W, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_CW, WS_WHEEL_F,
+                            WS_WHEEL_FW, WS_WHEEL_HI, WS_WHEEL_LO, WS_WHEEL_LOAD, WS_WHEEL_V, WS_WHEEL_VW, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_TEETH, WS_SHOE_BUSH, WS_SHOE_F, WS_SHOE_R, WS_SHOE_T,
+                            WS_SHOE_TOOTH, WS_SHOE_GROUND, WS_SHOE_WW, WS_SHOE_CL, WS_SHOE_CR, SIDE_REFF, WS_V6_FHULL)
+from ...model.layout import LAYOUT_SOIL
+from ...contact.friction import elastic_plastic_friction
+from ...contact.shoe_point import add_force, point_velocity
+from ...soil.shoe import shoes_on_soil
+from ...terrain.query import heights_slopes
 
 PIN_FRICTION_RATE = 0.05   # rad/s of relative pin rotation over which the pin friction builds up
 
@@ -74,7 +74,7 @@ def penalty(k, cmax, dmax, d, ddot):
 
 @njit(inline="always")
 def _rot(zs, i, a, b):
-    return zs[i, Z_R + 3 * a + b]
+    return zs[i, WS_SHOE_R + 3 * a + b]
 
 
 @njit(inline="always")
@@ -82,10 +82,10 @@ def _bushing_self_damping(ch, hp):
     """(translational, rotational) damping one bushing puts on each of its shoes' own motion:
     its largest translational coefficient, and that at the pin's lever hp plus its largest
     rotational one (and the pin friction's slope at rest)."""
-    cl = max(ch[C_CB], max(ch[C_CB + 1], ch[C_CB + 2]))
-    cr = cl * hp * hp + max(ch[C_CR], max(ch[C_CR + 1], ch[C_CR + 2]))
-    if ch[C_PIN_FRICTION] > 0.0:
-        cr += ch[C_PIN_FRICTION] / PIN_FRICTION_RATE
+    cl = max(ch[CHAIN_CB], max(ch[CHAIN_CB + 1], ch[CHAIN_CB + 2]))
+    cr = cl * hp * hp + max(ch[CHAIN_CR], max(ch[CHAIN_CR + 1], ch[CHAIN_CR + 2]))
+    if ch[CHAIN_PIN_FRICTION] > 0.0:
+        cr += ch[CHAIN_PIN_FRICTION] / PIN_FRICTION_RATE
     return cl, cr
 
 
@@ -93,64 +93,64 @@ def _bushing_self_damping(ch, hp):
 def shoe_kinematics(model, ws, x, settle):
     """Rotation matrices; forces reset to gravity (and the settling damping)."""
     lay = model.layout
-    o0 = lay[I_SHOE]
+    o0 = lay[LAYOUT_SHOE]
     zs = ws.shoe
     g = model.gravity
     for s in range(2):
         ch = model.chain[s]
-        first, n = int(ch[C_FIRST]), int(ch[C_N])
-        m = ch[C_MASS]
-        cl, cr = _bushing_self_damping(ch, ch[C_HALF_PITCH])
+        first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
+        m = ch[CHAIN_MASS]
+        cl, cr = _bushing_self_damping(ch, ch[CHAIN_HALF_PITCH])
         for i in range(first, first + n):
-            o = o0 + NSHOESTATE * i
-            w, qx, qy, qz = x[o + SH_QUAT], x[o + SH_QUAT + 1], x[o + SH_QUAT + 2], x[o + SH_QUAT + 3]
-            zs[i, Z_R + 0] = 1.0 - 2.0 * (qy * qy + qz * qz)
-            zs[i, Z_R + 1] = 2.0 * (qx * qy - w * qz)
-            zs[i, Z_R + 2] = 2.0 * (qx * qz + w * qy)
-            zs[i, Z_R + 3] = 2.0 * (qx * qy + w * qz)
-            zs[i, Z_R + 4] = 1.0 - 2.0 * (qx * qx + qz * qz)
-            zs[i, Z_R + 5] = 2.0 * (qy * qz - w * qx)
-            zs[i, Z_R + 6] = 2.0 * (qx * qz - w * qy)
-            zs[i, Z_R + 7] = 2.0 * (qy * qz + w * qx)
-            zs[i, Z_R + 8] = 1.0 - 2.0 * (qx * qx + qy * qy)
+            o = o0 + SHOE_NSTATE * i
+            w, qx, qy, qz = x[o + SHOE_QUAT], x[o + SHOE_QUAT + 1], x[o + SHOE_QUAT + 2], x[o + SHOE_QUAT + 3]
+            zs[i, WS_SHOE_R + 0] = 1.0 - 2.0 * (qy * qy + qz * qz)
+            zs[i, WS_SHOE_R + 1] = 2.0 * (qx * qy - w * qz)
+            zs[i, WS_SHOE_R + 2] = 2.0 * (qx * qz + w * qy)
+            zs[i, WS_SHOE_R + 3] = 2.0 * (qx * qy + w * qz)
+            zs[i, WS_SHOE_R + 4] = 1.0 - 2.0 * (qx * qx + qz * qz)
+            zs[i, WS_SHOE_R + 5] = 2.0 * (qy * qz - w * qx)
+            zs[i, WS_SHOE_R + 6] = 2.0 * (qx * qz - w * qy)
+            zs[i, WS_SHOE_R + 7] = 2.0 * (qy * qz + w * qx)
+            zs[i, WS_SHOE_R + 8] = 1.0 - 2.0 * (qx * qx + qy * qy)
             for k in range(3):
-                zs[i, Z_F + k] = m * g[k]
-                zs[i, Z_T + k] = 0.0
+                zs[i, WS_SHOE_F + k] = m * g[k]
+                zs[i, WS_SHOE_T + k] = 0.0
             if settle:
                 # Dynamic relaxation: mass-proportional damping on every shoe DOF.
-                rate = ch[C_SETTLE]
+                rate = ch[CHAIN_SETTLE]
                 for k in range(3):
-                    zs[i, Z_F + k] -= rate * m * x[o + SH_VEL + k]
-                hx = rate * ch[C_I] * x[o + SH_W]
-                hy = rate * ch[C_I + 1] * x[o + SH_W + 1]
-                hz = rate * ch[C_I + 2] * x[o + SH_W + 2]
+                    zs[i, WS_SHOE_F + k] -= rate * m * x[o + SHOE_VEL + k]
+                hx = rate * ch[CHAIN_I] * x[o + SHOE_W]
+                hy = rate * ch[CHAIN_I + 1] * x[o + SHOE_W + 1]
+                hz = rate * ch[CHAIN_I + 2] * x[o + SHOE_W + 2]
                 for k in range(3):
-                    zs[i, Z_T + k] -= (zs[i, Z_R + 3 * k] * hx + zs[i, Z_R + 3 * k + 1] * hy
-                                       + zs[i, Z_R + 3 * k + 2] * hz)
-            zs[i, Z_TOOTH] = 0.0
-            zs[i, Z_GROUND] = 0.0
+                    zs[i, WS_SHOE_T + k] -= (zs[i, WS_SHOE_R + 3 * k] * hx + zs[i, WS_SHOE_R + 3 * k + 1] * hy
+                                       + zs[i, WS_SHOE_R + 3 * k + 2] * hz)
+            zs[i, WS_SHOE_TOOTH] = 0.0
+            zs[i, WS_SHOE_GROUND] = 0.0
             # Every shoe sits between two bushings, whose damping on it never changes: the
             # contacts add theirs on top (integrate_shoes takes it implicitly).
-            zs[i, Z_CL] = 2.0 * cl
-            zs[i, Z_CR] = 2.0 * cr
-            wbx, wby, wbz = x[o + SH_W], x[o + SH_W + 1], x[o + SH_W + 2]
+            zs[i, WS_SHOE_CL] = 2.0 * cl
+            zs[i, WS_SHOE_CR] = 2.0 * cr
+            wbx, wby, wbz = x[o + SHOE_W], x[o + SHOE_W + 1], x[o + SHOE_W + 2]
             for k in range(3):
-                zs[i, Z_WW + k] = (zs[i, Z_R + 3 * k] * wbx + zs[i, Z_R + 3 * k + 1] * wby
-                                   + zs[i, Z_R + 3 * k + 2] * wbz)
+                zs[i, WS_SHOE_WW + k] = (zs[i, WS_SHOE_R + 3 * k] * wbx + zs[i, WS_SHOE_R + 3 * k + 1] * wby
+                                   + zs[i, WS_SHOE_R + 3 * k + 2] * wbz)
 
 
 @njit
 def wheels_world(model, ws, x):
     """World centres and velocities of every wheel (from the hull-frame ones), forces reset."""
-    R = ws.m3[R_HULL]
+    R = ws.m3[WS_M3_HULL]
     ww = ws.wheel
     for k in range(model.wheel.shape[0]):
-        cx, cy, cz = ww[k, X_C], ww[k, X_C + 1], ww[k, X_C + 2]
-        vx, vy, vz = ww[k, X_V], ww[k, X_V + 1], ww[k, X_V + 2]
+        cx, cy, cz = ww[k, WS_WHEEL_C], ww[k, WS_WHEEL_C + 1], ww[k, WS_WHEEL_C + 2]
+        vx, vy, vz = ww[k, WS_WHEEL_V], ww[k, WS_WHEEL_V + 1], ww[k, WS_WHEEL_V + 2]
         for a in range(3):
-            ww[k, X_CW + a] = x[a] + R[a, 0] * cx + R[a, 1] * cy + R[a, 2] * cz
-            ww[k, X_VW + a] = R[a, 0] * vx + R[a, 1] * vy + R[a, 2] * vz
-            ww[k, X_FW + a] = 0.0
+            ww[k, WS_WHEEL_CW + a] = x[a] + R[a, 0] * cx + R[a, 1] * cy + R[a, 2] * cz
+            ww[k, WS_WHEEL_VW + a] = R[a, 0] * vx + R[a, 1] * vy + R[a, 2] * vz
+            ww[k, WS_WHEEL_FW + a] = 0.0
 
 
 @njit
@@ -158,39 +158,39 @@ def bushings_planar(model, ws, x):
     """bushings() for the planar half-vehicle: shoes in the x-z plane turning about y only, so
     each bushing is two translations and the angle about the pin (a quarter of the work)."""
     lay = model.layout
-    o0 = lay[I_SHOE]
+    o0 = lay[LAYOUT_SHOE]
     zs = ws.shoe
     for s in range(2):
         ch = model.chain[s]
-        first, n = int(ch[C_FIRST]), int(ch[C_N])
-        hp = ch[C_HALF_PITCH]
-        kx, kz = ch[C_KB], ch[C_KB + 2]
-        cx, cz = ch[C_CB], ch[C_CB + 2]
-        kry, cry = ch[C_KR + 1], ch[C_CR + 1]
-        th0 = ch[C_THETA0]
-        tf = ch[C_PIN_FRICTION]
+        first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
+        hp = ch[CHAIN_HALF_PITCH]
+        kx, kz = ch[CHAIN_KB], ch[CHAIN_KB + 2]
+        cx, cz = ch[CHAIN_CB], ch[CHAIN_CB + 2]
+        kry, cry = ch[CHAIN_KR + 1], ch[CHAIN_CR + 1]
+        th0 = ch[CHAIN_THETA0]
+        tf = ch[CHAIN_PIN_FRICTION]
         for i in range(first, first + n):
             j = i + 1 if i + 1 < first + n else first
-            oi = o0 + NSHOESTATE * i
-            oj = o0 + NSHOESTATE * j
+            oi = o0 + SHOE_NSTATE * i
+            oj = o0 + SHOE_NSTATE * j
             # R = Ry(a): column x is (c, 0, -s).
-            ci, si = zs[i, Z_R], -zs[i, Z_R + 6]
-            cj, sj = zs[j, Z_R], -zs[j, Z_R + 6]
-            wi, wj = x[oi + SH_W + 1], x[oj + SH_W + 1]
+            ci, si = zs[i, WS_SHOE_R], -zs[i, WS_SHOE_R + 6]
+            cj, sj = zs[j, WS_SHOE_R], -zs[j, WS_SHOE_R + 6]
+            wi, wj = x[oi + SHOE_W + 1], x[oj + SHOE_W + 1]
             pix, piz = hp * ci, -hp * si
             pjx, pjz = -hp * cj, hp * sj
             dx = x[oj] + pjx - x[oi] - pix
             dz = x[oj + 2] + pjz - x[oi + 2] - piz
             # Pin velocities: v + w_y x r = v + (w r_z, 0, -w r_x).
-            ux = x[oj + SH_VEL] + wj * pjz - x[oi + SH_VEL] - wi * piz
-            uz = x[oj + SH_VEL + 2] - wj * pjx - x[oi + SH_VEL + 2] + wi * pix
+            ux = x[oj + SHOE_VEL] + wj * pjz - x[oi + SHOE_VEL] - wi * piz
+            uz = x[oj + SHOE_VEL + 2] - wj * pjx - x[oi + SHOE_VEL + 2] + wi * pix
             lx, lz = ci * dx - si * dz, si * dx + ci * dz
             rx, rz = ci * ux - si * uz, si * ux + ci * uz
             qx = -kx * lx - cx * rx
             qz = -kz * lz - cz * rz
-            zs[i, Z_BUSH] = qx
-            zs[i, Z_BUSH + 1] = 0.0
-            zs[i, Z_BUSH + 2] = qz
+            zs[i, WS_SHOE_BUSH] = qx
+            zs[i, WS_SHOE_BUSH + 1] = 0.0
+            zs[i, WS_SHOE_BUSH + 2] = qz
             fx, fz = ci * qx + si * qz, -si * qx + ci * qz
             ty = 0.0
             if kry != 0.0 or cry != 0.0 or tf > 0.0:
@@ -198,36 +198,36 @@ def bushings_planar(model, ws, x):
                 ty = -kry * (th - th0) - cry * (wj - wi)
                 if tf > 0.0:
                     ty -= tf * math.tanh((wj - wi) / PIN_FRICTION_RATE)
-            zs[j, Z_F] += fx
-            zs[j, Z_F + 2] += fz
-            zs[j, Z_T + 1] += pjz * fx - pjx * fz + ty
-            zs[i, Z_F] -= fx
-            zs[i, Z_F + 2] -= fz
-            zs[i, Z_T + 1] -= piz * fx - pix * fz + ty
+            zs[j, WS_SHOE_F] += fx
+            zs[j, WS_SHOE_F + 2] += fz
+            zs[j, WS_SHOE_T + 1] += pjz * fx - pjx * fz + ty
+            zs[i, WS_SHOE_F] -= fx
+            zs[i, WS_SHOE_F + 2] -= fz
+            zs[i, WS_SHOE_T + 1] -= piz * fx - pix * fz + ty
 
 
 @njit
 def bushings(model, ws, x):
     """Force and torque of every bushing on its two shoes (Madsen et al. 2010, eq. 5.3)."""
     lay = model.layout
-    o0 = lay[I_SHOE]
+    o0 = lay[LAYOUT_SHOE]
     zs = ws.shoe
     for s in range(2):
         ch = model.chain[s]
-        first, n = int(ch[C_FIRST]), int(ch[C_N])
-        hp = ch[C_HALF_PITCH]
-        kx, ky, kz = ch[C_KB], ch[C_KB + 1], ch[C_KB + 2]
-        cx, cy, cz = ch[C_CB], ch[C_CB + 1], ch[C_CB + 2]
-        krx, kry, krz = ch[C_KR], ch[C_KR + 1], ch[C_KR + 2]
-        crx, cry, crz = ch[C_CR], ch[C_CR + 1], ch[C_CR + 2]
-        th0 = ch[C_THETA0]
-        tf = ch[C_PIN_FRICTION]
+        first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
+        hp = ch[CHAIN_HALF_PITCH]
+        kx, ky, kz = ch[CHAIN_KB], ch[CHAIN_KB + 1], ch[CHAIN_KB + 2]
+        cx, cy, cz = ch[CHAIN_CB], ch[CHAIN_CB + 1], ch[CHAIN_CB + 2]
+        krx, kry, krz = ch[CHAIN_KR], ch[CHAIN_KR + 1], ch[CHAIN_KR + 2]
+        crx, cry, crz = ch[CHAIN_CR], ch[CHAIN_CR + 1], ch[CHAIN_CR + 2]
+        th0 = ch[CHAIN_THETA0]
+        tf = ch[CHAIN_PIN_FRICTION]
         for i in range(first, first + n):
             j = i + 1 if i + 1 < first + n else first
-            oi = o0 + NSHOESTATE * i
-            oj = o0 + NSHOESTATE * j
-            Ri = zs[i, Z_R:Z_R + 9]
-            Rj = zs[j, Z_R:Z_R + 9]
+            oi = o0 + SHOE_NSTATE * i
+            oj = o0 + SHOE_NSTATE * j
+            Ri = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
+            Rj = zs[j, WS_SHOE_R:WS_SHOE_R + 9]
             # Front pin of i (+hp along its x) and rear pin of j (-hp along its x), world offsets.
             pix, piy, piz = hp * Ri[0], hp * Ri[3], hp * Ri[6]
             pjx, pjy, pjz = -hp * Rj[0], -hp * Rj[3], -hp * Rj[6]
@@ -247,9 +247,9 @@ def bushings(model, ws, x):
             qx = -kx * lx - cx * rx
             qy = -ky * ly - cy * ry
             qz = -kz * lz - cz * rz
-            zs[i, Z_BUSH] = qx
-            zs[i, Z_BUSH + 1] = qy
-            zs[i, Z_BUSH + 2] = qz
+            zs[i, WS_SHOE_BUSH] = qx
+            zs[i, WS_SHOE_BUSH + 1] = qy
+            zs[i, WS_SHOE_BUSH + 2] = qz
             fx = Ri[0] * qx + Ri[1] * qy + Ri[2] * qz
             fy = Ri[3] * qx + Ri[4] * qy + Ri[5] * qz
             fz = Ri[6] * qx + Ri[7] * qy + Ri[8] * qz
@@ -280,9 +280,9 @@ def bushings(model, ws, x):
             ex = 0.5 * (sn * (m01 + m10) + c * (m21 - m12))
             ez = 0.5 * (c * (m10 - m01) + sn * (m12 + m21))
             # Relative angular velocity, world, into shoe i's frame, then the mid frame.
-            ax = zs[j, Z_WW] - zs[i, Z_WW]
-            ay = zs[j, Z_WW + 1] - zs[i, Z_WW + 1]
-            az = zs[j, Z_WW + 2] - zs[i, Z_WW + 2]
+            ax = zs[j, WS_SHOE_WW] - zs[i, WS_SHOE_WW]
+            ay = zs[j, WS_SHOE_WW + 1] - zs[i, WS_SHOE_WW + 1]
+            az = zs[j, WS_SHOE_WW + 2] - zs[i, WS_SHOE_WW + 2]
             wix = Ri[0] * ax + Ri[3] * ay + Ri[6] * az
             wry = Ri[1] * ax + Ri[4] * ay + Ri[7] * az
             wiz = Ri[2] * ax + Ri[5] * ay + Ri[8] * az
@@ -298,51 +298,51 @@ def bushings(model, ws, x):
             gx = Ri[0] * ux_ + Ri[1] * ty + Ri[2] * uz_
             gy = Ri[3] * ux_ + Ri[4] * ty + Ri[5] * uz_
             gz = Ri[6] * ux_ + Ri[7] * ty + Ri[8] * uz_
-            zs[j, Z_T] += gx
-            zs[j, Z_T + 1] += gy
-            zs[j, Z_T + 2] += gz
-            zs[i, Z_T] -= gx
-            zs[i, Z_T + 1] -= gy
-            zs[i, Z_T + 2] -= gz
+            zs[j, WS_SHOE_T] += gx
+            zs[j, WS_SHOE_T + 1] += gy
+            zs[j, WS_SHOE_T + 2] += gz
+            zs[i, WS_SHOE_T] -= gx
+            zs[i, WS_SHOE_T + 1] -= gy
+            zs[i, WS_SHOE_T + 2] -= gz
 
 
 @njit
 def wheel_contacts(model, ws, x):
     """Inner face of every shoe against the wheels of its side (discs in the track plane)."""
     lay = model.layout
-    o0 = lay[I_SHOE]
+    o0 = lay[LAYOUT_SHOE]
     zs = ws.shoe
     ww = ws.wheel
-    Rh = ws.m3[R_HULL]
+    Rh = ws.m3[WS_M3_HULL]
     for s in range(2):
         ch = model.chain[s]
-        first, n = int(ch[C_FIRST]), int(ch[C_N])
-        hp = ch[C_HALF_PITCH]
-        reach = ch[C_REACH]
-        k_c, cmax, dmax = ch[C_KW], ch[C_CW], ch[C_DMAX]
-        clear, k_g, c_g, h_g = ch[C_GUIDE_CLEAR], ch[C_GUIDE_K], ch[C_GUIDE_C], ch[C_GUIDE_H]
-        mu_w = ch[C_MU]
-        w0, nw = int(ch[C_WHEEL_FIRST]), int(ch[C_WHEEL_N])
-        ksp = int(ch[C_SPROCKET])
-        half_w2 = 0.25 * ch[C_WIDTH] * ch[C_WIDTH]
+        first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
+        hp = ch[CHAIN_HALF_PITCH]
+        reach = ch[CHAIN_REACH]
+        k_c, cmax, dmax = ch[CHAIN_KW], ch[CHAIN_CW], ch[CHAIN_DMAX]
+        clear, k_g, c_g, h_g = ch[CHAIN_GUIDE_CLEAR], ch[CHAIN_GUIDE_K], ch[CHAIN_GUIDE_C], ch[CHAIN_GUIDE_H]
+        mu_w = ch[CHAIN_MU]
+        w0, nw = int(ch[CHAIN_WHEEL_FIRST]), int(ch[CHAIN_WHEEL_N])
+        ksp = int(ch[CHAIN_SPROCKET])
+        half_w2 = 0.25 * ch[CHAIN_WIDTH] * ch[CHAIN_WIDTH]
         # Broad phase along the hull's x: each wheel's reach, once a step.
         for k in range(w0, w0 + nw):
-            lim = (ch[C_RIM] if k == ksp else model.wheel[k, W_RADIUS]) + reach + h_g
-            ww[k, X_LO] = ww[k, X_C] - lim
-            ww[k, X_HI] = ww[k, X_C] + lim
+            lim = (ch[CHAIN_RIM] if k == ksp else model.wheel[k, WHEEL_RADIUS]) + reach + h_g
+            ww[k, WS_WHEEL_LO] = ww[k, WS_WHEEL_C] - lim
+            ww[k, WS_WHEEL_HI] = ww[k, WS_WHEEL_C] + lim
         for i in range(first, first + n):
-            o = o0 + NSHOESTATE * i
-            R9 = zs[i, Z_R:Z_R + 9]
+            o = o0 + SHOE_NSTATE * i
+            R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
             px, py, pz = x[o], x[o + 1], x[o + 2]
             hx = Rh[0, 0] * (px - x[0]) + Rh[1, 0] * (py - x[1]) + Rh[2, 0] * (pz - x[2])
             for k in range(w0, w0 + nw):
-                if hx < ww[k, X_LO] or hx > ww[k, X_HI]:
+                if hx < ww[k, WS_WHEEL_LO] or hx > ww[k, WS_WHEEL_HI]:
                     continue
-                r = ch[C_RIM] if k == ksp else model.wheel[k, W_RADIUS]
+                r = ch[CHAIN_RIM] if k == ksp else model.wheel[k, WHEEL_RADIUS]
                 lim = r + reach + h_g
-                ex = ww[k, X_CW] - px
-                ey = ww[k, X_CW + 1] - py
-                ez = ww[k, X_CW + 2] - pz
+                ex = ww[k, WS_WHEEL_CW] - px
+                ey = ww[k, WS_WHEEL_CW + 1] - py
+                ez = ww[k, WS_WHEEL_CW + 2] - pz
                 if ex * ex + ey * ey + ez * ez > lim * lim + half_w2:
                     continue
                 # Wheel centre in the shoe frame; the inner side is -z.
@@ -374,12 +374,12 @@ def wheel_contacts(model, ws, x):
                 qy = R9[3] * cx
                 qz = R9[6] * cx
                 vsx, vsy, vsz = point_velocity(x, o, zs, i, qx, qy, qz)
-                vrx = ww[k, X_VW] - vsx
-                vry = ww[k, X_VW + 1] - vsy
-                vrz = ww[k, X_VW + 2] - vsz
+                vrx = ww[k, WS_WHEEL_VW] - vsx
+                vry = ww[k, WS_WHEEL_VW + 1] - vsy
+                vrz = ww[k, WS_WHEEL_VW + 2] - vsz
                 f, cn = penalty(k_c, cmax, dmax, -gap, -(vrx * wnx + vry * wny + vrz * wnz)) if gap < 0.0 else (0.0, 0.0)
-                zs[i, Z_CL] += cn + c_g
-                zs[i, Z_CR] += (cn + c_g) * cx * cx
+                zs[i, WS_SHOE_CL] += cn + c_g
+                zs[i, WS_SHOE_CR] += (cn + c_g) * cx * cx
                 rate = vrx * R9[1] + vry * R9[4] + vrz * R9[7]
                 # The rim rolls freely along the shoe but not sideways: friction on the lateral
                 # slip, viscous up to the Coulomb limit (the contact's own damping, so the step
@@ -410,44 +410,44 @@ def wheel_contacts(model, ws, x):
                 fx = f * wnx + fl * R9[1]
                 fy = f * wny + fl * R9[4]
                 fz = f * wnz + fl * R9[7]
-                ww[k, X_FW] += fx
-                ww[k, X_FW + 1] += fy
-                ww[k, X_FW + 2] += fz
+                ww[k, WS_WHEEL_FW] += fx
+                ww[k, WS_WHEEL_FW + 1] += fy
+                ww[k, WS_WHEEL_FW + 2] += fz
                 add_force(zs, i, qx, qy, qz, -fx, -fy, -fz)
 
 
 @njit
 def sprocket_teeth(model, ws, x):
-    """Front pin of each shoe near the sprocket against the teeth; torque into ws.side Y_TEETH."""
+    """Front pin of each shoe near the sprocket against the teeth; torque into ws.side WS_SIDE_TEETH."""
     lay = model.layout
-    o0 = lay[I_SHOE]
-    od = lay[I_DRIVE]
+    o0 = lay[LAYOUT_SHOE]
+    od = lay[LAYOUT_DRIVE]
     zs = ws.shoe
     ww = ws.wheel
-    R = ws.m3[R_HULL]
+    R = ws.m3[WS_M3_HULL]
     # Sprocket axle (hull y) in world axes.
     yx, yy, yz = R[0, 1], R[1, 1], R[2, 1]
     for s in range(2):
         ch = model.chain[s]
-        first, n = int(ch[C_FIRST]), int(ch[C_N])
-        hp = ch[C_HALF_PITCH]
-        k = int(ch[C_SPROCKET])
-        nteeth = ch[C_TEETH]
-        half, root, tip, pin_r = ch[C_TOOTH_HALF], ch[C_TOOTH_ROOT], ch[C_TOOTH_TIP], ch[C_PIN_R]
-        rp = ch[C_PITCH_R]
-        k_c, cmax, dmax = ch[C_KW], ch[C_CW], ch[C_DMAX]
-        clear, k_g = ch[C_GUIDE_CLEAR], ch[C_GUIDE_K]
-        phase = ch[C_PHASE] + x[od + s]
+        first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
+        hp = ch[CHAIN_HALF_PITCH]
+        k = int(ch[CHAIN_SPROCKET])
+        nteeth = ch[CHAIN_TEETH]
+        half, root, tip, pin_r = ch[CHAIN_TOOTH_HALF], ch[CHAIN_TOOTH_ROOT], ch[CHAIN_TOOTH_TIP], ch[CHAIN_PIN_R]
+        rp = ch[CHAIN_PITCH_R]
+        k_c, cmax, dmax = ch[CHAIN_KW], ch[CHAIN_CW], ch[CHAIN_DMAX]
+        clear, k_g = ch[CHAIN_GUIDE_CLEAR], ch[CHAIN_GUIDE_K]
+        phase = ch[CHAIN_PHASE] + x[od + s]
         gap = 2.0 * math.pi / nteeth
-        ccx, ccy, ccz = ww[k, X_CW], ww[k, X_CW + 1], ww[k, X_CW + 2]
+        ccx, ccy, ccz = ww[k, WS_WHEEL_CW], ww[k, WS_WHEEL_CW + 1], ww[k, WS_WHEEL_CW + 2]
         omega = x[od + 2 + s]
         rho_hi2 = (tip + pin_r) ** 2
         cos_gap, sin_gap = math.cos(gap), math.sin(gap)
         rho_lo2 = max(root - pin_r, 0.0) ** 2
         torque = 0.0
         for i in range(first, first + n):
-            o = o0 + NSHOESTATE * i
-            R9 = zs[i, Z_R:Z_R + 9]
+            o = o0 + SHOE_NSTATE * i
+            R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
             qx, qy, qz = hp * R9[0], hp * R9[3], hp * R9[6]
             ex = x[o] + qx - ccx
             ey = x[o + 1] + qy - ccy
@@ -464,9 +464,9 @@ def sprocket_teeth(model, ws, x):
             if lat > clear or lat < -clear:
                 fl = -k_g * (lat - clear if lat > 0.0 else lat + clear)
                 add_force(zs, i, qx, qy, qz, fl * yx, fl * yy, fl * yz)
-                ww[k, X_FW] -= fl * yx
-                ww[k, X_FW + 1] -= fl * yy
-                ww[k, X_FW + 2] -= fl * yz
+                ww[k, WS_WHEEL_FW] -= fl * yx
+                ww[k, WS_WHEEL_FW + 1] -= fl * yy
+                ww[k, WS_WHEEL_FW + 2] -= fl * yz
             # Angle of the pin about +y (a rotation by beta takes hull x onto it), and the
             # nearest tooth, half a gap from the pockets.
             beta = math.atan2(-hz, hx)
@@ -507,29 +507,29 @@ def sprocket_teeth(model, ws, x):
                 cpx = R[0, 0] * (t * ux) + R[0, 2] * (t * uz)
                 cpy = R[1, 0] * (t * ux) + R[1, 2] * (t * uz)
                 cpz = R[2, 0] * (t * ux) + R[2, 2] * (t * uz)
-                vtx = ww[k, X_VW] + omega * (yy * cpz - yz * cpy)
-                vty = ww[k, X_VW + 1] + omega * (yz * cpx - yx * cpz)
-                vtz = ww[k, X_VW + 2] + omega * (yx * cpy - yy * cpx)
+                vtx = ww[k, WS_WHEEL_VW] + omega * (yy * cpz - yz * cpy)
+                vty = ww[k, WS_WHEEL_VW + 1] + omega * (yz * cpx - yx * cpz)
+                vtz = ww[k, WS_WHEEL_VW + 2] + omega * (yx * cpy - yy * cpx)
                 vpx, vpy, vpz = point_velocity(x, o, zs, i, qx, qy, qz)
                 rate = -((vpx - vtx) * wnx + (vpy - vty) * wny + (vpz - vtz) * wnz)
                 f, cn = penalty(k_c, cmax, dmax, depth, rate)
-                zs[i, Z_CL] += cn
-                zs[i, Z_CR] += cn * hp * hp
+                zs[i, WS_SHOE_CL] += cn
+                zs[i, WS_SHOE_CR] += cn * hp * hp
                 fx, fy, fz = f * wnx, f * wny, f * wnz
                 add_force(zs, i, qx, qy, qz, fx, fy, fz)
-                ww[k, X_FW] -= fx
-                ww[k, X_FW + 1] -= fy
-                ww[k, X_FW + 2] -= fz
+                ww[k, WS_WHEEL_FW] -= fx
+                ww[k, WS_WHEEL_FW + 1] -= fy
+                ww[k, WS_WHEEL_FW + 2] -= fz
                 # Torque of the pin's reaction on the sprocket about its axle: (cp x -f) . y.
-                zs[i, Z_TOOTH] += f
+                zs[i, WS_SHOE_TOOTH] += f
                 torque -= ((cpy * fz - cpz * fy) * yx + (cpz * fx - cpx * fz) * yy
                            + (cpx * fy - cpy * fx) * yz)
-        ws.side[s, Y_TEETH] = torque
-        # The teeth's forces reach the hull at the axle (X_F); their moment about it is the
+        ws.side[s, WS_SIDE_TEETH] = torque
+        # The teeth's forces reach the hull at the axle (WS_WHEEL_F); their moment about it is the
         # motor's reaction on the hull, up to the sprocket's own angular acceleration.
-        ws.v6[V_FHULL, 1] += torque
+        ws.v6[WS_V6_FHULL, 1] += torque
         # The drive reads the teeth's resisting torque as a pull at the pitch radius.
-        ws.side[s, Y_PULL] = torque / model.side[s, S_REFF]
+        ws.side[s, WS_SIDE_PULL] = torque / model.side[s, SIDE_REFF]
 
 
 @njit(inline="always")
@@ -537,9 +537,9 @@ def _top_run_level(model, ws, ch):
     """Hull-frame height above which a shoe is on the top run: the highest road-wheel centre.
     The ground cannot reach a shoe up there without reaching the wheels first."""
     z = -1e300
-    for k in range(int(ch[C_WHEEL_FIRST]), int(ch[C_WHEEL_FIRST] + ch[C_WHEEL_N])):
-        if model.wheel[k, W_ROLE] == ROLE_ROADWHEEL and ws.wheel[k, X_C + 2] > z:
-            z = ws.wheel[k, X_C + 2]
+    for k in range(int(ch[CHAIN_WHEEL_FIRST]), int(ch[CHAIN_WHEEL_FIRST] + ch[CHAIN_WHEEL_N])):
+        if model.wheel[k, WHEEL_ROLE] == ROLE_ROADWHEEL and ws.wheel[k, WS_WHEEL_C + 2] > z:
+            z = ws.wheel[k, WS_WHEEL_C + 2]
     return z
 
 
@@ -552,50 +552,50 @@ def _above(R, x, o, z_cut):
 def ground_contacts(model, terrain, ws, x, dt):
     """Outer face of every shoe on the rigid terrain, with friction; total normal per side."""
     lay = model.layout
-    o0 = lay[I_SHOE]
-    oa = lay[I_GANCHOR]
+    o0 = lay[LAYOUT_SHOE]
+    oa = lay[LAYOUT_GANCHOR]
     zs = ws.shoe
     smp = ws.samples
-    qx, qy, qz = smp[P_QX], smp[P_QY], smp[P_QZ]
-    qh, qgx, qgy = smp[P_QH], smp[P_QGX], smp[P_QGY]
+    qx, qy, qz = smp[WS_SAMPLE_QX], smp[WS_SAMPLE_QY], smp[WS_SAMPLE_QZ]
+    qh, qgx, qgy = smp[WS_SAMPLE_QH], smp[WS_SAMPLE_QGX], smp[WS_SAMPLE_QGY]
     # Friction stays on while settling (unlike the massless model's patches): a free shoe on
     # sloped ground would otherwise slide for ever, and the settled anchors carry into the run.
     # Only settling's first phase frees it along the chain (ws.mu_scale[1], sim/run.py _settle).
-    R = ws.m3[R_HULL]
+    R = ws.m3[WS_M3_HULL]
     for s in range(2):
-        if lay[I_SOIL]:
+        if lay[LAYOUT_SOIL]:
             # Soft soil instead of the rigid ground: each shoe's face a plate on the soil grid.
-            ws.side[s, Y_NORMAL] = shoes_on_soil(model, terrain, ws, x, dt, s)
+            ws.side[s, WS_SIDE_NORMAL] = shoes_on_soil(model, terrain, ws, x, dt, s)
             continue
         ch = model.chain[s]
-        first, n = int(ch[C_FIRST]), int(ch[C_N])
-        npt = int(ch[C_NPT])
+        first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
+        npt = int(ch[CHAIN_NPT])
         z_cut = _top_run_level(model, ws, ch)
         m = 0
         for i in range(first, first + n):
-            o = o0 + NSHOESTATE * i
+            o = o0 + SHOE_NSTATE * i
             if _above(R, x, o, z_cut):
                 continue
-            R9 = zs[i, Z_R:Z_R + 9]
+            R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
             for p in range(npt):
-                lx, ly, lz = ch[C_PTS + 3 * p], ch[C_PTS + 3 * p + 1], ch[C_PTS + 3 * p + 2]
+                lx, ly, lz = ch[CHAIN_PTS + 3 * p], ch[CHAIN_PTS + 3 * p + 1], ch[CHAIN_PTS + 3 * p + 2]
                 qx[m] = x[o] + R9[0] * lx + R9[1] * ly + R9[2] * lz
                 qy[m] = x[o + 1] + R9[3] * lx + R9[4] * ly + R9[5] * lz
                 qz[m] = x[o + 2] + R9[6] * lx + R9[7] * ly + R9[8] * lz
                 m += 1
         heights_slopes(terrain, qx, qy, qz, m, qh, qgx, qgy)
-        k_g, cmax, dmax = ch[C_KG], ch[C_CG], ch[C_DMAX]
-        mu, kt, ct = ch[C_MU], ch[C_KT], ch[C_CT]
+        k_g, cmax, dmax = ch[CHAIN_KG], ch[CHAIN_CG], ch[CHAIN_DMAX]
+        mu, kt, ct = ch[CHAIN_MU], ch[CHAIN_KT], ch[CHAIN_CT]
         normal_sum = 0.0
         m = 0
         for i in range(first, first + n):
-            o = o0 + NSHOESTATE * i
+            o = o0 + SHOE_NSTATE * i
             if _above(R, x, o, z_cut):
                 for p in range(npt):
                     x[oa + 2 * (npt * i + p)] = 0.0
                     x[oa + 2 * (npt * i + p) + 1] = 0.0
                 continue
-            R9 = zs[i, Z_R:Z_R + 9]
+            R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
             for p in range(npt):
                 aidx = oa + 2 * (npt * i + p)
                 inv = 1.0 / math.sqrt(1.0 + qgx[m] * qgx[m] + qgy[m] * qgy[m])
@@ -610,8 +610,8 @@ def ground_contacts(model, terrain, ws, x, dt):
                 vx, vy, vz = point_velocity(x, o, zs, i, px, py, pz)
                 vn = vx * nx + vy * ny + vz * nz
                 f, cn = penalty(k_g, cmax, dmax, depth, -vn)
-                zs[i, Z_CL] += cn + ct
-                zs[i, Z_CR] += (cn + ct) * (px * px + py * py + pz * pz)
+                zs[i, WS_SHOE_CL] += cn + ct
+                zs[i, WS_SHOE_CR] += (cn + ct) * (px * px + py * py + pz * pz)
                 # Tangent axes: the shoe's x projected on the ground, and n x t1.
                 sx, sy, sz = R9[0], R9[3], R9[6]
                 d = sx * nx + sy * ny + sz * nz
@@ -629,30 +629,30 @@ def ground_contacts(model, terrain, ws, x, dt):
                 add_force(zs, i, px, py, pz, f * nx + f1 * t1x + f2 * t2x,
                            f * ny + f1 * t1y + f2 * t2y, f * nz + f1 * t1z + f2 * t2z)
                 normal_sum += f
-                zs[i, Z_GROUND] += f
+                zs[i, WS_SHOE_GROUND] += f
                 m += 1
-        ws.side[s, Y_NORMAL] = normal_sum
+        ws.side[s, WS_SIDE_NORMAL] = normal_sum
 
 
 @njit
 def wheel_loads(model, ws):
-    """Shoe forces on the wheels into hull axes (X_F) and their magnitudes (X_LOAD)."""
-    R = ws.m3[R_HULL]
+    """Shoe forces on the wheels into hull axes (WS_WHEEL_F) and their magnitudes (WS_WHEEL_LOAD)."""
+    R = ws.m3[WS_M3_HULL]
     ww = ws.wheel
     for k in range(model.wheel.shape[0]):
-        fx, fy, fz = ww[k, X_FW], ww[k, X_FW + 1], ww[k, X_FW + 2]
-        ww[k, X_F] = R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz
-        ww[k, X_F + 1] = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
-        ww[k, X_F + 2] = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
-        ww[k, X_LOAD] = math.sqrt(fx * fx + fy * fy + fz * fz)
+        fx, fy, fz = ww[k, WS_WHEEL_FW], ww[k, WS_WHEEL_FW + 1], ww[k, WS_WHEEL_FW + 2]
+        ww[k, WS_WHEEL_F] = R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz
+        ww[k, WS_WHEEL_F + 1] = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
+        ww[k, WS_WHEEL_F + 2] = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
+        ww[k, WS_WHEEL_LOAD] = math.sqrt(fx * fx + fy * fy + fz * fz)
 
 
 @njit(inline="always")
 def segmented_forces(model, terrain, ws, x, dt, settle):
-    """Every force on and from the shoes; wheel forces into ws.wheel[:, X_F] (hull axes)."""
+    """Every force on and from the shoes; wheel forces into ws.wheel[:, WS_WHEEL_F] (hull axes)."""
     shoe_kinematics(model, ws, x, settle)
     wheels_world(model, ws, x)
-    if model.layout[I_PLANAR] != 0:
+    if model.layout[LAYOUT_PLANAR] != 0:
         bushings_planar(model, ws, x)
     else:
         bushings(model, ws, x)
@@ -668,47 +668,47 @@ def integrate_shoes(model, ws, x, dt):
     the index of the first shoe whose new velocity is not finite or absurd (divergence), else -1:
     checked here, while the velocities are in registers, instead of in a second pass."""
     lay = model.layout
-    o0 = lay[I_SHOE]
-    planar = lay[I_PLANAR] != 0
+    o0 = lay[LAYOUT_SHOE]
+    planar = lay[LAYOUT_PLANAR] != 0
     zs = ws.shoe
     bad = -1
     for s in range(2):
         ch = model.chain[s]
-        first, n = int(ch[C_FIRST]), int(ch[C_N])
-        m = ch[C_MASS]
-        I0x, I0y, I0z = ch[C_I], ch[C_I + 1], ch[C_I + 2]
+        first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
+        m = ch[CHAIN_MASS]
+        I0x, I0y, I0z = ch[CHAIN_I], ch[CHAIN_I + 1], ch[CHAIN_I + 2]
         h = 0.5 * dt
         for i in range(first, first + n):
-            o = o0 + NSHOESTATE * i
+            o = o0 + SHOE_NSTATE * i
             # The damping on the shoe's own velocity taken at the new velocity (the diagonal of
             # backward Euler in the dampers): the mass and inertias grow by dt times it.
-            inv_m = 1.0 / (m + dt * zs[i, Z_CL])
-            dI = dt * zs[i, Z_CR]
+            inv_m = 1.0 / (m + dt * zs[i, WS_SHOE_CL])
+            dI = dt * zs[i, WS_SHOE_CR]
             Ix, Iy, Iz = I0x + dI, I0y + dI, I0z + dI
-            vx = x[o + SH_VEL] + zs[i, Z_F] * inv_m * dt
-            vz = x[o + SH_VEL + 2] + zs[i, Z_F + 2] * inv_m * dt
-            qw, qx, qy, qz = x[o + SH_QUAT], x[o + SH_QUAT + 1], x[o + SH_QUAT + 2], x[o + SH_QUAT + 3]
+            vx = x[o + SHOE_VEL] + zs[i, WS_SHOE_F] * inv_m * dt
+            vz = x[o + SHOE_VEL + 2] + zs[i, WS_SHOE_F + 2] * inv_m * dt
+            qw, qx, qy, qz = x[o + SHOE_QUAT], x[o + SHOE_QUAT + 1], x[o + SHOE_QUAT + 2], x[o + SHOE_QUAT + 3]
             if planar:
                 # Motion in the x-z plane: the shoe turns about y only, so Euler's equations
                 # and the quaternion (w, 0, y, 0) reduce to their y parts.
                 vy = 0.0
                 wx = wz = 0.0
                 # Body y is world y: the torque about it is the world one.
-                wy = x[o + SH_W + 1] + zs[i, Z_T + 1] / Iy * dt
+                wy = x[o + SHOE_W + 1] + zs[i, WS_SHOE_T + 1] / Iy * dt
                 nw = qw - h * qy * wy
                 ny = qy + h * qw * wy
                 inv = 1.0 / math.sqrt(nw * nw + ny * ny)
-                x[o + SH_QUAT] = nw * inv
-                x[o + SH_QUAT + 2] = ny * inv
+                x[o + SHOE_QUAT] = nw * inv
+                x[o + SHOE_QUAT + 2] = ny * inv
             else:
-                vy = x[o + SH_VEL + 1] + zs[i, Z_F + 1] * inv_m * dt
-                R9 = zs[i, Z_R:Z_R + 9]
+                vy = x[o + SHOE_VEL + 1] + zs[i, WS_SHOE_F + 1] * inv_m * dt
+                R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
                 # Torque into the body frame; Euler's equations I dw/dt = T - w x I w.
-                tx, ty, tz = zs[i, Z_T], zs[i, Z_T + 1], zs[i, Z_T + 2]
+                tx, ty, tz = zs[i, WS_SHOE_T], zs[i, WS_SHOE_T + 1], zs[i, WS_SHOE_T + 2]
                 bx = R9[0] * tx + R9[3] * ty + R9[6] * tz
                 by = R9[1] * tx + R9[4] * ty + R9[7] * tz
                 bz = R9[2] * tx + R9[5] * ty + R9[8] * tz
-                wx, wy, wz = x[o + SH_W], x[o + SH_W + 1], x[o + SH_W + 2]
+                wx, wy, wz = x[o + SHOE_W], x[o + SHOE_W + 1], x[o + SHOE_W + 2]
                 wx += (bx - (I0z - I0y) * wy * wz) / Ix * dt
                 wy += (by - (I0x - I0z) * wz * wx) / Iy * dt
                 wz += (bz - (I0y - I0x) * wx * wy) / Iz * dt
@@ -719,19 +719,19 @@ def integrate_shoes(model, ws, x, dt):
                 ny = qy + h * (qw * wy - qx * wz + qz * wx)
                 nz = qz + h * (qw * wz + qx * wy - qy * wx)
                 inv = 1.0 / math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
-                x[o + SH_QUAT] = nw * inv
-                x[o + SH_QUAT + 1] = nx * inv
-                x[o + SH_QUAT + 2] = ny * inv
-                x[o + SH_QUAT + 3] = nz * inv
-            x[o + SH_VEL] = vx
-            x[o + SH_VEL + 1] = vy
-            x[o + SH_VEL + 2] = vz
-            x[o + SH_W] = wx
-            x[o + SH_W + 1] = wy
-            x[o + SH_W + 2] = wz
-            x[o + SH_POS] += vx * dt
-            x[o + SH_POS + 1] += vy * dt
-            x[o + SH_POS + 2] += vz * dt
+                x[o + SHOE_QUAT] = nw * inv
+                x[o + SHOE_QUAT + 1] = nx * inv
+                x[o + SHOE_QUAT + 2] = ny * inv
+                x[o + SHOE_QUAT + 3] = nz * inv
+            x[o + SHOE_VEL] = vx
+            x[o + SHOE_VEL + 1] = vy
+            x[o + SHOE_VEL + 2] = vz
+            x[o + SHOE_W] = wx
+            x[o + SHOE_W + 1] = wy
+            x[o + SHOE_W + 2] = wz
+            x[o + SHOE_POS] += vx * dt
+            x[o + SHOE_POS + 1] += vy * dt
+            x[o + SHOE_POS + 2] += vz * dt
             if bad < 0 and not (abs(vx) + abs(vy) + abs(vz) + abs(wx) + abs(wy) + abs(wz) < 1e3):
                 bad = i
     return bad

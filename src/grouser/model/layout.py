@@ -1,0 +1,244 @@
+"""Column layout of the Model's and Workspace's packed arrays.
+
+The kernels receive a handful of 2-D arrays with named columns instead of a tuple of ~100
+arrays: Numba passes every array of a tuple through every call as ~7 machine words and
+compiles each function against the whole tuple type, so a wide tuple cost ~0.5 us a call and
+~1.5 s of compile time a function. Column names are module constants, which Numba folds.
+"""
+# Model.link (nlink, LINK_NCOL): one suspension link (arm + road wheel, or sliding wheel) per row.
+LINK_TYPE = 0            # 0 revolute about the hull's y axis, 1 prismatic
+LINK_PIVOT = 1           # 3: pivot (revolute) or design wheel centre (prismatic), hull frame
+LINK_AXIS = 4            # 3: prismatic direction
+LINK_S = 7               # 6: motion subspace about O, (w; v)
+LINK_MASS = 13
+LINK_COM0 = 14           # 3: centre of mass at q = 0
+LINK_WHEEL0 = 17         # 3: wheel centre at q = 0
+LINK_SIGN = 20           # q * sign = lift (wheel up)
+LINK_K = 21              # spring per unit lift
+LINK_C = 22              # damper
+LINK_PRELOAD = 23        # pushes the wheel down at q = 0
+LINK_LO = 24             # lift limits where the stops act
+LINK_HI = 25
+LINK_STOP_K = 26
+LINK_STOP_C = 27
+LINK_SETTLE = 28         # damping while settling
+LINK_KIND = 29           # LINK_KIND_ROADWHEEL or LINK_KIND_IDLER
+LINK_TABLE = 30          # idler with a hydraulic adjuster: first row of its set-point table, else -1
+LINK_TABLE_N = 31        # rows of that table
+LINK_NCOL = 32
+
+ROLE_SPROCKET, ROLE_ROADWHEEL, ROLE_IDLER, ROLE_ROLLER = 0, 1, 2, 3
+# Link rows that are not road wheels: the idler's arm or slide, whose "spring" is the tensioner.
+LINK_KIND_ROADWHEEL, LINK_KIND_IDLER = 0.0, 1.0
+
+# Model.wheel (nwheel, WHEEL_NCOL): the wheels of the track outline, per side front to back.
+WHEEL_SIDE = 0
+WHEEL_ROLE = 1            # ROLE_SPROCKET, ROLE_ROADWHEEL or ROLE_IDLER
+WHEEL_LINK = 2            # link index, -1 when fixed to the hull
+WHEEL_RADIUS = 3
+WHEEL_C0 = 4              # 3: centre when fixed to the hull
+WHEEL_ACTIVE = 7          # takes ground contact in this track model
+WHEEL_PULL = 8            # 2: (x, z) static pull of the track's pre-tension on the wheel, hull frame (massless)
+WHEEL_NCOL = 10
+
+# Model.side (2, SIDE_NCOL): per track.
+SIDE_Y = 0               # lateral position of the track plane
+SIDE_NPLANE = 1
+SIDE_KAPPA = 2           # RobSim kappa per plane
+SIDE_HC = 3              # Hunt-Crossley damping, s/m
+SIDE_MU = 4
+SIDE_S0 = 5              # friction anchor slip distance
+SIDE_TAU = 6             # friction anchor damping time
+SIDE_RR = 7              # rolling resistance coefficient
+SIDE_REFF = 8            # track speed / sprocket speed, N p / 2 pi (spec/derived.py track_speed_radius)
+SIDE_J = 9               # drive inertia about the sprocket axle
+SIDE_START = 10          # first wheel row of this side
+SIDE_COUNT = 11          # number of wheels
+SIDE_SOIL_U0 = 12        # soft soil: hull x of the first node of the track's bottom run
+SIDE_WIDTH = 13          # track width (Bekker's b on soil)
+SIDE_NCOL = 14
+
+# Model.layout (int): sizes and offsets into the state vector.
+LAYOUT_NLINK = 0
+LAYOUT_NWHEEL = 1
+LAYOUT_Q = 2               # link coordinates
+LAYOUT_V = 3               # hull velocity (w; v_O), body frame
+LAYOUT_QD = 4              # link velocities
+LAYOUT_DRIVE = 5           # sprocket angles (2) then speeds (2)
+LAYOUT_CTRL = 6            # speed-controller integral
+LAYOUT_TIME = 7
+LAYOUT_ANCHOR = 8          # friction anchors
+LAYOUT_SIZE = 9
+LAYOUT_FACTITIOUS = 10
+LAYOUT_MAXPLANES = 11
+LAYOUT_MAXPATCHES = 12
+LAYOUT_NSHOE = 13          # shoes of the segmented track (0 for the other models)
+LAYOUT_SHOE = 14           # shoe states, SHOE_NSTATE per shoe
+LAYOUT_GANCHOR = 15        # ground friction anchors of the shoes, 2 per ground point
+LAYOUT_PLANAR = 16         # 1: the planar half-vehicle (x-z motion only)
+LAYOUT_SOIL = 17           # 1: soft soil on the terrain (Model.soil, Workspace.soil_cells)
+LAYOUT_SOIL_J = 18         # soil shear displacements (massless: 2 per node and plane; segmented: 2 per shoe)
+LAYOUT_SOIL_NODES = 19     # massless on soil: nodes along each track plane's bottom run
+LAYOUT_SOIL_MOVING = 20    # 1: the soil window follows the vehicle
+LAYOUT_NCOL = 21
+
+# Shoe state (world frame), SHOE_NSTATE numbers per shoe from Model.layout[LAYOUT_SHOE].
+SHOE_POS = 0            # 3
+SHOE_QUAT = 3           # 4 (w, x, y, z)
+SHOE_VEL = 7            # 3 world
+SHOE_W = 10             # 3 body-frame angular velocity
+SHOE_NSTATE = 13
+
+# Model.chain (2, CHAIN_NCOL): the segmented track of each side.
+CHAIN_FIRST = 0           # first shoe
+CHAIN_N = 1               # shoes
+CHAIN_MASS = 2
+CHAIN_I = 3               # 3: principal inertia, shoe frame
+CHAIN_HALF_PITCH = 6      # pins at x = +-CHAIN_HALF_PITCH, z = 0 in the shoe frame
+CHAIN_KB = 7              # 3: bushing translational stiffness (shoe frame)
+CHAIN_CB = 10             # 3
+CHAIN_KR = 13             # 3: rotational
+CHAIN_CR = 16             # 3
+CHAIN_THETA0 = 19         # zero-torque relative angle about the pin axis
+CHAIN_PIN_FRICTION = 20
+CHAIN_KW = 21             # wheel / tooth contact stiffness
+CHAIN_CW = 22             # its largest damping
+CHAIN_DMAX = 23           # depth of full damping (eq. 5.1)
+CHAIN_GUIDE_CLEAR = 24
+CHAIN_GUIDE_K = 25
+CHAIN_KG = 26             # ground stiffness per point
+CHAIN_CG = 27
+CHAIN_MU = 28
+CHAIN_GUIDE_H = 29        # guide height above the inner face
+CHAIN_GUIDE_C = 30        # guide's lateral damping
+CHAIN_NPT = 31            # ground points per shoe
+CHAIN_PTS = 32            # 3 x 8: ground points (x, y, z) in the shoe frame
+CHAIN_TEETH = 56
+CHAIN_TOOTH_HALF = 57     # tooth half thickness at the pin circle
+CHAIN_TOOTH_ROOT = 58     # tooth flank from this radius ...
+CHAIN_TOOTH_TIP = 59      # ... to this one
+CHAIN_PIN_R = 60
+CHAIN_PHASE = 61          # sprocket angle of a tooth gap at sprocket angle 0
+CHAIN_SPROCKET = 62       # wheel row of the sprocket
+CHAIN_REACH = 63          # broad phase: shoe centre to farthest pin
+CHAIN_SETTLE = 64         # mass-proportional damping rate while settling, 1/s
+CHAIN_WHEEL_FIRST = 65    # wheel rows this chain meets: [CHAIN_WHEEL_FIRST, +CHAIN_WHEEL_N) of Model.chain_wheels
+CHAIN_WHEEL_N = 66
+CHAIN_WIDTH = 67
+CHAIN_NSPAN = 68          # free spans whose tension is recorded
+CHAIN_SPANS = 69          # 2 x 8: each span's mid-point (x, z), hull frame
+CHAIN_RIM = 85            # sprocket rim radius for the shoes' inner face
+CHAIN_PITCH_R = 86        # sprocket pin circle radius
+CHAIN_KT = 87             # ground friction: tangential stiffness per point
+CHAIN_CT = 88             # and its damping
+CHAIN_NCOL = 89
+MAX_SPANS = 8
+MAX_GROUND_POINTS = 8
+
+# Workspace.shoe (nshoe, WS_SHOE_NCOL)
+WS_SHOE_R = 0               # 9: rotation matrix, row-major
+WS_SHOE_F = 9               # 3: force, world
+WS_SHOE_T = 12              # 3: torque, world
+WS_SHOE_BUSH = 15           # 3: force of the bushing to the next shoe, this shoe's frame
+WS_SHOE_TOOTH = 18          # 1: tooth force on the front pin
+WS_SHOE_GROUND = 19         # 1: normal force of the ground on the shoe
+WS_SHOE_WW = 20             # 3: angular velocity, world axes
+WS_SHOE_SINK = 23           # 1: soft soil: sinkage of the shoe, m
+WS_SHOE_CL = 24             # 1: damping on the shoe's own velocity this step, N s/m (integrated implicitly)
+WS_SHOE_CR = 25             # 1: and on its own angular velocity, N m s/rad
+WS_SHOE_NCOL = 26
+
+# Model.dof (3, 6): free hull DOFs in a run, while settling, and the settling damping.
+DOF_RUN = 0
+DOF_SETTLE = 1
+DOF_DAMP = 2
+
+# Workspace.link (nlink, WS_LINK_NCOL)
+WS_LINK_COM = 0             # 3
+WS_LINK_WHEEL = 3           # 3
+WS_LINK_U = 6               # 6: articulated inertia times S
+WS_LINK_C = 12              # 6: velocity-product acceleration
+WS_LINK_D = 18
+K_u = 19
+WS_LINK_TAU = 20
+WS_LINK_QDD = 21
+WS_LINK_F = 22              # 6: external spatial force
+WS_LINK_NCOL = 28
+
+# Workspace.wheel (nwheel, WS_WHEEL_NCOL)
+WS_WHEEL_C = 0               # 3: centre, hull frame
+WS_WHEEL_V = 3               # 3: velocity (world, in hull axes)
+WS_WHEEL_F = 6               # 3: normal force from the ground, hull frame
+WS_WHEEL_LOAD = 9
+WS_WHEEL_DELTA = 10
+WS_WHEEL_PAIR = 11           # 7: lower common tangent to the next wheel (nx, nz, t1x, t1z, lx, lz, span)
+WS_WHEEL_CW = 18             # 3: centre, world (segmented)
+WS_WHEEL_VW = 21             # 3: velocity, world
+WS_WHEEL_FW = 24             # 3: force from the shoes, world
+WS_WHEEL_SINK = 27           # soft soil: sinkage under the wheel (massless), m
+WS_WHEEL_LO = 28             # segmented: hull-frame x range where shoes may meet the wheel (broad phase)
+WS_WHEEL_HI = 29
+WS_WHEEL_NCOL = 30
+
+# Workspace.samples (WS_SAMPLE_NROW, max_samples): the terrain polyline of one track plane.
+WS_SAMPLE_U = 0
+WS_SAMPLE_W = 1
+WS_SAMPLE_QX = 2              # 3: world points of the terrain query
+WS_SAMPLE_QY = 3
+WS_SAMPLE_QZ = 4
+WS_SAMPLE_QH = 5              # 3: heights and slopes there
+WS_SAMPLE_QGX = 6
+WS_SAMPLE_QGY = 7
+WS_SAMPLE_NROW = 8
+
+# Workspace.side (2, WS_SIDE_NCOL)
+WS_SIDE_VT = 0              # track speed
+WS_SIDE_OMEGA_PREV = 1
+WS_SIDE_TORQUE = 2
+WS_SIDE_PULL = 3            # ground force on the track along it (front to back)
+WS_SIDE_NORMAL = 4
+WS_SIDE_TEETH = 5           # torque of the teeth on the sprocket about its axle (segmented)
+WS_SIDE_TENSION = 6         # tensioner force (segmented)
+WS_SIDE_TRACTION = 7        # soft soil: tractive effort, the soil's shear force along the heading
+WS_SIDE_RESIST = 8          # soft soil: motion resistance, the soil's normal force against the heading
+WS_SIDE_SINK = 9            # soft soil: mean sinkage over the loaded contact
+WS_SIDE_AREA = 10           # soft soil: loaded contact area
+WS_SIDE_NCOL = 11
+
+# Workspace.v6 (WS_V6_NROW, 6) and m6 (WS_M6_NROW, 6, 6), m3 (WS_M3_NROW, 3, 3): hull-level scratch.
+WS_V6_PA = 0
+WS_V6_Y = 1
+WS_V6_T1 = 2
+WS_V6_T2 = 3
+WS_V6_T3 = 4
+WS_V6_FHULL = 5
+WS_V6_AHULL = 6
+WS_V6_NROW = 7
+WS_M6_L = 0
+WS_M6_IA = 1
+WS_M6_NROW = 2
+WS_M3_HULL = 0
+WS_M3_LINK = 1
+WS_M3_I = 2
+WS_M3_TMP = 3
+WS_M3_NROW = 4
+
+# Workspace.soil_nodes (WS_NODE_NROW, max_nodes): the massless track's bottom run on soft soil, one
+# track plane at a time (track/massless_soil.py).
+WS_NODE_W = 0               # bottom of the run, hull z
+WS_NODE_NX = 1              # 2: its unit normal (towards the wheels), hull x-z
+WS_NODE_NZ = 2
+WS_NODE_WHEEL = 3           # wheel row it lies under (arc), or the first wheel of its span; -1: none
+WS_NODE_XI = 4              # fraction along the span (0 at the first wheel), -1 on an arc
+WS_NODE_QX = 5              # 3: world point; terrain height and slopes there
+WS_NODE_QY = 6
+WS_NODE_QZ = 7
+WS_NODE_QH = 8
+WS_NODE_QGX = 9
+WS_NODE_QGY = 10
+WS_NODE_D = 11              # sinkage below the undisturbed surface, m (negative: above it)
+WS_NODE_F = 12              # vertical soil force, N
+WS_NODE_A = 13              # loaded area, m^2
+WS_NODE_JL = 14             # 2: shear displacement at the node before this step's advection
+WS_NODE_JT = 15
+WS_NODE_NROW = 16
