@@ -11,7 +11,7 @@ import numba
 import grouser  # noqa: F401
 from grouser.sim.run import build, _place, _init_shoes, _settle
 from grouser.sim.step import run_steps_entry
-from grouser.track import segmented as S
+from grouser.track.segmented import forces as S
 
 CASE = sys.argv[1] if len(sys.argv) > 1 else "hsv50_planar"
 

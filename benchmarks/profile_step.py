@@ -8,7 +8,9 @@ import grouser
 from grouser.bench import CASES
 from grouser.sim.run import build, _place, _settle
 from grouser.sim.step import run_steps_entry
-from grouser.model.layout import *
+from grouser.model.layout import *  # noqa: F403
+from grouser.model.massless import *  # noqa: F403
+from grouser.model.segmented import *  # noqa: F403
 CASE = sys.argv[1] if len(sys.argv) > 1 else "m113_iso_d_massless_2planes"
 sc = grouser.load_scenario(dict(CASES[CASE]))
 b = build(sc); _place(b, sc); _settle(b, sc.step)

@@ -19,7 +19,8 @@ from pathlib import Path
 
 
 # Packages no kernel reads: editing them must not throw the compiled kernels away.
-_NOT_KERNELS = ("spec", "study", "analysis", "results", "library", "cli.py", "bench.py", "__init__.py")
+_NOT_KERNELS = ("spec", "compiler", "study", "analysis", "results", "report", "library", "cli.py", "bench.py",
+                "__init__.py")
 
 
 def _cache_dir() -> str:

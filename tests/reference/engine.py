@@ -11,7 +11,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from grouser.build import layout as L
+from grouser.model import layout as L
 from grouser.chassis.dynamics import articulated_accelerations, update_link_inertias
 
 

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import grouser
-from grouser.build import layout as L
+from grouser.model import layout as L
 from grouser.sim.run import _place, build
 from grouser.sim.step import kinematics
 from grouser.track.massless.forces import massless_forces

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import grouser
-from grouser.compiler.compile import pretension_pulls
+from grouser.track.massless import pretension_pulls
 from grouser.spec.io import load_vehicle
 
 T = 20e3

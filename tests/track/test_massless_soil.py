@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import grouser
-from grouser.build import layout as L
+from grouser.model import layout as L, massless as LM
 from grouser.errors import SpecError
 from grouser.sim.run import _place, build
 from grouser.sim.step import kinematics, soil_window
@@ -131,11 +131,11 @@ def _frozen(slip, steps=800, nodes=False):
     # The nodes are the last track plane's; both planes see the same run on flat ground.
     nd = ws.soil_nodes
     n = m.layout[L.LAYOUT_SOIL_NODES]
-    loaded = np.flatnonzero(nd[L.WS_NODE_F, :n] > 0.0)
+    loaded = np.flatnonzero(nd[LM.WS_NODE_F, :n] > 0.0)
     length = (loaded[-1] - loaded[0]) * m.sample_spacing
-    fv = m.side[0, L.SIDE_NPLANE] * nd[L.WS_NODE_F, :n].sum()
+    fv = m.side[0, L.SIDE_NPLANE] * nd[LM.WS_NODE_F, :n].sum()
     if nodes:
-        return ws.side[0, L.WS_SIDE_TRACTION], nd[L.WS_NODE_F, :n].copy(), nd[L.WS_NODE_A, :n].copy(), m, sc
+        return ws.side[0, L.WS_SIDE_TRACTION], nd[LM.WS_NODE_F, :n].copy(), nd[LM.WS_NODE_A, :n].copy(), m, sc
     return ws.side[0, L.WS_SIDE_TRACTION], ws.side[0, L.WS_SIDE_RESIST], fv, length, sc
 
 

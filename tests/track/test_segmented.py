@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from grouser.build import segmented as seg
-from grouser.errors import SimulationError, SpecError
+from grouser.track.segmented import build as seg
+from grouser.errors import SpecError
 from grouser.spec.derived import loop_geometry
 from grouser.spec.io import load_vehicle
 

@@ -15,9 +15,7 @@ from __future__ import annotations
 import math
 
 from .._jit import njit
-from ..model.layout import (WS_LINK_C, WS_LINK_COM, WS_LINK_D, WS_LINK_F, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_U, WS_LINK_WHEEL, K_u, LINK_COM0, LINK_MASS,
-                            LINK_PIVOT, LINK_S, LINK_TYPE, LINK_WHEEL0, LINK_AXIS, WS_M6_IA, WS_M6_L, WS_M3_I, WS_M3_LINK, WS_M3_TMP, WS_V6_AHULL,
-                            WS_V6_FHULL, WS_V6_PA, WS_V6_T1, WS_V6_T2, WS_V6_T3, WS_V6_Y)
+from ..model.layout import (WS_LINK_C, WS_LINK_COM, WS_LINK_D, WS_LINK_F, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_U, WS_LINK_WHEEL, K_u, LINK_COM0, LINK_MASS, LINK_PIVOT, LINK_S, LINK_TYPE, LINK_WHEEL0, LINK_AXIS, WS_M6_IA, WS_M6_L, WS_M3_I, WS_M3_LINK, WS_M3_TMP, WS_V6_AHULL, WS_V6_FHULL, WS_V6_PA, WS_V6_T1, WS_V6_T2, WS_V6_T3, WS_V6_Y)
 from .spatial import crf, crm, matvec6, spatial_inertia
 
 

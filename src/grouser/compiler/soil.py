@@ -17,7 +17,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import SpecError
 from ..soil import closed_form
 from ..soil.grid import SOILCELL_ZS, SOILCELL_ZU, SoilGrid, fixed_grid, moving_grid
 from ..soil.params import soil_params
@@ -50,15 +49,12 @@ class SoilStiffness:
 def soil_stiffness(scenario, sides, weight) -> SoilStiffness | None:
     """The soil's stiffness under a road wheel and a shoe for the build's step limit
     (``_stiffness``); None on rigid ground. Refuses a track model without soil contact."""
-    from ..track.massless.soil import SOIL_TRACK_MODELS
+    from ..track.registry import check_supported
 
     soil = scenario.terrain.soil
     if soil is None:
         return None
-    if scenario.track_model not in SOIL_TRACK_MODELS:
-        raise SpecError("terrain.soil", soil.name,
-                        f"the {scenario.track_model} track model has no soft-soil contact; soil is "
-                        f"supported by track_model: {' | '.join(SOIL_TRACK_MODELS)}")
+    check_supported(scenario)
     out = SoilStiffness([], [], [])
     for a in sides:
         kw, ks, text = _stiffness(soil, a, weight / len(sides))

@@ -151,3 +151,10 @@ def flat_force(kappa, radius, delta):
     if delta <= 0.0:
         return 0.0
     return 4.0 / 3.0 * kappa * math.sqrt(2.0 * radius) * delta * math.sqrt(delta)
+
+
+def area_law_stiffness(f_design: float, kappa: float, radius: float) -> float:
+    """Tangent stiffness of the area-law contact (RobSim eq. 3, F = kappa (4/3) sqrt(2R)
+    delta^(3/2)) at the load f_design: 1.5 F / delta."""
+    delta = (f_design / (4 / 3 * kappa * math.sqrt(2 * radius))) ** (2 / 3)
+    return 1.5 * f_design / delta

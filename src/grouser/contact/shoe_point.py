@@ -5,7 +5,7 @@ torque (world axes, p the world offset from the shoe's centre)."""
 from __future__ import annotations
 
 from .._jit import njit
-from ..model.layout import SHOE_VEL, WS_SHOE_F, WS_SHOE_T, WS_SHOE_WW
+from ..model.segmented import SHOE_VEL, WS_SHOE_F, WS_SHOE_T, WS_SHOE_WW
 
 
 @njit(inline="always")

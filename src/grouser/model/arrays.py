@@ -3,7 +3,7 @@
 Mirrors MuJoCo's mjModel/mjData split (STYLE.md): ``Model`` never changes during a run,
 ``Workspace`` is scratch allocated once, the state is one float vector whose layout is
 ``Model.layout``. Per-entity parameters are rows of packed arrays with named columns
-(build/layout.py): integer topology is kept as small whole numbers in float columns where it
+(model/layout.py and its siblings): integer topology is kept as small whole numbers in float columns where it
 sits beside the parameters it indexes, so a sweep replaces floats only.
 """
 from __future__ import annotations
@@ -12,9 +12,10 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..soil.grid import SOILCELL_NCOL, SOILGRID_NCOL, SOILWIN_NCOL
-from ..soil.params import SOIL_NCOL
-from .layout import WS_LINK_NCOL, WS_M3_NROW, WS_M6_NROW, WS_NODE_NROW, WS_SAMPLE_NROW, WS_SHOE_NCOL, WS_SIDE_NCOL, WS_V6_NROW, WS_WHEEL_NCOL, CHAIN_NCOL
+from .layout import WS_LINK_NCOL, WS_M3_NROW, WS_M6_NROW, WS_SIDE_NCOL, WS_V6_NROW, WS_WHEEL_NCOL
+from .massless import WS_NODE_NROW, WS_SAMPLE_NROW
+from .segmented import CHAIN_NCOL, WS_SHOE_NCOL
+from .soil import SOIL_NCOL, SOILCELL_NCOL, SOILGRID_NCOL, SOILWIN_NCOL
 
 
 class Model(NamedTuple):

@@ -1,4 +1,6 @@
-"""Column layout of the Model's and Workspace's packed arrays.
+"""Column layout of the Model's and Workspace's packed arrays shared by every track model (the
+hull, links, wheels, sides, state layout and hull-level scratch); the segmented chain's columns are
+in model/segmented.py, the massless track's in model/massless.py, the soil's in model/soil.py.
 
 The kernels receive a handful of 2-D arrays with named columns instead of a tuple of ~100
 arrays: Numba passes every array of a tuple through every call as ~7 machine words and
@@ -82,72 +84,6 @@ LAYOUT_SOIL_NODES = 19     # massless on soil: nodes along each track plane's bo
 LAYOUT_SOIL_MOVING = 20    # 1: the soil window follows the vehicle
 LAYOUT_NCOL = 21
 
-# Shoe state (world frame), SHOE_NSTATE numbers per shoe from Model.layout[LAYOUT_SHOE].
-SHOE_POS = 0            # 3
-SHOE_QUAT = 3           # 4 (w, x, y, z)
-SHOE_VEL = 7            # 3 world
-SHOE_W = 10             # 3 body-frame angular velocity
-SHOE_NSTATE = 13
-
-# Model.chain (2, CHAIN_NCOL): the segmented track of each side.
-CHAIN_FIRST = 0           # first shoe
-CHAIN_N = 1               # shoes
-CHAIN_MASS = 2
-CHAIN_I = 3               # 3: principal inertia, shoe frame
-CHAIN_HALF_PITCH = 6      # pins at x = +-CHAIN_HALF_PITCH, z = 0 in the shoe frame
-CHAIN_KB = 7              # 3: bushing translational stiffness (shoe frame)
-CHAIN_CB = 10             # 3
-CHAIN_KR = 13             # 3: rotational
-CHAIN_CR = 16             # 3
-CHAIN_THETA0 = 19         # zero-torque relative angle about the pin axis
-CHAIN_PIN_FRICTION = 20
-CHAIN_KW = 21             # wheel / tooth contact stiffness
-CHAIN_CW = 22             # its largest damping
-CHAIN_DMAX = 23           # depth of full damping (eq. 5.1)
-CHAIN_GUIDE_CLEAR = 24
-CHAIN_GUIDE_K = 25
-CHAIN_KG = 26             # ground stiffness per point
-CHAIN_CG = 27
-CHAIN_MU = 28
-CHAIN_GUIDE_H = 29        # guide height above the inner face
-CHAIN_GUIDE_C = 30        # guide's lateral damping
-CHAIN_NPT = 31            # ground points per shoe
-CHAIN_PTS = 32            # 3 x 8: ground points (x, y, z) in the shoe frame
-CHAIN_TEETH = 56
-CHAIN_TOOTH_HALF = 57     # tooth half thickness at the pin circle
-CHAIN_TOOTH_ROOT = 58     # tooth flank from this radius ...
-CHAIN_TOOTH_TIP = 59      # ... to this one
-CHAIN_PIN_R = 60
-CHAIN_PHASE = 61          # sprocket angle of a tooth gap at sprocket angle 0
-CHAIN_SPROCKET = 62       # wheel row of the sprocket
-CHAIN_REACH = 63          # broad phase: shoe centre to farthest pin
-CHAIN_SETTLE = 64         # mass-proportional damping rate while settling, 1/s
-CHAIN_WHEEL_FIRST = 65    # wheel rows this chain meets: [CHAIN_WHEEL_FIRST, +CHAIN_WHEEL_N) of Model.chain_wheels
-CHAIN_WHEEL_N = 66
-CHAIN_WIDTH = 67
-CHAIN_NSPAN = 68          # free spans whose tension is recorded
-CHAIN_SPANS = 69          # 2 x 8: each span's mid-point (x, z), hull frame
-CHAIN_RIM = 85            # sprocket rim radius for the shoes' inner face
-CHAIN_PITCH_R = 86        # sprocket pin circle radius
-CHAIN_KT = 87             # ground friction: tangential stiffness per point
-CHAIN_CT = 88             # and its damping
-CHAIN_NCOL = 89
-MAX_SPANS = 8
-MAX_GROUND_POINTS = 8
-
-# Workspace.shoe (nshoe, WS_SHOE_NCOL)
-WS_SHOE_R = 0               # 9: rotation matrix, row-major
-WS_SHOE_F = 9               # 3: force, world
-WS_SHOE_T = 12              # 3: torque, world
-WS_SHOE_BUSH = 15           # 3: force of the bushing to the next shoe, this shoe's frame
-WS_SHOE_TOOTH = 18          # 1: tooth force on the front pin
-WS_SHOE_GROUND = 19         # 1: normal force of the ground on the shoe
-WS_SHOE_WW = 20             # 3: angular velocity, world axes
-WS_SHOE_SINK = 23           # 1: soft soil: sinkage of the shoe, m
-WS_SHOE_CL = 24             # 1: damping on the shoe's own velocity this step, N s/m (integrated implicitly)
-WS_SHOE_CR = 25             # 1: and on its own angular velocity, N m s/rad
-WS_SHOE_NCOL = 26
-
 # Model.dof (3, 6): free hull DOFs in a run, while settling, and the settling damping.
 DOF_RUN = 0
 DOF_SETTLE = 1
@@ -179,17 +115,6 @@ WS_WHEEL_SINK = 27           # soft soil: sinkage under the wheel (massless), m
 WS_WHEEL_LO = 28             # segmented: hull-frame x range where shoes may meet the wheel (broad phase)
 WS_WHEEL_HI = 29
 WS_WHEEL_NCOL = 30
-
-# Workspace.samples (WS_SAMPLE_NROW, max_samples): the terrain polyline of one track plane.
-WS_SAMPLE_U = 0
-WS_SAMPLE_W = 1
-WS_SAMPLE_QX = 2              # 3: world points of the terrain query
-WS_SAMPLE_QY = 3
-WS_SAMPLE_QZ = 4
-WS_SAMPLE_QH = 5              # 3: heights and slopes there
-WS_SAMPLE_QGX = 6
-WS_SAMPLE_QGY = 7
-WS_SAMPLE_NROW = 8
 
 # Workspace.side (2, WS_SIDE_NCOL)
 WS_SIDE_VT = 0              # track speed
@@ -223,22 +148,9 @@ WS_M3_I = 2
 WS_M3_TMP = 3
 WS_M3_NROW = 4
 
-# Workspace.soil_nodes (WS_NODE_NROW, max_nodes): the massless track's bottom run on soft soil, one
-# track plane at a time (track/massless_soil.py).
-WS_NODE_W = 0               # bottom of the run, hull z
-WS_NODE_NX = 1              # 2: its unit normal (towards the wheels), hull x-z
-WS_NODE_NZ = 2
-WS_NODE_WHEEL = 3           # wheel row it lies under (arc), or the first wheel of its span; -1: none
-WS_NODE_XI = 4              # fraction along the span (0 at the first wheel), -1 on an arc
-WS_NODE_QX = 5              # 3: world point; terrain height and slopes there
-WS_NODE_QY = 6
-WS_NODE_QZ = 7
-WS_NODE_QH = 8
-WS_NODE_QGX = 9
-WS_NODE_QGY = 10
-WS_NODE_D = 11              # sinkage below the undisturbed surface, m (negative: above it)
-WS_NODE_F = 12              # vertical soil force, N
-WS_NODE_A = 13              # loaded area, m^2
-WS_NODE_JL = 14             # 2: shear displacement at the node before this step's advection
-WS_NODE_JT = 15
-WS_NODE_NROW = 16
+# What the step kernel is compiled for (sim/step.py): one entry kernel per kind, each compiling
+# only the force kernels its kind reaches. A compile-time constant, never a column.
+KIND_RIGID = 0            # massless or wheeled on rigid ground
+KIND_SOIL = 1             # massless on soft soil
+KIND_SEGMENTED = 2        # segmented chain on rigid ground
+KIND_SEGMENTED_SOIL = 3   # segmented chain on soft soil

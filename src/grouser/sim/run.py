@@ -12,9 +12,9 @@ import warnings as _warnings
 
 import numpy as np
 
-from .. import __version__
+from .._version import __version__
 from ..errors import SimulationError
-from ..model import layout as L
+from ..model import layout as L, segmented as LS
 from ..spec.scenario import Scenario
 
 SETTLE_MAX = 6.0        # s of simulated settling before giving up
@@ -33,9 +33,10 @@ def _as_scenario(scenario) -> Scenario:
 
 def build(scenario):
     from ..compiler.compile import compile_scenario
-    from ..track.registry import track_model
+    from ..track.registry import check_supported, track_model
 
     scenario = _as_scenario(scenario)
+    check_supported(scenario)
     return compile_scenario(scenario, track_model(scenario.track_model))
 
 
@@ -148,11 +149,11 @@ def _settle(b, dt):
 def _shoe_states(b):
     """(nshoe, 13) view of the shoe states in the state vector."""
     o = b.off
-    return b.state[o.shoe:o.shoe + L.SHOE_NSTATE * o.nshoe].reshape(o.nshoe, L.SHOE_NSTATE)
+    return b.state[o.shoe:o.shoe + LS.SHOE_NSTATE * o.nshoe].reshape(o.nshoe, LS.SHOE_NSTATE)
 
 
 def _shoe_velocities(b):
-    return _shoe_states(b)[:, L.SHOE_VEL:L.SHOE_VEL + 6]
+    return _shoe_states(b)[:, LS.SHOE_VEL:LS.SHOE_VEL + 6]
 
 
 def _init_shoes(b):
@@ -172,13 +173,13 @@ def _init_shoes(b):
     for centres, angles, _, _ in b.shoes:
         for c, a in zip(centres, angles):
             st = states[i]
-            st[L.SHOE_POS:L.SHOE_POS + 3] = x[0:3] + R @ np.asarray(c)
+            st[LS.SHOE_POS:LS.SHOE_POS + 3] = x[0:3] + R @ np.asarray(c)
             ca, sa = np.cos(a / 2), np.sin(a / 2)
             # q_hull * q_y(a)
             w0, x0, y0, z0 = qh
-            st[L.SHOE_QUAT:L.SHOE_QUAT + 4] = (w0 * ca - y0 * sa, x0 * ca - z0 * sa, y0 * ca + w0 * sa,
+            st[LS.SHOE_QUAT:LS.SHOE_QUAT + 4] = (w0 * ca - y0 * sa, x0 * ca - z0 * sa, y0 * ca + w0 * sa,
                                             z0 * ca + x0 * sa)
-            st[L.SHOE_VEL:] = 0.0
+            st[LS.SHOE_VEL:] = 0.0
             i += 1
 
 
@@ -201,8 +202,8 @@ def _start_shoes_rolling(b, speed):
     i = 0
     for _, _, vel, omega in b.shoes:
         for v, w in zip(vel, omega):
-            states[i, L.SHOE_VEL:L.SHOE_VEL + 3] = v_hull + speed * (R @ np.asarray(v))
-            states[i, L.SHOE_W:L.SHOE_W + 3] = (0.0, speed * w, 0.0)
+            states[i, LS.SHOE_VEL:LS.SHOE_VEL + 3] = v_hull + speed * (R @ np.asarray(v))
+            states[i, LS.SHOE_W:LS.SHOE_W + 3] = (0.0, speed * w, 0.0)
             i += 1
 
 

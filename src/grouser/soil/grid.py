@@ -41,28 +41,9 @@ from typing import NamedTuple
 import numpy as np
 
 from .._jit import njit
-from .params import SOIL_N
+from ..model.soil import SOIL_N, SOILGRID_X0, SOILGRID_Y0, SOILGRID_DX, SOILGRID_DY, SOILGRID_NCOL, SOILWIN_NX, SOILWIN_NY, SOILWIN_I0, SOILWIN_J0, SOILWIN_NCOL, SOILCELL_ZU, SOILCELL_ZS, SOILCELL_ZUN, SOILCELL_NCOL  # noqa: F401 (columns, used and re-exported)
 from .repetitive import soil_plastic_sinkage, soil_pressure
 
-# grid (SOILGRID_NCOL,) float: the lattice.
-SOILGRID_X0 = 0              # world x of global cell (0, 0)'s low corner, m
-SOILGRID_Y0 = 1
-SOILGRID_DX = 2              # cell size along x, m
-SOILGRID_DY = 3
-SOILGRID_NCOL = 4
-
-# window (SOILWIN_NCOL,) int64: which cells are held.
-SOILWIN_NX = 0
-SOILWIN_NY = 1
-SOILWIN_I0 = 2              # global index of the window's first cell along x
-SOILWIN_J0 = 3
-SOILWIN_NCOL = 4
-
-# cells (nx * ny, SOILCELL_NCOL) float: the memory.
-SOILCELL_ZU = 0              # deepest sinkage reached, m (0: virgin)
-SOILCELL_ZS = 1              # depth of the current surface below the undisturbed one, m
-SOILCELL_ZUN = 2             # z_u ** n (Bekker's exponent), m^n
-SOILCELL_NCOL = 3
 
 
 # --- lookup ------------------------------------------------------------------------------------

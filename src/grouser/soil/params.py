@@ -10,16 +10,8 @@ import math
 
 import numpy as np
 
-# soil params (SOIL_NCOL,): one soil.
-SOIL_KC = 0              # Bekker cohesive modulus k_c, N/m^(n+1)
-SOIL_KPHI = 1            # Bekker frictional modulus k_phi, N/m^(n+2)
-SOIL_N = 2               # Bekker sinkage exponent n
-SOIL_C = 3               # cohesion c, Pa
-SOIL_TANPHI = 4          # tan(phi), phi the angle of internal shearing resistance
-SOIL_K = 5               # Janosi-Hanamoto shear deformation modulus K, m
-SOIL_K0 = 6              # unloading slope at z_u = 0, N/m^3
-SOIL_AU = 7              # growth of the unloading slope with z_u, N/m^4
-SOIL_NCOL = 8
+from ..model.soil import SOIL_KC, SOIL_KPHI, SOIL_N, SOIL_C, SOIL_TANPHI, SOIL_K, SOIL_K0, SOIL_AU, SOIL_NCOL  # noqa: F401 (columns, used and re-exported)
+
 
 
 def soil_params(soil) -> np.ndarray:

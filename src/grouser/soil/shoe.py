@@ -29,9 +29,9 @@ from __future__ import annotations
 import math
 
 from .._jit import njit
-from ..model.layout import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_PTS, CHAIN_WIDTH, LAYOUT_SHOE, LAYOUT_SOIL_J, SHOE_NSTATE,
-                            WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ, WS_M3_HULL, SHOE_VEL, WS_SIDE_AREA, WS_SIDE_RESIST, WS_SIDE_SINK,
-                            WS_SIDE_TRACTION, WS_SHOE_GROUND, WS_SHOE_R, WS_SHOE_SINK, WS_SHOE_T, WS_SHOE_WW)
+from ..model.layout import (LAYOUT_SHOE, LAYOUT_SOIL_J, WS_M3_HULL, WS_SIDE_AREA, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION)
+from ..model.massless import (WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ)
+from ..model.segmented import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_PTS, CHAIN_WIDTH, SHOE_NSTATE, SHOE_VEL, WS_SHOE_GROUND, WS_SHOE_R, WS_SHOE_SINK, WS_SHOE_T, WS_SHOE_WW)
 from ..contact.shoe_point import add_force
 from ..terrain.query import heights_slopes
 from .grid import plate_force_b

@@ -1,8 +1,30 @@
-"""Build-time description of the massless track model (RobSim); its kernel is track/massless.py.
-Every wheel of the outline takes ground contact, with factitious irregularities between them and
-``planes`` track planes per track."""
-FACTITIOUS = True
-SUPPORTS = {"planar": True, "deformable": True}
+"""The massless track model (RobSim, "Real-time model for simulation of tracked vehicles"): every
+wheel of the outline meets the ground through the penetration-area law, with factitious
+irregularities between the wheels and ``planes`` track planes per track; the shoes ride in the
+hull (their weight carried, their inertia added to the hull and to the drive), the idler is held
+at its design position, and the belt's pre-tension acts on the wheels it wraps.
+
+Its kernels: forces.py (rigid ground), soil.py (soft soil). This module is its build-time
+interface (track/registry.py INTERFACE).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ...compiler.bodies import track_ring_inertia
+from ...contact.area_law import area_law_stiffness
+from ...model.layout import ROLE_ROADWHEEL
+from ...model.segmented import CHAIN_NCOL
+from ...spec.derived import belt_geometry
+
+NAME = "massless"
+CAPABILITIES = {"rigid": True, "soil": True, "planar": True}
+FACTITIOUS = True        # irregularities between wheels (RobSim section 3.1)
+HAS_SHOES = False        # the shoes are not bodies of their own
+
+
+def friction(track) -> float:
+    return track.massless.friction
 
 
 def planes(contact) -> int:
@@ -11,3 +33,111 @@ def planes(contact) -> int:
 
 def wheel_active(role: int) -> bool:
     return True
+
+
+def rolling_resistance(contact) -> float:
+    return contact.rolling_resistance
+
+
+def lump(hull, a, y, r_eff) -> float:
+    """Lump the sprocket, the held idler with its mount, the rollers and the shoes into the hull;
+    returns their spin inertia about the sprocket axle at the track's speed ratio."""
+    sp, idl, t = a.sprocket, a.idler, a.track
+    hull.add(sp.mass, (sp.position[0], y, sp.position[1]), sp.inertia)
+    hull.add(idl.mass, (idl.position[0], y, idl.position[1]), idl.inertia)
+    mount = idl.mount
+    if mount.type == "slider":
+        hull.add(mount.carrier_mass, (idl.position[0], y, idl.position[1]))
+    else:
+        hull.add(mount.mass, ((mount.pivot[0] + idl.position[0]) / 2, y,
+                              (mount.pivot[1] + idl.position[1]) / 2), mount.inertia)
+    for r in a.support_rollers:
+        hull.add(r.mass, (r.position[0], y, r.position[1]))
+    belt = belt_geometry(a)
+    shoes_mass = t.shoes * t.shoe_mass
+    cx, cz = belt["centroid"]
+    hull.add(shoes_mass, (cx, y, cz), track_ring_inertia(shoes_mass, belt["loop"]))
+    return sp.inertia[1] + idl.inertia[1] * (r_eff / idl.radius) ** 2 + shoes_mass * r_eff ** 2
+
+
+def idler_link(link, a, y, sname) -> bool:
+    """The idler is held: no link."""
+    return False
+
+
+def body_mass(sides) -> float:
+    """Mass of bodies outside the hull and the links (none: the shoes are in the hull)."""
+    return 0.0
+
+
+def parameters(gear, scenario) -> dict:
+    return {}
+
+
+def contact_stiffness(gear, ctx, si, radius, f_design):
+    """A wheel's ground contact at twice its static load, N/m, and how to name it ({wheel}, {k},
+    {m}: the wheel, the stiffness, its effective unsprung mass)."""
+    soil = ctx["soil"]
+    if soil is not None:
+        return soil.k_wheel[si], ("the {wheel} on the soil (about {k:.3g} N/m) with its {m:.3g} kg effective "
+                                  "unsprung mass: " + soil.what[si].replace("{", "{{").replace("}", "}}"))
+    kappa = gear.side_par["kappa"][si] * gear.nplane[si]
+    return area_law_stiffness(f_design, kappa, radius), CONTACT_WHAT
+
+
+CONTACT_WHAT = "the {wheel} contact (about {k:.3g} N/m at twice its static load) on its {m:.3g} kg effective unsprung mass"
+
+
+def step_limits(gear, ctx, stable_omega_dt) -> list:
+    return []
+
+
+def soften(ctx) -> str:
+    return "the soil (terrain.soil.repetitive.A_u)" if ctx["soil"] is not None else "tracks.<side>.track.massless.stiffness"
+
+
+def settle_mask(run, planar):
+    """Hull DOFs free while settling: heave and pitch (and roll in 3-D); held in x and yaw."""
+    return np.array([0, 1, 0, 0, 0, 1] if planar else [1, 1, 0, 0, 0, 1], np.int64)
+
+
+def bundle(gear, ctx, settle_time_constant) -> dict:
+    """The massless track's own arrays: the pre-tension's pull on each wheel it wraps."""
+    pulls = {}
+    for si, a in enumerate(gear.sides):
+        p = pretension_pulls(a)
+        for k in range(gear.nwheel):
+            short = gear.wheel["name"][k].split(".", 1)[1]
+            if gear.wheel["side"][k] == si and short in p:
+                pulls[k] = p[short]
+    return {"chain": np.zeros((2, CHAIN_NCOL)), "wheel_pull": pulls}
+
+
+def soil_bodies(gear, bundle) -> list:
+    """Bodies whose sinkage is recorded on soil: the road wheels."""
+    w = gear.wheel
+    return [w["name"][k] for k in range(gear.nwheel) if w["role"][k] == ROLE_ROADWHEEL]
+
+
+def pretension_pulls(a) -> dict:
+    """{wheel name: (x, z)} pull of the track's static pre-tension T (track.massless.pretension)
+    on each wheel of the design belt, T (d_i - d_{i-1}) (spec/derived.py loop_geometry): a
+    self-equilibrated set on the running gear that lifts the end road wheels at the ramps and
+    pulls the sprocket and idler in. Support rollers, lumped in the hull here, pass theirs to the
+    sprocket and the idler by the lever rule (the same force and moment on the hull)."""
+    T = a.track.massless.pretension
+    if not T:
+        return {}
+    g = belt_geometry(a)
+    names, dirs = g["names"], g["directions"]
+    out = {n: [T * (dirs[i][0] - dirs[i - 1][0]), T * (dirs[i][1] - dirs[i - 1][1])]
+           for i, n in enumerate(names)}
+    xs, xi = a.sprocket.position[0], a.idler.position[0]
+    circles = dict(zip(names, g["loop"]))
+    for n in [n for n in out if n.startswith("roller")]:
+        fx, fz = out.pop(n)
+        w = (circles[n].x - xs) / (xi - xs)
+        out["sprocket"][0] += fx
+        out["sprocket"][1] += (1.0 - w) * fz
+        out["idler"][1] += w * fz
+    return {n: tuple(v) for n, v in out.items()}

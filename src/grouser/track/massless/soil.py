@@ -39,20 +39,14 @@ from __future__ import annotations
 import math
 
 from ..._jit import njit
-from ...model.layout import (LAYOUT_MAXPLANES, LAYOUT_SOIL_J, LAYOUT_SOIL_NODES, LAYOUT_V, WS_NODE_A, WS_NODE_D, WS_NODE_F, WS_NODE_JL, WS_NODE_JT, WS_NODE_NX, WS_NODE_NZ, WS_NODE_QGX, WS_NODE_QGY, WS_NODE_QH,
-                            WS_NODE_QX, WS_NODE_QY, WS_NODE_QZ, WS_NODE_W, WS_NODE_WHEEL, WS_NODE_XI, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_NPLANE, SIDE_SOIL_U0,
-                            SIDE_START, SIDE_WIDTH, SIDE_Y, WS_V6_FHULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_PAIR,
-                            WS_WHEEL_SINK, WS_SIDE_AREA, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION, WS_SIDE_VT)
+from ...model.layout import (LAYOUT_MAXPLANES, LAYOUT_SOIL_J, LAYOUT_SOIL_NODES, LAYOUT_V, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_NPLANE, SIDE_SOIL_U0, SIDE_START, SIDE_WIDTH, SIDE_Y, WS_V6_FHULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_PAIR, WS_WHEEL_SINK, WS_SIDE_AREA, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION, WS_SIDE_VT)
+from ...model.massless import (WS_NODE_A, WS_NODE_D, WS_NODE_F, WS_NODE_JL, WS_NODE_JT, WS_NODE_NX, WS_NODE_NZ, WS_NODE_QGX, WS_NODE_QGY, WS_NODE_QH, WS_NODE_QX, WS_NODE_QY, WS_NODE_QZ, WS_NODE_W, WS_NODE_WHEEL, WS_NODE_XI)
 from ...chassis.spatial import add_point_force
 from ...soil.params import SOIL_C, SOIL_K, SOIL_TANPHI
 from ...soil.strip import strip_force
 from ...terrain.query import heights_slopes
 from .forces import _pair_lines, start_wheel_force
-from ..registry import MODELS, track_model
 
-#: Track models that press into soft soil, those whose SUPPORTS["deformable"] is set (build/soil.py
-#: refuses the others).
-SOIL_TRACK_MODELS = tuple(name for name in MODELS if track_model(name).SUPPORTS["deformable"])
 #: The run's normal is never taken flatter than this from the vertical (45 deg): the front of a
 #: sprocket is nearly vertical, where Bekker's vertical law says nothing (that is bulldozing);
 #: past it the force keeps the normal's direction and 1.41 times the pressure's vertical force.

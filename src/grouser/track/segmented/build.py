@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from ...spec.derived import belt_geometry, belt_points, loop_geometry
-from ...model import layout as L
+from ...model import layout as L, segmented as LS
 from ...compiler.bodies import Lump
 
 DESIGN_TENSION = 0.1       # of the vehicle's weight (Kim et al.: pre-tension about 10 %)
@@ -163,59 +163,59 @@ def ground_friction_spring(par, sg, npts, mu):
 def chain_row(a, par, shoes, first, sprocket_row, wheel_first, wheel_n, planar, settle_rate, mu) -> np.ndarray:
     """One row of Model.chain; ``shoes`` is design_shoes' result."""
     t, sg = a.track, a.track.segmented
-    row = np.zeros(L.CHAIN_NCOL)
-    row[L.CHAIN_FIRST] = first
-    row[L.CHAIN_N] = t.shoes
-    row[L.CHAIN_MASS] = par["mass"]
-    row[L.CHAIN_I:L.CHAIN_I + 3] = par["inertia"]
+    row = np.zeros(LS.CHAIN_NCOL)
+    row[LS.CHAIN_FIRST] = first
+    row[LS.CHAIN_N] = t.shoes
+    row[LS.CHAIN_MASS] = par["mass"]
+    row[LS.CHAIN_I:LS.CHAIN_I + 3] = par["inertia"]
     pins, chord = shoes[4], shoes[5]
     # Pins at the wrap's chord: the chain starts unstretched on the design belt and the
     # tensioner's preload then stretches it to the working tension.
-    row[L.CHAIN_HALF_PITCH] = 0.5 * chord
-    row[L.CHAIN_KB:L.CHAIN_KB + 3] = par["kb"]
-    row[L.CHAIN_CB:L.CHAIN_CB + 3] = par["cb"]
-    row[L.CHAIN_KR:L.CHAIN_KR + 3] = par["kr"]
-    row[L.CHAIN_CR:L.CHAIN_CR + 3] = par["cr"]
-    row[L.CHAIN_THETA0] = sg.zero_torque_angle
-    row[L.CHAIN_PIN_FRICTION] = sg.pin_friction
-    row[L.CHAIN_KW] = par["kw"]
-    row[L.CHAIN_CW] = par["cw"]
-    row[L.CHAIN_DMAX] = sg.full_damping_depth
-    row[L.CHAIN_GUIDE_CLEAR] = sg.guide_clearance
-    row[L.CHAIN_GUIDE_K] = par["kw"]
-    row[L.CHAIN_GUIDE_C] = par["cw"]
-    row[L.CHAIN_GUIDE_H] = sg.guide_height or GUIDE_HEIGHT * t.pitch
+    row[LS.CHAIN_HALF_PITCH] = 0.5 * chord
+    row[LS.CHAIN_KB:LS.CHAIN_KB + 3] = par["kb"]
+    row[LS.CHAIN_CB:LS.CHAIN_CB + 3] = par["cb"]
+    row[LS.CHAIN_KR:LS.CHAIN_KR + 3] = par["kr"]
+    row[LS.CHAIN_CR:LS.CHAIN_CR + 3] = par["cr"]
+    row[LS.CHAIN_THETA0] = sg.zero_torque_angle
+    row[LS.CHAIN_PIN_FRICTION] = sg.pin_friction
+    row[LS.CHAIN_KW] = par["kw"]
+    row[LS.CHAIN_CW] = par["cw"]
+    row[LS.CHAIN_DMAX] = sg.full_damping_depth
+    row[LS.CHAIN_GUIDE_CLEAR] = sg.guide_clearance
+    row[LS.CHAIN_GUIDE_K] = par["kw"]
+    row[LS.CHAIN_GUIDE_C] = par["cw"]
+    row[LS.CHAIN_GUIDE_H] = sg.guide_height or GUIDE_HEIGHT * t.pitch
     pts = ground_points(t, planar)
-    row[L.CHAIN_KG] = par["kg"] / len(pts)
-    row[L.CHAIN_CG] = par["cg"] / len(pts)
-    row[L.CHAIN_MU] = mu
-    row[L.CHAIN_KT], row[L.CHAIN_CT] = ground_friction_spring(par, sg, len(pts), mu)
-    row[L.CHAIN_NPT] = len(pts)
+    row[LS.CHAIN_KG] = par["kg"] / len(pts)
+    row[LS.CHAIN_CG] = par["cg"] / len(pts)
+    row[LS.CHAIN_MU] = mu
+    row[LS.CHAIN_KT], row[LS.CHAIN_CT] = ground_friction_spring(par, sg, len(pts), mu)
+    row[LS.CHAIN_NPT] = len(pts)
     for i, p in enumerate(pts):
-        row[L.CHAIN_PTS + 3 * i:L.CHAIN_PTS + 3 * i + 3] = p
+        row[LS.CHAIN_PTS + 3 * i:LS.CHAIN_PTS + 3 * i + 3] = p
     sp = a.sprocket
     n = sp.teeth
     pin_r = sg.pin_radius or TOOTH_PIN_RADIUS * t.pitch
     rp = pitch_radius(a)
     arc = rp * 2 * math.pi / n
-    row[L.CHAIN_TEETH] = n
-    row[L.CHAIN_TOOTH_HALF] = max(0.1 * arc, 0.5 * arc - pin_r - sg.tooth_clearance)
-    row[L.CHAIN_TOOTH_ROOT] = rp - 0.3 * t.pitch
-    row[L.CHAIN_TOOTH_TIP] = rp + 0.25 * t.pitch
-    row[L.CHAIN_PITCH_R] = rp
-    row[L.CHAIN_PIN_R] = pin_r
-    row[L.CHAIN_PHASE] = _tooth_phase(pins, sp, rp, n, chord)
-    row[L.CHAIN_SPROCKET] = sprocket_row
-    row[L.CHAIN_REACH] = 0.5 * chord + 1e-3
-    row[L.CHAIN_SETTLE] = settle_rate
-    row[L.CHAIN_WHEEL_FIRST] = wheel_first
-    row[L.CHAIN_WHEEL_N] = wheel_n
-    row[L.CHAIN_WIDTH] = t.width
-    row[L.CHAIN_RIM] = rim_radius(a)
+    row[LS.CHAIN_TEETH] = n
+    row[LS.CHAIN_TOOTH_HALF] = max(0.1 * arc, 0.5 * arc - pin_r - sg.tooth_clearance)
+    row[LS.CHAIN_TOOTH_ROOT] = rp - 0.3 * t.pitch
+    row[LS.CHAIN_TOOTH_TIP] = rp + 0.25 * t.pitch
+    row[LS.CHAIN_PITCH_R] = rp
+    row[LS.CHAIN_PIN_R] = pin_r
+    row[LS.CHAIN_PHASE] = _tooth_phase(pins, sp, rp, n, chord)
+    row[LS.CHAIN_SPROCKET] = sprocket_row
+    row[LS.CHAIN_REACH] = 0.5 * chord + 1e-3
+    row[LS.CHAIN_SETTLE] = settle_rate
+    row[LS.CHAIN_WHEEL_FIRST] = wheel_first
+    row[LS.CHAIN_WHEEL_N] = wheel_n
+    row[LS.CHAIN_WIDTH] = t.width
+    row[LS.CHAIN_RIM] = rim_radius(a)
     spans = free_spans(a)
-    row[L.CHAIN_NSPAN] = len(spans)
+    row[LS.CHAIN_NSPAN] = len(spans)
     for i, (_, (mx, mz)) in enumerate(spans):
-        row[L.CHAIN_SPANS + 2 * i:L.CHAIN_SPANS + 2 * i + 2] = (mx, mz)
+        row[LS.CHAIN_SPANS + 2 * i:LS.CHAIN_SPANS + 2 * i + 2] = (mx, mz)
     return row
 
 
@@ -232,7 +232,7 @@ def free_spans(a):
         nx, nz = g["normals"][i]
         px, pz = c.x + c.r * nx, c.z + c.r * nz
         out.append((f"{names[i]}_{names[(i + 1) % len(names)]}", (px + 0.5 * length * d[0], pz + 0.5 * length * d[1])))
-    return out[:L.MAX_SPANS]
+    return out[:LS.MAX_SPANS]
 
 
 def _tooth_phase(pins, sp, rp, n, chord):

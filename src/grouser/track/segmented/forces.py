@@ -42,15 +42,9 @@ from __future__ import annotations
 import math
 
 from ..._jit import njit
-from ...model.layout import (ROLE_ROADWHEEL, WHEEL_ROLE, CHAIN_CB, CHAIN_CG, CHAIN_CR, CHAIN_CW, CHAIN_DMAX, CHAIN_FIRST, CHAIN_GUIDE_C, CHAIN_GUIDE_CLEAR, CHAIN_GUIDE_H, CHAIN_GUIDE_K, CHAIN_HALF_PITCH,
-                            CHAIN_I, CHAIN_KB, CHAIN_KG, CHAIN_KR, CHAIN_KW, CHAIN_MASS, CHAIN_MU, CHAIN_N, CHAIN_NPT, CHAIN_PHASE, CHAIN_PIN_FRICTION,
-                            CHAIN_PIN_R, CHAIN_PTS, CHAIN_PITCH_R, CHAIN_REACH, CHAIN_RIM, CHAIN_KT, CHAIN_CT, CHAIN_SETTLE, CHAIN_SPROCKET, CHAIN_TEETH, CHAIN_THETA0,
-                            CHAIN_TOOTH_HALF, CHAIN_TOOTH_ROOT, CHAIN_TOOTH_TIP, CHAIN_WHEEL_FIRST, CHAIN_WHEEL_N, CHAIN_WIDTH, LAYOUT_DRIVE,
-                            LAYOUT_GANCHOR, LAYOUT_PLANAR, LAYOUT_SHOE, SHOE_NSTATE, WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX,
-                            WS_SAMPLE_QY, WS_SAMPLE_QZ, WS_M3_HULL, SHOE_POS, SHOE_QUAT, SHOE_VEL, SHOE_W, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_CW, WS_WHEEL_F,
-                            WS_WHEEL_FW, WS_WHEEL_HI, WS_WHEEL_LO, WS_WHEEL_LOAD, WS_WHEEL_V, WS_WHEEL_VW, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_TEETH, WS_SHOE_BUSH, WS_SHOE_F, WS_SHOE_R, WS_SHOE_T,
-                            WS_SHOE_TOOTH, WS_SHOE_GROUND, WS_SHOE_WW, WS_SHOE_CL, WS_SHOE_CR, SIDE_REFF, WS_V6_FHULL)
-from ...model.layout import LAYOUT_SOIL
+from ...model.layout import (ROLE_ROADWHEEL, WHEEL_ROLE, LAYOUT_DRIVE, LAYOUT_GANCHOR, LAYOUT_PLANAR, LAYOUT_SHOE, WS_M3_HULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_CW, WS_WHEEL_F, WS_WHEEL_FW, WS_WHEEL_HI, WS_WHEEL_LO, WS_WHEEL_LOAD, WS_WHEEL_V, WS_WHEEL_VW, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_TEETH, SIDE_REFF, WS_V6_FHULL)
+from ...model.massless import (WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ)
+from ...model.segmented import (CHAIN_CB, CHAIN_CG, CHAIN_CR, CHAIN_CW, CHAIN_DMAX, CHAIN_FIRST, CHAIN_GUIDE_C, CHAIN_GUIDE_CLEAR, CHAIN_GUIDE_H, CHAIN_GUIDE_K, CHAIN_HALF_PITCH, CHAIN_I, CHAIN_KB, CHAIN_KG, CHAIN_KR, CHAIN_KW, CHAIN_MASS, CHAIN_MU, CHAIN_N, CHAIN_NPT, CHAIN_PHASE, CHAIN_PIN_FRICTION, CHAIN_PIN_R, CHAIN_PTS, CHAIN_PITCH_R, CHAIN_REACH, CHAIN_RIM, CHAIN_KT, CHAIN_CT, CHAIN_SETTLE, CHAIN_SPROCKET, CHAIN_TEETH, CHAIN_THETA0, CHAIN_TOOTH_HALF, CHAIN_TOOTH_ROOT, CHAIN_TOOTH_TIP, CHAIN_WHEEL_FIRST, CHAIN_WHEEL_N, CHAIN_WIDTH, SHOE_NSTATE, SHOE_POS, SHOE_QUAT, SHOE_VEL, SHOE_W, WS_SHOE_BUSH, WS_SHOE_F, WS_SHOE_R, WS_SHOE_T, WS_SHOE_TOOTH, WS_SHOE_GROUND, WS_SHOE_WW, WS_SHOE_CL, WS_SHOE_CR)
 from ...contact.friction import elastic_plastic_friction
 from ...contact.shoe_point import add_force, point_velocity
 from ...soil.shoe import shoes_on_soil
@@ -563,10 +557,6 @@ def ground_contacts(model, terrain, ws, x, dt):
     # Only settling's first phase frees it along the chain (ws.mu_scale[1], sim/run.py _settle).
     R = ws.m3[WS_M3_HULL]
     for s in range(2):
-        if lay[LAYOUT_SOIL]:
-            # Soft soil instead of the rigid ground: each shoe's face a plate on the soil grid.
-            ws.side[s, WS_SIDE_NORMAL] = shoes_on_soil(model, terrain, ws, x, dt, s)
-            continue
         ch = model.chain[s]
         first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
         npt = int(ch[CHAIN_NPT])
@@ -648,8 +638,9 @@ def wheel_loads(model, ws):
 
 
 @njit(inline="always")
-def segmented_forces(model, terrain, ws, x, dt, settle):
-    """Every force on and from the shoes; wheel forces into ws.wheel[:, WS_WHEEL_F] (hull axes)."""
+def segmented_forces(model, terrain, ws, x, dt, settle, soil):
+    """Every force on and from the shoes; wheel forces into ws.wheel[:, WS_WHEEL_F] (hull axes).
+    ``soil`` is a compile-time constant (sim/step.py): the shoes on soft soil, not rigid ground."""
     shoe_kinematics(model, ws, x, settle)
     wheels_world(model, ws, x)
     if model.layout[LAYOUT_PLANAR] != 0:
@@ -658,7 +649,12 @@ def segmented_forces(model, terrain, ws, x, dt, settle):
         bushings(model, ws, x)
     wheel_contacts(model, ws, x)
     sprocket_teeth(model, ws, x)
-    ground_contacts(model, terrain, ws, x, dt)
+    if soil:
+        # Soft soil instead of the rigid ground: each shoe's face a plate on the soil grid.
+        for s in range(2):
+            ws.side[s, WS_SIDE_NORMAL] = shoes_on_soil(model, terrain, ws, x, dt, s)
+    else:
+        ground_contacts(model, terrain, ws, x, dt)
     wheel_loads(model, ws)
 
 

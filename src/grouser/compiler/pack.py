@@ -1,0 +1,129 @@
+"""Compiler stage 6, packing: the running gear's lists into the Model's arrays (model/layout.py),
+the state vector's layout into Model.layout, and the Model itself."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..model import layout as L
+from ..model.arrays import Model
+from .gear import MAX_PLANES
+
+# s: mass-proportional damping while settling, near critical for heave.
+SETTLE_TIME_CONSTANT = 0.05
+
+
+def link_rows(gear, limit):
+    """(nlink, LINK_NCOL) rows and the (time, value) rows of the hydraulic adjusters' set-points."""
+    link = gear.link
+    rows = np.zeros((gear.nlink, L.LINK_NCOL))
+    tables = []
+    for j, row in enumerate(rows):
+        row[L.LINK_TYPE] = link["type"][j]
+        row[L.LINK_PIVOT:L.LINK_PIVOT + 3] = link["pivot"][j]
+        row[L.LINK_AXIS:L.LINK_AXIS + 3] = link["axis"][j]
+        row[L.LINK_S:L.LINK_S + 6] = link["S"][j]
+        row[L.LINK_MASS] = link["mass"][j]
+        row[L.LINK_COM0:L.LINK_COM0 + 3] = link["com0"][j]
+        row[L.LINK_WHEEL0:L.LINK_WHEEL0 + 3] = link["wheel0"][j]
+        row[L.LINK_SIGN] = link["sign"][j]
+        row[L.LINK_K] = link["k"][j]
+        row[L.LINK_C] = link["c"][j]
+        row[L.LINK_PRELOAD] = link["preload"][j]
+        row[L.LINK_LO] = link["lo"][j]
+        row[L.LINK_HI] = link["hi"][j]
+        row[L.LINK_STOP_K] = limit.stop_k[j]
+        row[L.LINK_STOP_C] = limit.stop_c[j]
+        row[L.LINK_SETTLE] = limit.joint_inertia[j] / SETTLE_TIME_CONSTANT
+        row[L.LINK_KIND] = link["kind"][j]
+        row[L.LINK_TABLE] = -1
+        if link["table"][j] is not None:
+            row[L.LINK_TABLE] = len(tables)
+            row[L.LINK_TABLE_N] = len(link["table"][j])
+            # Set-point forces in joint units, like the preload.
+            tables.extend((tt, f * link["lever"][j]) for tt, f in link["table"][j])
+    return rows, (np.array(tables, float).reshape(-1, 2) if tables else np.zeros((1, 2)))
+
+
+def wheel_rows(gear):
+    w = gear.wheel
+    rows = np.zeros((gear.nwheel, L.WHEEL_NCOL))
+    for k, row in enumerate(rows):
+        row[L.WHEEL_SIDE] = w["side"][k]
+        row[L.WHEEL_ROLE] = w["role"][k]
+        row[L.WHEEL_LINK] = w["link"][k]
+        row[L.WHEEL_RADIUS] = w["radius"][k]
+        row[L.WHEEL_C0:L.WHEEL_C0 + 3] = w["c0"][k]
+        row[L.WHEEL_ACTIVE] = w["active"][k]
+    return rows
+
+
+def side_rows(gear, soil):
+    par = gear.side_par
+    rows = np.zeros((2, L.SIDE_NCOL))
+    for si, row in enumerate(rows):
+        row[L.SIDE_Y] = par["y"][si]
+        row[L.SIDE_NPLANE] = gear.nplane[si]
+        row[L.SIDE_KAPPA] = par["kappa"][si]
+        row[L.SIDE_HC] = par["hc"][si]
+        row[L.SIDE_MU] = par["mu"][si]
+        row[L.SIDE_S0] = par["s0"][si] or 1.0
+        row[L.SIDE_TAU] = par["tau"][si]
+        row[L.SIDE_RR] = par["rr"][si]
+        row[L.SIDE_REFF] = par["r_eff"][si] or 1.0
+        row[L.SIDE_J] = par["J"][si] or 1.0
+        row[L.SIDE_START] = gear.side_start[si]
+        row[L.SIDE_COUNT] = gear.side_count[si]
+        if soil is not None and si < len(gear.sides):
+            row[L.SIDE_SOIL_U0] = soil.u0[si]
+            row[L.SIDE_WIDTH] = soil.width[si]
+    return rows
+
+
+def layout_row(gear, track, st, soil):
+    lay = np.zeros(L.LAYOUT_NCOL, np.int64)
+    lay[L.LAYOUT_NLINK] = gear.nlink
+    lay[L.LAYOUT_NWHEEL] = gear.nwheel
+    lay[L.LAYOUT_Q] = st.q
+    lay[L.LAYOUT_V] = st.V
+    lay[L.LAYOUT_QD] = st.qd
+    lay[L.LAYOUT_DRIVE] = st.drive
+    lay[L.LAYOUT_CTRL] = st.ctrl
+    lay[L.LAYOUT_TIME] = st.time
+    lay[L.LAYOUT_ANCHOR] = st.anchor
+    lay[L.LAYOUT_SIZE] = st.size
+    lay[L.LAYOUT_FACTITIOUS] = int(track.FACTITIOUS)
+    lay[L.LAYOUT_MAXPLANES] = MAX_PLANES
+    lay[L.LAYOUT_MAXPATCHES] = st.max_patches
+    lay[L.LAYOUT_NSHOE] = st.nshoe
+    lay[L.LAYOUT_SHOE] = st.shoe
+    lay[L.LAYOUT_GANCHOR] = st.ganchor
+    lay[L.LAYOUT_PLANAR] = int(gear.planar)
+    lay[L.LAYOUT_SOIL] = int(soil is not None)
+    lay[L.LAYOUT_SOIL_J] = st.soil_j
+    lay[L.LAYOUT_SOIL_NODES] = st.soil_nodes
+    lay[L.LAYOUT_SOIL_MOVING] = int(soil is not None and soil.moving)
+    return lay
+
+
+def dof_rows(gear, track):
+    """Free hull DOFs in a run and while settling, and the settling damping."""
+    planar = gear.planar
+    run = np.array([0, 1, 0, 1, 0, 1] if planar else [1] * 6, np.int64)
+    settle = track.settle_mask(run, planar)
+    damping = np.concatenate([np.diag(gear.hull_I[:3, :3]), [gear.hull_mass] * 3]) / SETTLE_TIME_CONSTANT
+    return np.array([run, settle, damping], float)
+
+
+def pack(gear, track, limit, st, soil, spacing, bundle, g) -> Model:
+    """Stage 6: the Model. ``bundle`` holds the track model's own arrays (track/<model>/)."""
+    link, tables = link_rows(gear, limit)
+    wheel = wheel_rows(gear)
+    for k, pull in bundle.get("wheel_pull", {}).items():
+        wheel[k, L.WHEEL_PULL:L.WHEEL_PULL + 2] = pull
+    return Model(hull_mass=float(gear.hull_mass), hull_com=np.asarray(gear.hull_com, float), hull_I=gear.hull_I,
+                 gravity=np.array([0.0, 0.0, -g]), dof=dof_rows(gear, track), link=link,
+                 link_inertia0=np.array(gear.link["I0"], float).reshape(gear.nlink, 3, 3),
+                 wheel=wheel, side=side_rows(gear, soil), plane_offset=gear.offsets,
+                 layout=layout_row(gear, track, st, soil), sample_spacing=float(spacing),
+                 chain=bundle["chain"], tables=tables,
+                 **({} if soil is None else dict(soil=soil.params, soil_grid=soil.grid, soil_follow=soil.follow)))

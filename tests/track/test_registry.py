@@ -1,0 +1,61 @@
+"""The track-model registry: every registered model exports the whole interface, and an
+unsupported combination is a SpecError at build time."""
+import numpy as np
+import pytest
+
+import grouser
+from grouser.errors import SpecError
+from grouser.sim.run import build
+from grouser.track import registry
+
+
+@pytest.mark.parametrize("name", registry.MODELS)
+def test_every_model_exports_the_interface(name):
+    pkg = registry.track_model(name)
+    missing = [n for n in registry.INTERFACE if not hasattr(pkg, n)]
+    assert not missing, f"{name} lacks {missing}"
+    assert pkg.NAME == name
+    assert set(pkg.CAPABILITIES) == set(registry.CAPABILITY_KEYS)
+    assert all(isinstance(v, bool) for v in pkg.CAPABILITIES.values())
+
+
+def test_unknown_model_is_a_spec_error_naming_the_allowed():
+    with pytest.raises(SpecError) as e:
+        registry.track_model("tank")
+    assert "massless" in str(e.value) and "track_model" in str(e.value)
+
+
+def test_wheeled_on_soil_is_refused_at_build_naming_the_models_that_can():
+    sc = grouser.load_scenario("m113_sand", track_model="wheeled")
+    with pytest.raises(SpecError) as e:
+        build(sc)
+    msg = str(e.value)
+    assert "terrain.soil" in msg and "massless" in msg and "segmented" in msg
+
+
+@pytest.mark.parametrize("name", registry.MODELS)
+def test_each_model_builds_the_m113_with_its_own_arrays(name):
+    """The same vehicle file builds on every rung; only the segmented model has a chain row and
+    the idler link, only the massless model pulls on the wheels with the belt's pre-tension."""
+    from grouser.model import layout as L, segmented as LS
+
+    b = build(grouser.load_scenario("m113_flat", track_model=name, step=1e-4))
+    has_chain = b.model.chain[:, LS.CHAIN_N].sum() > 0
+    assert has_chain == registry.track_model(name).HAS_SHOES
+    nroadwheel_links = 2 * 5
+    assert b.model.layout[L.LAYOUT_NLINK] == nroadwheel_links + (2 if has_chain else 0)
+    assert b.model.layout[L.LAYOUT_FACTITIOUS] == (name == "massless")
+
+
+def test_only_the_massless_track_pulls_on_its_wheels_with_the_pretension():
+    from grouser.model import layout as L
+
+    T = {"vehicle.tracks.left.track.massless.pretension": 2e4,
+         "vehicle.tracks.right.track.massless.pretension": 2e4}
+    pulls = {}
+    for name in ("wheeled", "massless", "segmented"):
+        b = build(grouser.load_scenario("m113_flat", track_model=name, step=1e-4, overrides=T))
+        pulls[name] = np.abs(b.model.wheel[:, L.WHEEL_PULL:L.WHEEL_PULL + 2]).max()
+    # The belt's pull on a wheel is T |d_out - d_in|: of the order of T at the end wheels.
+    assert 0.1 * 2e4 < pulls["massless"] < 2 * 2e4
+    assert pulls["wheeled"] == 0.0 and pulls["segmented"] == 0.0
