@@ -17,7 +17,7 @@ import pytest
 import grouser
 from grouser.sim.recorder import channel_layout
 from grouser.sim.run import _place, build
-from grouser.sim.step import run_steps
+from grouser.sim.step import step_kernel
 
 from ._energy import energy_parts, energy_series
 from ._vehicles import G, symmetric
@@ -52,8 +52,8 @@ def _drop(step, wide_travel=False):
     X = np.empty((n + 1, x.size))
     X[0] = x
     for i in range(n):
-        status, *_ = run_steps(b.model, b.terrain, b.inputs, b.workspace, x, step, 1, 1 << 30, 0, out,
-                               poses, False)
+        status, *_ = step_kernel(b.model)(b.model, b.terrain, b.inputs, b.workspace, x, step, 1, 1 << 30, 0, out,
+                                          poses, False)
         assert status == 0
         X[i + 1] = x
     E = energy_series(b, X, G)

@@ -10,30 +10,10 @@ from __future__ import annotations
 import math
 
 from .._jit import njit
-from ..model.layout import (LAYOUT_CTRL, LAYOUT_DRIVE, LAYOUT_TIME, LAYOUT_V, WS_M3_HULL, SIDE_J, SIDE_REFF, SIDE_RR, SIDE_Y, WS_SIDE_NORMAL,
-                            WS_SIDE_OMEGA_PREV, WS_SIDE_PULL, WS_SIDE_TORQUE, WS_SIDE_VT)
+from ..tables import profile_value
+from ..model.layout import (LAYOUT_CTRL, LAYOUT_DRIVE, LAYOUT_TIME, LAYOUT_V, WS_M3_HULL, SIDE_J, SIDE_REFF, SIDE_RR, SIDE_Y, WS_SIDE_NORMAL, WS_SIDE_OMEGA_PREV, WS_SIDE_PULL, WS_SIDE_TORQUE, WS_SIDE_VT)
 
 NONE, SPEED, TORQUE, SPEED_CONTROL = 0, 1, 2, 3
-
-
-@njit
-def profile_value(t_tab, v_tab, n, t):
-    """Linear interpolation in a (time, value) table, held constant beyond its ends."""
-    if n == 1 or t <= t_tab[0]:
-        return v_tab[0]
-    if t >= t_tab[n - 1]:
-        return v_tab[n - 1]
-    lo, hi = 0, n - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if t_tab[mid] <= t:
-            lo = mid
-        else:
-            hi = mid
-    span = t_tab[hi] - t_tab[lo]
-    if span <= 0.0:
-        return v_tab[hi]
-    return v_tab[lo] + (v_tab[hi] - v_tab[lo]) * (t - t_tab[lo]) / span
 
 
 @njit

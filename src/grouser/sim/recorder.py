@@ -11,14 +11,12 @@ import math
 
 from .._jit import njit
 from ..chassis.rotation import matrix_to_euler
-from ..model.layout import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_NSPAN, CHAIN_SPANS, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q,
-                            LAYOUT_QD, LAYOUT_SHOE, LAYOUT_TIME, LAYOUT_V, WS_LINK_C, WS_LINK_QDD, WS_LINK_WHEEL, LINK_C, LINK_K, LINK_KIND, LINK_KIND_IDLER,
-                            LINK_PIVOT, LINK_PRELOAD, LINK_S, LINK_SIGN, LINK_TABLE, LINK_TABLE_N, LINK_TYPE, LINK_WHEEL0,
-                            SHOE_NSTATE, WS_M3_HULL, SIDE_Y, WS_V6_AHULL, WS_V6_T1, WS_V6_T2, WHEEL_LINK, WHEEL_SIDE, WS_WHEEL_C, WS_WHEEL_LOAD,
-                            WS_SIDE_NORMAL, WS_SIDE_TEETH, WS_SIDE_TORQUE, WS_SIDE_VT, WS_SHOE_BUSH, WS_SHOE_GROUND, WS_SHOE_R)
-from ..model.layout import (LAYOUT_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_WHEEL_SINK, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION,
-                            WS_SHOE_SINK)
-from .drive import forward_speed, profile_value
+from ..model.layout import (LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_SHOE, LAYOUT_V, WS_LINK_C, WS_LINK_QDD, WS_LINK_WHEEL, LINK_KIND, LINK_KIND_IDLER, LINK_PIVOT, LINK_S, LINK_SIGN, LINK_TYPE, LINK_WHEEL0, WS_M3_HULL, SIDE_Y, WS_V6_AHULL, WS_V6_T1, WS_V6_T2, WHEEL_LINK, WHEEL_SIDE, WS_WHEEL_C, WS_WHEEL_LOAD, WS_SIDE_NORMAL, WS_SIDE_TEETH, WS_SIDE_TORQUE, WS_SIDE_VT)
+from ..model.segmented import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_NSPAN, CHAIN_SPANS, SHOE_NSTATE, WS_SHOE_BUSH, WS_SHOE_GROUND, WS_SHOE_R)
+from ..model.layout import (KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_WHEEL_SINK, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION)
+from ..model.segmented import WS_SHOE_SINK
+from ..chassis.suspension import tensioner_force
+from .drive import forward_speed
 
 SLIP_MIN_SPEED = 0.1   # m/s of track speed below which slip is reported as 0 (0/0 at rest)
 
@@ -84,8 +82,10 @@ def _point_accel(A, V, px, py, pz):
     return (ax + V[1] * vz - V[2] * vy, ay + V[2] * vx - V[0] * vz, az + V[0] * vy - V[1] * vx)
 
 
-@njit
-def record(model, ws, x, row, poses):
+@njit(inline="always")
+def record(model, ws, x, row, poses, kind):
+    """One row of every channel (channel_layout's order) and the bodies' poses. ``kind`` is the
+    step's compile-time track kind (model/layout.py KIND_*)."""
     lay = model.layout
     R = ws.m3[WS_M3_HULL]
     V = x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6]
@@ -159,9 +159,9 @@ def record(model, ws, x, row, poses):
         poses[0, m] = x[m]
     for m in range(4):
         poses[0, 3 + m] = x[3 + m]
-    if lay[LAYOUT_NSHOE] > 0:
+    if kind == KIND_SEGMENTED or kind == KIND_SEGMENTED_SOIL:
         _record_chain(model, ws, x, row, i, poses, 1 + model.wheel.shape[0])
-    if lay[LAYOUT_SOIL]:
+    if kind == KIND_SOIL or kind == KIND_SEGMENTED_SOIL:
         _record_soil(model, ws, row)
 
 
@@ -202,7 +202,6 @@ def _record_chain(model, ws, x, row, i, poses, p0):
     R = ws.m3[WS_M3_HULL]
     zs = ws.shoe
     nl = lay[LAYOUT_NLINK]
-    t = x[lay[LAYOUT_TIME]]
     for s in range(2):
         ch = model.chain[s]
         first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
@@ -213,16 +212,7 @@ def _record_chain(model, ws, x, row, i, poses, p0):
         for j in range(nl):
             lk = model.link[j]
             if lk[LINK_KIND] == LINK_KIND_IDLER and int(model.wheel[_link_wheel(model, j), WHEEL_SIDE]) == s:
-                lift = lk[LINK_SIGN] * x[lay[LAYOUT_Q] + j]
-                rate = lk[LINK_SIGN] * x[lay[LAYOUT_QD] + j]
-                f_ten = lk[LINK_PRELOAD] + lk[LINK_K] * lift + lk[LINK_C] * rate
-                first_t = int(lk[LINK_TABLE])
-                if first_t >= 0:
-                    nt = int(lk[LINK_TABLE_N])
-                    f_ten += profile_value(model.tables[first_t:first_t + nt, 0],
-                                           model.tables[first_t:first_t + nt, 1], nt, t)
-                lever = _lever(model, j)
-                f_ten /= lever
+                f_ten = tensioner_force(model, x, j, _lever(model, j))
         row[i] = f_ten
         row[i + 1] = ws.side[s, WS_SIDE_TEETH]
         i += 2

@@ -10,9 +10,7 @@ undamped system keeps its energy bounded rather than gaining it. Nothing here al
 from __future__ import annotations
 
 from .._jit import njit
-from ..model.layout import (DOF_DAMP, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F,
-                            WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, LINK_SIGN, LINK_TABLE, LINK_TABLE_N,
-                            WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WHEEL_C0, WHEEL_LINK, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING)
+from ..model.layout import (KIND_RIGID, KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, DOF_DAMP, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F, WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WHEEL_C0, WHEEL_LINK, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING)
 from ..chassis.dynamics import articulated_accelerations, update_link_inertias
 from ..chassis.rotation import quat_integrate, quat_to_matrix
 from ..chassis.spatial import add_point_force
@@ -21,7 +19,7 @@ from ..soil.grid import grid_follow
 from ..track.massless.forces import massless_forces
 from ..track.massless.soil import massless_soil_forces
 from ..track.segmented.forces import integrate_shoes, segmented_forces
-from .drive import drive_speeds, drive_torques, profile_value
+from .drive import drive_speeds, drive_torques
 from .recorder import record
 
 OK, DIVERGED = 0, 1
@@ -104,15 +102,7 @@ def running_gear_forces(model, ws, x, settle):
             add_point_force(f_hull, cx, cy, cz, fx, fy, fz)
     q = x[lay[LAYOUT_Q]:lay[LAYOUT_Q] + nl]
     qd = x[lay[LAYOUT_QD]:lay[LAYOUT_QD] + nl]
-    suspension_forces(model.link, wl, q, qd)
-    t = x[lay[LAYOUT_TIME]]
-    for j in range(nl):
-        # Hydraulic tension adjusters: the set-point force from its table, pushing the idler out.
-        first = int(model.link[j, LINK_TABLE])
-        if first >= 0:
-            n = int(model.link[j, LINK_TABLE_N])
-            f_set = profile_value(model.tables[first:first + n, 0], model.tables[first:first + n, 1], n, t)
-            wl[j, WS_LINK_TAU] -= model.link[j, LINK_SIGN] * f_set
+    suspension_forces(model.link, wl, q, qd, x[lay[LAYOUT_TIME]], model.tables)
     if settle:
         # Dynamic relaxation towards static equilibrium: mass-proportional damping on every DOF.
         ov = lay[LAYOUT_V]
@@ -123,7 +113,7 @@ def running_gear_forces(model, ws, x, settle):
 
 
 @njit(inline="always")
-def integrate(model, ws, x, dt, mask):
+def integrate(model, ws, x, dt, mask, shoes):
     """Semi-implicit Euler: v += a dt, then q += v dt with the new v; quaternion on the group.
     Returns the first diverging shoe (integrate_shoes), else -1."""
     lay = model.layout
@@ -146,7 +136,7 @@ def integrate(model, ws, x, dt, mask):
     od = lay[LAYOUT_DRIVE]
     for s in range(2):
         x[od + s] += x[od + 2 + s] * dt
-    bad = integrate_shoes(model, ws, x, dt) if lay[LAYOUT_NSHOE] > 0 else -1
+    bad = integrate_shoes(model, ws, x, dt) if shoes else -1
     x[lay[LAYOUT_TIME]] += dt
     return bad
 
@@ -167,9 +157,11 @@ def _diverged(model, x, bad_shoe):
     return -2
 
 
-@njit
-def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle):
+@njit(inline="always")
+def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle, kind):
     """Advance ``nsteps`` steps of ``dt``; record every ``rec_every`` steps into out[rec_index...].
+    ``kind`` (model/layout.py KIND_*) is a constant of each entry kernel below, so the branches
+    it does not take are pruned and their kernels never compiled.
 
     Returns (status, steps_done, next_rec_index, body) with body -1 for the hull, a link index,
     or nlink + a shoe index.
@@ -179,16 +171,19 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
     mask = model.dof[DOF_SETTLE] if settle else model.dof[DOF_RUN]
     ws.mu_scale[0] = 0.0 if settle else 1.0
     f_hull = ws.v6[WS_V6_FHULL]
+    shoes = kind == KIND_SEGMENTED or kind == KIND_SEGMENTED_SOIL
     for n in range(nsteps):
         for i in range(6):
             f_hull[i] = 0.0
         kinematics(model, ws, x)
         drive_speeds(model, inputs, ws, x, settle)
-        if lay[LAYOUT_SOIL]:
+        if kind == KIND_SOIL or kind == KIND_SEGMENTED_SOIL:
             soil_window(model, ws, x)
-        if lay[LAYOUT_NSHOE] > 0:
-            segmented_forces(model, terrain, ws, x, dt, settle)
-        elif lay[LAYOUT_SOIL]:
+        if kind == KIND_SEGMENTED:
+            segmented_forces(model, terrain, ws, x, dt, settle, False)
+        elif kind == KIND_SEGMENTED_SOIL:
+            segmented_forces(model, terrain, ws, x, dt, settle, True)
+        elif kind == KIND_SOIL:
             massless_soil_forces(model, terrain, ws, x, dt)
         else:
             massless_forces(model, terrain, ws, x, dt)
@@ -197,9 +192,9 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
                                   x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6], x[lay[LAYOUT_QD]:lay[LAYOUT_QD] + nl], mask)
         drive_torques(model, inputs, ws, x, dt, settle)
         if (ws.counter[0] % rec_every) == 0 and rec_index < out.shape[0]:
-            record(model, ws, x, out[rec_index], poses[rec_index])
+            record(model, ws, x, out[rec_index], poses[rec_index], kind)
             rec_index += 1
-        bad_shoe = integrate(model, ws, x, dt, mask)
+        bad_shoe = integrate(model, ws, x, dt, mask, shoes)
         ws.counter[0] += 1
         bad = _diverged(model, x, bad_shoe)
         if bad > -2:
@@ -207,8 +202,50 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
     return OK, nsteps, rec_index, -2
 
 
+# Entry kernels for callers in Python, one per kind. Kernels run without reference counting and
+# must only be called from other kernels; these, with it, own the arrays Python passes in.
 @njit(alloc=True)
+def run_steps_rigid(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle):
+    return run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle,
+                     KIND_RIGID)
+
+
+@njit(alloc=True)
+def run_steps_soil(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle):
+    return run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle,
+                     KIND_SOIL)
+
+
+@njit(alloc=True)
+def run_steps_segmented(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle):
+    return run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle,
+                     KIND_SEGMENTED)
+
+
+@njit(alloc=True)
+def run_steps_segmented_soil(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses,
+                             settle):
+    return run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle,
+                     KIND_SEGMENTED_SOIL)
+
+
+def kind_of(model) -> int:
+    """The KIND_* a Model steps with."""
+    lay = model.layout
+    shoes, soil = lay[LAYOUT_NSHOE] > 0, lay[LAYOUT_SOIL] != 0
+    return (KIND_SEGMENTED_SOIL if soil else KIND_SEGMENTED) if shoes else (KIND_SOIL if soil else KIND_RIGID)
+
+
+ENTRIES = {KIND_RIGID: run_steps_rigid, KIND_SOIL: run_steps_soil, KIND_SEGMENTED: run_steps_segmented,
+           KIND_SEGMENTED_SOIL: run_steps_segmented_soil}
+
+
+def step_kernel(model):
+    """The entry kernel for ``model``: call it as run_steps_entry is called, without the lookup."""
+    return ENTRIES[kind_of(model)]
+
+
 def run_steps_entry(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle):
-    """run_steps for callers in Python. Kernels run without reference counting and must only be
-    called from other kernels; this entry point, with it, owns the arrays Python passes in."""
-    return run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle)
+    """run_steps from Python, through the entry kernel of the model's kind."""
+    return step_kernel(model)(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses,
+                              settle)
