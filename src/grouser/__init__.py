@@ -13,7 +13,7 @@ from __future__ import annotations
 from .errors import GrouserError, SimulationError, SpecError
 from .spec.io import load_scenario, load_vehicle
 
-__version__ = "0.1.0"
+from ._version import __version__
 
 __all__ = [
     "GrouserError",

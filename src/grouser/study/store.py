@@ -213,7 +213,7 @@ def write_h5(path, data: StudyData) -> Path:
     """Write ``data`` to ``path`` atomically (layout in the module docstring)."""
     import h5py
 
-    from .. import __version__
+    from .._version import __version__
 
     text = h5py.string_dtype()
     rows = data.stat_rows()
