@@ -15,12 +15,38 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
 from pathlib import Path
 
 
-# Packages no kernel reads: editing them must not throw the compiled kernels away.
-_NOT_KERNELS = ("spec", "compiler", "study", "analysis", "results", "report", "library", "cli.py", "bench.py",
-                "__init__.py")
+_IMPORT = re.compile(r"^\s*from (\.*)([\w.]*) import ([\w, ()]+)", re.M)
+
+
+def _kernel_sources(root: Path) -> list[Path]:
+    """The files kernels can reach: every module that defines one (an @njit function) and, again
+    and again, the grouser modules those import from (constants numba folds, such as the
+    model/ columns). Editing anything else (the compiler, the CLI, specs, reports) keeps the
+    compiled kernels."""
+    texts = {f: f.read_text() for f in root.rglob("*.py")}
+    todo = [f for f, t in texts.items() if re.search(r"^\s*@njit", t, re.M)]
+    seen = set(todo)
+    while todo:
+        f = todo.pop()
+        pkg = f.parent if f.name != "__init__.py" else f.parent
+        for dots, mod, names in _IMPORT.findall(texts[f]):
+            if not dots:
+                continue
+            base = pkg
+            for _ in range(len(dots) - 1):
+                base = base.parent
+            target = base.joinpath(*mod.split(".")) if mod else base
+            cands = [target.with_suffix(".py"), target / "__init__.py"]
+            cands += [target / (n.strip(" ()") + ".py") for n in names.split(",")]
+            for c in cands:
+                if c in texts and c not in seen:
+                    seen.add(c)
+                    todo.append(c)
+    return sorted(seen)
 
 
 def _cache_dir() -> str:
@@ -29,10 +55,7 @@ def _cache_dir() -> str:
     # file the kernels can reach makes a stale kernel impossible at the cost of one recompile.
     root = Path(__file__).parent
     h = hashlib.sha1()
-    for f in sorted(root.rglob("*.py")):
-        rel = f.relative_to(root).parts
-        if rel[0] in _NOT_KERNELS:
-            continue
+    for f in _kernel_sources(root):
         h.update(str(f.relative_to(root)).encode())
         h.update(f.read_bytes())
     base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")

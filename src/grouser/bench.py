@@ -6,7 +6,8 @@ after the first process), then ``repeats`` times in full. Reported per case (DES
 ``us_per_step``; ``cpu_rtf`` the same from the stepping thread's CPU time (what it costs with a
 core to itself, when the machine is shared) and ``load`` the 1-minute load average; ``setup_time`` (build, placing and settling) is reported beside it since it is
 paid once per run whatever the duration. ``cold_start`` runs a case in a fresh process with an
-empty kernel cache: the first-run cost a new user sees, compilation included.
+empty kernel cache (the first-run cost a new user sees, compilation included) and then a second
+time on that cache (loading the kernels only), each with its wall and CPU time.
 """
 from __future__ import annotations
 
@@ -105,23 +106,34 @@ def run_case(name: str, repeats: int = 5) -> dict:
         setups.append(total - r.stats["run_wall_time"])
         steps = r.stats["steps"]
     wall = statistics.median(walls)
-    sim_time = steps * sc.step
+    dt = r.meta["step"]
+    sim_time = steps * dt
     terrain = sc.terrain.type + (f" class {sc.terrain.road_class}" if sc.terrain.type == "iso8608" else "")
     return {"case": name, "vehicle": sc.vehicle.name, "track_model": sc.track_model, "terrain": terrain,
-            "dt": sc.step, "sim_time": sim_time, "wall_time": wall, "rtf": wall / sim_time,
+            "dt": dt, "sim_time": sim_time, "wall_time": wall, "rtf": wall / sim_time,
             "us_per_step": 1e6 * wall / steps, "setup_time": statistics.median(setups),
             "cpu_rtf": statistics.median(cpus) / sim_time, "load": os.getloadavg()[0],
             "repeats": len(walls), **({"diverged": diverged} if diverged else {})}
 
 
-def cold_start(name: str) -> float:
-    """Seconds for a fresh process with an empty kernel cache to import grouser and run ``name``."""
-    code = ("import time; t0 = time.perf_counter(); import grouser.bench as b; from grouser.sim.run "
-            f"import simulate; simulate(b._scenario({name!r})); print(time.perf_counter() - t0)")
+def cold_start(name: str) -> dict:
+    """A new user's first run of case ``name`` and their second: two fresh processes on one empty
+    kernel cache. Each reports its wall and CPU time to import grouser and run the case, and the
+    stepping's share; the first includes compiling the kernels the case reaches, the second
+    only loading them."""
+    code = ("import time, resource, json; t0 = time.perf_counter(); import grouser.bench as b; "
+            "from grouser.sim.run import simulate; r = simulate(b._scenario({name!r})); "
+            "ru = resource.getrusage(resource.RUSAGE_SELF); "
+            "print(json.dumps([time.perf_counter() - t0, ru.ru_utime + ru.ru_stime, r.stats['run_wall_time']]))")
+    out = {}
     with tempfile.TemporaryDirectory() as cache:
         env = {**os.environ, "NUMBA_CACHE_DIR": cache}
-        out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
-    return float(out.stdout.strip().splitlines()[-1])
+        for run in ("cold", "warm"):
+            p = subprocess.run([sys.executable, "-c", code.format(name=name)], env=env, capture_output=True,
+                               text=True, check=True)
+            wall, cpu, stepping = json.loads(p.stdout.strip().splitlines()[-1])
+            out.update({f"{run}_start": wall, f"{run}_start_cpu": cpu, f"{run}_start_stepping": stepping})
+    return out
 
 
 def run_bench(cases: list[str] | None = None, repeats: int = 5, cold: bool = False) -> list[dict]:
@@ -133,7 +145,7 @@ def run_bench(cases: list[str] | None = None, repeats: int = 5, cold: bool = Fal
     for n in names:
         row = run_case(n, repeats)
         if cold:
-            row["cold_start"] = cold_start(n)
+            row.update(cold_start(n))
         rows.append(row)
     return rows
 

@@ -250,7 +250,8 @@ def animate(result: Annotated[Path, typer.Argument(help="result.h5 or a run dire
 _BENCH_COLUMNS = (("case", "case", "{}"), ("vehicle", "vehicle", "{}"), ("track_model", "model", "{}"),
                   ("terrain", "terrain", "{}"), ("dt", "dt", "{:.3g}"), ("sim_time", "sim", "{:.3g}"),
                   ("wall_time", "wall", "{:.3g}"), ("rtf", "rtf", "{:.3g}"), ("us_per_step", "µs/step", "{:.3g}"),
-                  ("setup_time", "setup", "{:.2g}"), ("cold_start", "cold", "{:.3g}"))
+                  ("setup_time", "setup", "{:.2g}"), ("cold_start", "cold", "{:.3g}"),
+                  ("warm_start", "2nd", "{:.3g}"))
 
 
 @_command()
@@ -261,7 +262,9 @@ def bench(case: Annotated[Optional[list[str]], typer.Argument(help="cases to run
     """Time the benchmark cases; rtf = wall_time / sim_time (below 1: faster than real time).
 
     wall is the stepping's wall time after JIT warm-up (median); setup (build, placing on the
-    ground, settling) is paid once per run; cold is a fresh process compiling everything."""
+    ground, settling) is paid once per run; with --cold, cold is a new user's first run (a fresh
+    process compiling the kernels the case reaches) and 2nd their second (loading them), each the
+    whole process: import, build, settle and stepping."""
     from .bench import run_bench
 
     rows = run_bench(case or None, repeats=repeats, cold=cold)

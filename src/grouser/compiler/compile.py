@@ -21,7 +21,7 @@ from .inputs import driver_inputs
 from .pack import SETTLE_TIME_CONSTANT, pack
 from .soil import build_soil, node_count, soil_stiffness
 from .state import state_layout
-from .steplimit import STABLE_OMEGA_DT, check_step, step_limit  # noqa: F401 (STABLE_OMEGA_DT re-exported)
+from .steplimit import STABLE_OMEGA_DT, resolve_step, step_limit  # noqa: F401 (STABLE_OMEGA_DT re-exported)
 
 
 @dataclass
@@ -36,6 +36,8 @@ class Built:
     link_of_body: list
     body_geometry: dict
     dt_max: float
+    dt: float                     # the step the run takes (scenario.step, or the one auto chose)
+    step_note: str                # which step and why
     shoes: list = None            # segmented: per side (centres, angles, vel, omega) in the design
     ground_depth: float = 0.0     # wheel rim to ground contact (shoe thickness + grouser)
     chain_names: list = None      # segmented: per side (side, shoes, span names) for the channels
@@ -64,7 +66,7 @@ def compile_scenario(scenario, track) -> Built:
     ctx = track.parameters(gear, scenario)                                      # 2. the track model's own
     ctx["soil"] = soil_stiffness(scenario, sides, gear.weight)                  #    and the soil's stiffness
     limit = step_limit(gear, track, ctx)                                        # 3. step limit
-    check_step(scenario.step, limit, track.soften(ctx))
+    dt, step_note = resolve_step(scenario.step, scenario.output_step, limit, track.soften(ctx))
     spacing, max_samples = sampling(gear, track, ctx)                           # 4. terrain sampling
     soil = build_soil(scenario, sides, _outline_circles(gear), planar, spacing)  #    and the soil grid
     soil_nodes = node_count(soil, spacing) if soil is not None and not track.HAS_SHOES else 0
@@ -84,6 +86,7 @@ def compile_scenario(scenario, track) -> Built:
     return Built(model=model, inputs=driver_inputs(scenario), terrain=terrain, workspace=workspace,
                  state=x, wheel_names=list(wheel["name"]), link_names=list(zip(link["name"], link["coord_unit"], link["accel"])),
                  link_of_body=list(wheel["link"]), body_geometry=bodies, dt_max=float(limit.dt_max),
+                 dt=float(dt), step_note=step_note,
                  shoes=bundle.get("shoes"), chain_names=bundle.get("chain_names"),
                  idler_lift=bundle.get("idler_lift"), ground_depth=bundle.get("ground_depth", 0.0),
                  soil_names=None if soil is None else track.soil_bodies(gear, bundle))

@@ -22,6 +22,8 @@ from .bodies import joint_inertia, lever2
 # undamped oscillator; contact damping and the stiffening at twice the static load, where omega
 # is evaluated, take the rest of the margin.
 STABLE_OMEGA_DT = 1.5
+#: ``step: auto`` takes at most this fraction of the stable step.
+AUTO_FRACTION = 0.9
 
 
 @dataclass
@@ -82,6 +84,18 @@ def _rigid_wheels(gear, track, f_design) -> list:
     return [(STABLE_OMEGA_DT / omega,
              f"the ground contacts of the {len(rigid)} road wheels fixed to the hull (about "
              f"{k_contact:.3g} N/m each at twice the static load) on the {gear.total_mass:.3g} kg vehicle")]
+
+
+def resolve_step(step, output_step: float, limit: StepLimit, soften: str) -> tuple[float, str]:
+    """The step a run takes and why: ``auto`` is the largest step at most AUTO_FRACTION of the
+    limit that divides output_step into whole steps; a number is checked against the limit."""
+    if step == "auto":
+        n = math.ceil(output_step / (AUTO_FRACTION * limit.dt_max) - 1e-9)
+        dt = output_step / n
+        return dt, (f"auto: output_step / {n}, at most {AUTO_FRACTION:g} of the stable step "
+                    f"{limit.dt_max:.3g} s set by {limit.stiffest}")
+    check_step(step, limit, soften)
+    return step, f"as set (the stable step is {limit.dt_max:.3g} s, set by {limit.stiffest})"
 
 
 def check_step(step: float, limit: StepLimit, soften: str) -> None:

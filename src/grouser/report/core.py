@@ -165,7 +165,8 @@ def _warm_up(scenario) -> None:
     key = (scenario.track_model, scenario.terrain.soil is not None)
     if key in _WARMED:
         return
-    short = scenario.model_copy(update={"duration": 20 * scenario.step, "output_step": scenario.step,
+    step = scenario.output_step if scenario.step == "auto" else scenario.step
+    short = scenario.model_copy(update={"duration": 20 * step, "output_step": step,
                                         "initial": Initial(settle=False, drop_height=0.0)})
     try:
         grouser.simulate(short)

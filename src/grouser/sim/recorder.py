@@ -85,7 +85,18 @@ def _point_accel(A, V, px, py, pz):
 @njit(inline="always")
 def record(model, ws, x, row, poses, kind):
     """One row of every channel (channel_layout's order) and the bodies' poses. ``kind`` is the
-    step's compile-time track kind (model/layout.py KIND_*)."""
+    step's compile-time track kind (model/layout.py KIND_*): the chain's and the soil's channels
+    are compiled only into the kinds that have them."""
+    i = _record_common(model, ws, x, row, poses)
+    if kind == KIND_SEGMENTED or kind == KIND_SEGMENTED_SOIL:
+        _record_chain(model, ws, x, row, i, poses, 1 + model.wheel.shape[0])
+    if kind == KIND_SOIL or kind == KIND_SEGMENTED_SOIL:
+        _record_soil(model, ws, row)
+
+
+@njit
+def _record_common(model, ws, x, row, poses):
+    """The channels of every model: chassis, sides, wheels, links; returns the next column."""
     lay = model.layout
     R = ws.m3[WS_M3_HULL]
     V = x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6]
@@ -159,10 +170,7 @@ def record(model, ws, x, row, poses, kind):
         poses[0, m] = x[m]
     for m in range(4):
         poses[0, 3 + m] = x[3 + m]
-    if kind == KIND_SEGMENTED or kind == KIND_SEGMENTED_SOIL:
-        _record_chain(model, ws, x, row, i, poses, 1 + model.wheel.shape[0])
-    if kind == KIND_SOIL or kind == KIND_SEGMENTED_SOIL:
-        _record_soil(model, ws, row)
+    return i
 
 
 @njit

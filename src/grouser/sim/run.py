@@ -231,7 +231,7 @@ def simulate(scenario, progress=None):
     wall0 = _time.perf_counter()
     b = build(scenario)
     o, x = b.off, b.state
-    dt = scenario.step
+    dt = b.dt
     _place(b, scenario)
     _init_shoes(b)
     settle_time = _settle(b, dt) if scenario.initial.settle else 0.0
@@ -329,7 +329,7 @@ def _result(b, scenario, layout, out, poses, out_dt, steps, dt, run_wall, wall, 
              # CPU time of the stepping thread: what the stepping costs when it has the core to
              # itself, whatever else the machine runs.
              "run_cpu_time": run_cpu, "cpu_us_per_step": 1e6 * run_cpu / max(steps, 1)}
-    meta = {"grouser": __version__, "track_model": scenario.track_model, "step": dt,
+    meta = {"grouser": __version__, "track_model": scenario.track_model, "step": dt, "step_note": b.step_note,
             "output_step": out_dt, "vehicle": scenario.vehicle.name, "scenario": scenario.name,
             "created": _time.strftime("%Y-%m-%dT%H:%M:%S%z"), "planar": scenario.planar}
     ground = _ground(b, data)

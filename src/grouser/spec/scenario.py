@@ -30,7 +30,10 @@ class Scenario(Spec):
     terrain: Terrain = Plane()
     driver: Driver = NoDriver()
     duration: Annotated[Time, Field(gt=0)] = 10.0
-    step: Annotated[Time, Field(gt=0)] = 0.002
+    step: Literal["auto"] | Annotated[Time, Field(gt=0)] = Field(
+        "auto", description="integration step, s, or auto: the largest step that divides output_step "
+                            "into whole steps and is at most 0.9 of the build's stable step for the "
+                            "chosen track model (the run prints which step it took and what limits it)")
     output_step: Annotated[Time, Field(gt=0)] = 0.01
     initial: Initial = Initial()
     planar: bool = Field(False, description="restrict to the x-z plane (seed 000 half-vehicle)")
@@ -40,7 +43,7 @@ class Scenario(Spec):
     @classmethod
     def _step_within_duration(cls, v, info):
         duration = info.data.get("duration")
-        if duration is not None and v > duration:
+        if v != "auto" and duration is not None and v > duration:
             raise ValueError(f"step ({v} s) is longer than duration ({duration} s)")
         return v
 
@@ -48,6 +51,6 @@ class Scenario(Spec):
     @classmethod
     def _output_not_finer_than_step(cls, v, info):
         step = info.data.get("step")
-        if step is not None and v < step:
+        if step is not None and step != "auto" and v < step:
             raise ValueError(f"output_step ({v} s) must not be smaller than step ({step} s)")
         return v

@@ -90,7 +90,12 @@ def plan_study(study: Study, base_dir: Path | None = None) -> StudyPlan:
 
 
 def output_times(scenario) -> np.ndarray:
-    """The times a run of ``scenario`` records, s (as sim/run.py lays them out)."""
+    """The times a run of ``scenario`` records, s (as sim/run.py lays them out). With ``step:
+    auto`` the step divides output_step (compiler/steplimit.py resolve_step), so the records fall
+    on whole output steps."""
+    if scenario.step == "auto":
+        n = int(round(scenario.duration / scenario.output_step))
+        return np.arange(n + 1) * scenario.output_step
     every = max(1, int(round(scenario.output_step / scenario.step)))
     nsteps = int(round(scenario.duration / scenario.step))
     return np.arange(nsteps // every + 1) * (every * scenario.step)
