@@ -14,8 +14,8 @@ from __future__ import annotations
 
 from .result import Envelope, StudyResult, load_study_result
 from .runner import run_study
-from .plan import StudyPlan, plan_study
-from .spec import Study, load_study
+from .plan import StudyPlan, load_study, plan_study
+from .spec import Study
 
 __all__ = ["Envelope", "Study", "StudyResult", "load_study", "load_study_result", "plan_study",
            "plot_envelopes", "run_study", "StudyPlan"]

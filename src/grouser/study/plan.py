@@ -18,9 +18,11 @@ from typing import Any
 
 import numpy as np
 import yaml
+from pydantic import ValidationError
 
 from ..errors import SpecError
-from ..spec.io import _absolutize_files, _split_path, load_scenario, scenario_dict, set_path, vehicle_dict
+from ..spec.io import (_absolutize_files, _read_yaml, _resolve, _split_path, load_scenario, scenario_dict, set_path,
+                       validation_to_spec_error, vehicle_dict)
 from .spec import Parameter, Study
 
 
@@ -148,3 +150,22 @@ def _base_value(resolved: dict, base: dict, path: str, spec: Parameter, override
         raise SpecError(where, None, exc.allowed) from None
     return node
 
+
+def load_study(ref, overrides: dict | None = None) -> Study:
+    """A Study from a YAML path or a library name (``grouser list studies``), with ``overrides``
+    (dotted paths, ``design.samples``) applied; checked against its base scenario. Raises
+    SpecError naming the field, e.g. ``parameters.vehicle.hull.mas: no such field``."""
+    path = _resolve(str(ref), "studies", "study", None)
+    data = _read_yaml(path, "study")
+    text = path.read_text()
+    for k, v in (overrides or {}).items():
+        set_path(data, k, v)
+        text = None
+    try:
+        study = Study.model_validate(data)
+    except ValidationError as exc:
+        raise validation_to_spec_error(exc, data=data) from None
+    study._base_dir = path.parent
+    study._text = text
+    study._plan = plan_study(study, study._base_dir)
+    return study

@@ -31,7 +31,8 @@ from ..errors import GrouserError, SpecError
 from .design import make_design
 from .reduce import reduce_scalar
 from .result import StudyResult
-from .spec import Scalar, Study, load_study
+from .plan import load_study
+from .spec import Scalar, Study
 from .store import STATUS, StudyStore
 
 # Seconds between rewrites of the HDF5 file while a study runs (the sample files keep it safe

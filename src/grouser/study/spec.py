@@ -25,12 +25,12 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import BeforeValidator, Field, PrivateAttr, ValidationError, field_validator, model_validator
+from pydantic import BeforeValidator, Field, PrivateAttr, field_validator, model_validator
 
 from ..analysis.fatigue import SNCurve
 from ..errors import SpecError
 from ..spec.base import Spec
-from ..spec.io import _read_yaml, _resolve, _split_path, set_path, validation_to_spec_error
+from ..spec.io import _split_path
 from ..spec.units import Time
 
 
@@ -204,29 +204,8 @@ class Study(Spec):
         return self
 
     def plan(self):
-        """The study resolved against its base scenario (plan.StudyPlan, cached); raises SpecError."""
+        """The study resolved against its base scenario (plan.StudyPlan), as load_study made it."""
         if self._plan is None:
-            from .plan import plan_study
-
-            self._plan = plan_study(self, self._base_dir)
+            raise SpecError("study", self.name, "a study read with grouser.study.load_study (which "
+                            "resolves it against its scenario), or resolved with plan_study")
         return self._plan
-
-
-def load_study(ref, overrides: dict | None = None) -> Study:
-    """A Study from a YAML path or a library name (``grouser list studies``), with ``overrides``
-    (dotted paths, ``design.samples``) applied; checked against its base scenario. Raises
-    SpecError naming the field, e.g. ``parameters.vehicle.hull.mas: no such field``."""
-    path = _resolve(str(ref), "studies", "study", None)
-    data = _read_yaml(path, "study")
-    text = path.read_text()
-    for k, v in (overrides or {}).items():
-        set_path(data, k, v)
-        text = None
-    try:
-        study = Study.model_validate(data)
-    except ValidationError as exc:
-        raise validation_to_spec_error(exc, data=data) from None
-    study._base_dir = path.parent
-    study._text = text
-    study.plan()
-    return study
