@@ -108,6 +108,8 @@ def _simulate_to(scenario, out_dir: Path):
                 errors.print(f"[yellow]what was computed up to then is saved in {out_dir}[/]", soft_wrap=True)
             raise
     paths = write_run_dir(result, out_dir)
+    # The channels again as Parquet, for pandas/polars/Arrow users (CSV stays for spreadsheets).
+    paths["parquet"] = result.to_parquet(Path(out_dir) / "channels.parquet")
     _print_summary(result, paths)
     return result
 
@@ -146,7 +148,8 @@ def run(scenario: Annotated[str, typer.Argument(help="scenario YAML file or libr
         track_model: Annotated[Optional[str], typer.Option("--track-model", help="wheeled | massless | segmented")] = None,
         t_end: Annotated[Optional[str], typer.Option("--t-end", help="duration, e.g. 5 or '5 s'")] = None,
         dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '1 ms'")] = None):
-    """Run SCENARIO; write DIR/result.h5, DIR/channels.csv (time first) and DIR/summary.json."""
+    """Run SCENARIO; write DIR/result.h5, DIR/channels.csv (time first), DIR/channels.parquet
+    and DIR/summary.json."""
     import grouser
     from .spec.io import parse_assignment
 

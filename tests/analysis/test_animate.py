@@ -1,4 +1,5 @@
-"""Side/top animation: frame count, frame size and timing, what is drawn, and bad input."""
+"""Side/top animation in the hull's frame: real-time playback (frame count and delay), the
+heading-frame projection in a pivot turn, turning wheels, every shoe drawn, MP4, bad input."""
 import importlib
 
 import numpy as np
@@ -8,6 +9,7 @@ from PIL import Image
 from grouser.analysis import animate
 from grouser.errors import SpecError
 from grouser.results import Result
+from grouser.results.frames import to_world
 from grouser.results.synthetic import synthetic_result
 
 anim = importlib.import_module("grouser.analysis.animate")
@@ -15,7 +17,13 @@ anim = importlib.import_module("grouser.analysis.animate")
 
 @pytest.fixture(scope="module")
 def res():
-    return synthetic_result(duration=2.0, output_step=0.02)  # 101 samples
+    return synthetic_result(duration=1.0, output_step=0.02)  # 51 samples
+
+
+@pytest.fixture(scope="module")
+def pivot():
+    # Turning on the spot at up to 1 rad/s: the hull turns through ~130 deg in 3 s.
+    return synthetic_result(duration=3.0, output_step=0.02, speed=0.0, yaw_rate=1.0, tau=0.5)
 
 
 def _frames(path):
@@ -24,19 +32,133 @@ def _frames(path):
         return im.n_frames, im.size, im.info["duration"], first
 
 
-@pytest.mark.parametrize("max_frames, expected", [(25, 25), (500, 101)])
-def test_frame_count(res, tmp_path, max_frames, expected):
-    out = animate(res, tmp_path / "a.gif", fps=10, max_frames=max_frames)
-    n, size, duration, first = _frames(out)
-    # At most max_frames frames, never more than the samples; 8 x 6.4 in at 80 dpi; 1000 / fps ms.
-    assert (n, size, duration) == (expected, (640, 512), 100)
+@pytest.mark.parametrize("speed, fps", [(1.0, 20), (2.0, 20), (1.0, 10)])
+def test_playback_is_real_time_times_speed(res, tmp_path, speed, fps):
+    out = animate(res, tmp_path / "a.gif", fps=fps, speed=speed)
+    n, size, delay_ms, first = _frames(out)
+    # (n - 1) frame delays on screen span duration / speed: 1 s of run in 1 s at speed 1.
+    assert (n - 1) * delay_ms / 1000 == pytest.approx(res.duration / speed, abs=1e-9)
+    assert delay_ms == 1000 / fps and size == (640, 512)
+    # Not blank: the hull's green covers thousands of pixels, and the frame is far from uniform.
     hull = np.abs(first.astype(int) - [0x8F, 0xA3, 0x7A]).max(axis=2) <= 12
-    # The hull (4.85 m x 1.8 m side, 4.85 m x 2.7 m top) covers thousands of pixels at ~66 px/m.
-    assert hull.sum() > 5_000
+    assert hull.sum() > 5_000 and first.std() > 20
     assert [p.name for p in tmp_path.iterdir()] == ["a.gif"]
 
 
-def test_needs_a_hull(tmp_path):
+def test_frame_plan_slows_the_rate_then_speeds_up_playback():
+    times, delay, fps, speed = anim.frame_plan(10.0, fps=20, speed=1.0, max_frames=300)
+    assert (len(times), delay, fps, speed) == (201, 0.05, 20, 1.0)
+    # 60 s at 20 frames/s would be 1201 frames: 10 frames/s still needs 601 > 300, so the
+    # playback speeds up to 60 s / (299 x 0.1 s) = 2.007x and the frames span the whole run.
+    times, delay, fps, speed = anim.frame_plan(60.0, fps=20, speed=1.0, max_frames=300)
+    assert (len(times), delay, fps) == (300, 0.1, 10)
+    assert speed == pytest.approx(60.0 / 29.9) and times[-1] == pytest.approx(60.0)
+    with pytest.raises(SpecError, match="speed"):
+        anim.frame_plan(1.0, speed=0.0)
+
+
+def test_the_title_says_the_playback_speed(res, tmp_path, monkeypatch):
+    titles = []
+    real = anim.Figure.suptitle
+    monkeypatch.setattr(anim.Figure, "suptitle", lambda self, t, **kw: titles.append(t) or real(self, t, **kw))
+    animate(res, tmp_path / "a.gif", speed=2.0, fps=10)
+    animate(res, tmp_path / "b.gif", fps=10)
+    assert "playback 2x real time" in titles[0] and "playback real time (1x)" in titles[1]
+
+
+def test_pivot_turn_keeps_the_running_gear_on_the_hull(pivot):
+    idx = np.arange(len(pivot))
+    geo = anim.geometry(pivot, "chassis", idx)
+    assert np.degrees(geo["yaw"][-1]) > 120
+    hull_u = np.array([[h[:, 0].min(), h[:, 0].max()] for h in geo["side_hull"]])
+    outside, slide = -np.inf, 0.0
+    for w in geo["wheels"]:
+        u = w["centre"][:, 0]
+        # How far a rim pokes out of the hull's outline (m; < 0: inside), and how far the wheel
+        # moves along the view.
+        outside = max(outside, float(np.max(np.maximum(hull_u[:, 0] - (u - w["radius"]),
+                                                        (u + w["radius"]) - hull_u[:, 1]))))
+        slide = max(slide, float(np.ptp(u)))
+    # In the heading frame every rim stays inside the hull's outline and a wheel moves along the
+    # view only by the hull's pitching (+-0.03 rad at ~1 m from the box centre's height: < 5 cm);
+    # projected on world x (the old view) it slid by metres as the hull turned.
+    assert outside < -0.1 and slide < 0.05
+    centre = anim.heading_frame(pivot, "chassis", idx)[0]
+    world_u = pivot.poses["left.sprocket"][:, 0] - centre[:, 0]
+    assert np.ptp(world_u) > 1.0
+
+
+def test_extents_hold_every_body(pivot):
+    geo = anim.geometry(pivot, "chassis", np.arange(len(pivot)))
+    s, t = geo["side_box"], geo["top_box"]
+    for outline in geo["side_hull"]:
+        assert s[0] < outline[:, 0].min() and outline[:, 0].max() < s[1]
+        assert s[2] < outline[:, 1].min() and outline[:, 1].max() < s[3]
+    for outline in geo["top_hull"]:
+        assert t[0] < outline[:, 0].min() and outline[:, 0].max() < t[1]
+        assert t[2] < outline[:, 1].min() and outline[:, 1].max() < t[3]
+
+
+def test_wheels_turn_with_the_track(res):
+    idx = np.arange(len(res))
+    geo = anim.geometry(res, "chassis", idx)
+    wheel = next(w for w in geo["wheels"] if w["name"] == "right.roadwheel3")
+    # Rolling on the belt: the spin is the track's travel over the radius, trapezoid rule.
+    v = res["right.track.speed"]
+    travel = np.sum(0.5 * (v[1:] + v[:-1]) * np.diff(res.time))
+    spin = geo["tilt"] - wheel["angle"]
+    turned = spin[-1] - spin[0]
+    assert turned == pytest.approx(travel / 0.305, rel=1e-9)
+    assert turned > np.pi  # visibly turns: more than half a revolution in 1 s
+    # The hull's pitch in the view: nose down (pitch > 0) tilts its x axis below the horizontal.
+    np.testing.assert_allclose(geo["tilt"], -res["chassis.pitch"], atol=1e-9)
+
+
+def _with_shoes(result, n=40):
+    """``result`` plus a chain of n shoes per side, fixed in the hull frame around an oval."""
+    s = np.linspace(0, 2 * np.pi, n, endpoint=False)
+    poses = dict(result.poses)
+    chassis = result.poses["chassis"]
+    for side, y in (("left", 1.0795), ("right", -1.0795)):
+        for k, a in enumerate(s):
+            p = to_world(chassis, np.array([[-2.0 + 2.1 * np.cos(a), y, 0.05 + 0.3 * np.sin(a)]]))[:, 0, :]
+            poses[f"{side}.shoe{k + 1}"] = np.column_stack([p, chassis[:, 3:]])
+    scenario = {"vehicle": {"left": {"track": {"pitch": 0.15, "width": 0.38}},
+                            "right": {"track": {"pitch": 0.15, "width": 0.38}}}}
+    return Result(result.time, result.data, result.units, poses, result.bodies, scenario, result.meta,
+                  result.stats)
+
+
+def test_every_shoe_is_drawn(res, tmp_path):
+    chain = _with_shoes(res)
+    geo = anim.geometry(chain, "chassis", np.array([0, 25]))
+    # Side view: the 40 near (right) shoes; top view: both sides' 80, each a 4-corner plate.
+    assert geo["shoe_side"].shape == (2, 40, 4, 2) and geo["shoe_top"].shape == (2, 80, 4, 2)
+    top = geo["shoe_top"][0]
+    lengths = np.linalg.norm(top[:, 1] - top[:, 0], axis=1)
+    widths = np.linalg.norm(top[:, 2] - top[:, 1], axis=1)
+    np.testing.assert_allclose(widths, 0.38, atol=1e-9)
+    np.testing.assert_allclose(lengths[np.abs(lengths - 0.92 * 0.15) < 1e-6], 0.92 * 0.15)
+    assert geo["track_side"] == [] and geo["tracks"] == []  # no smooth outline instead
+    n, _, _, first = _frames(animate(chain, tmp_path / "c.gif"))
+    shoe = np.abs(first.astype(int) - [0x3A, 0x3A, 0x3A]).max(axis=2) <= 8
+    assert n == 21 and shoe.sum() > 1_000
+
+
+def test_mp4(res, tmp_path):
+    imageio = pytest.importorskip("imageio.v3")
+    pytest.importorskip("imageio_ffmpeg")
+    out = animate(res, tmp_path / "a.mp4", fps=20)
+    frames = imageio.imread(out, index=None)
+    meta = imageio.immeta(out, plugin="FFMPEG") if hasattr(imageio, "immeta") else {}
+    assert frames.shape == (21, 512, 640, 3) and frames.std() > 20
+    if "fps" in meta:
+        assert meta["fps"] == pytest.approx(20)
+
+
+def test_bad_suffix_and_needs_a_hull(res, tmp_path):
+    with pytest.raises(SpecError, match=".gif"):
+        animate(res, tmp_path / "a.avi")
     r = Result(np.arange(3.0), {"chassis.pos.x": np.zeros(3)})
     with pytest.raises(SpecError, match="hull"):
         animate(r, tmp_path / "a.gif")
@@ -49,9 +171,10 @@ def test_convex_hull_of_a_square_with_inner_points():
 
 
 def test_track_rectangles_span_the_wheels(res):
-    geo = anim._geometry(res, "chassis", np.array([0]))
-    left = geo["tracks"][0][0] + geo["cam_top"][0]
+    geo = anim.geometry(res, "chassis", np.array([0]))
+    left = geo["tracks"][0][0]
     # At t = 0 the hull is at the origin with zero yaw: the left track runs from the idler's rear
-    # (-3.95 - 0.255) to the sprocket's front (0 + 0.2605), centred on y = 1.0795, 0.181 m wide.
-    np.testing.assert_allclose(sorted(set(np.round(left[:, 0], 9))), [-4.205, 0.2605], atol=1e-6)
+    # (-3.95 - 0.255) to the sprocket's front (0 + 0.2605), centred on y = 1.0795, 0.181 m wide;
+    # the heading frame's origin is the hull box's centre (-1.975, 0).
+    np.testing.assert_allclose(sorted(set(np.round(left[:, 0], 9))), np.array([-4.205, 0.2605]) + 1.975, atol=1e-6)
     np.testing.assert_allclose(sorted(set(np.round(left[:, 1], 9))), [1.0795 - 0.0905, 1.0795 + 0.0905], atol=1e-6)

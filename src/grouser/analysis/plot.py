@@ -1,4 +1,5 @@
-"""Time-history plots of a Result: chosen channels grouped by unit, and the overview dashboard.
+"""Time-history plots of a Result: chosen channels in panels by unit and channel family, the
+overview dashboard (wheel loads as heat maps) and the sinkage map of a run on soft soil.
 
 Figures are made with matplotlib's object API (``matplotlib.figure.Figure``, rendered by Agg), not
 pyplot: nothing global is touched, no window opens, and plotting works on a headless machine.
@@ -10,9 +11,11 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..results.channels import expand, group_by_unit, group_label, label
+from ..errors import SpecError
+from ..results.channels import expand
 from ..results.io import atomic_path
 from ..results.result import Result
+from .labels import axis_label, display_unit, quantity, relabel
 
 DPI = 100
 # Legends with more entries than this go outside the axes.
@@ -26,12 +29,77 @@ def save_figure(fig: Figure, out, fmt: str) -> Path:
     return Path(out)
 
 
-def draw_channels(ax, result: Result, names: list[str], scale: float = 1.0, ylabel: str | None = None):
-    """Plot ``names`` against time on ``ax`` (values times ``scale``), with legend and labels."""
+#: Ways ``plot_channels`` splits channels into panels (``--panels``), besides an explicit grouping.
+PANELS = ("group", "unit", "channel")
+
+
+def channel_group(name: str) -> str:
+    """The family a channel belongs to, for panels: its name without the side, the numbers of
+    repeated parts and an axis letter. ``left.roadwheel3.load`` -> ``roadwheel.load``,
+    ``chassis.pos.z`` -> ``chassis.pos``, ``right.tensioner.travel`` -> ``tensioner.travel``."""
+    parts = name.split(".")
+    if parts[0] in ("left", "right") and len(parts) > 1:
+        parts = parts[1:]
+    if parts[-1] in ("x", "y", "z") and len(parts) > 1:
+        parts = parts[:-1]
+    return ".".join(p.rstrip("0123456789") or p for p in parts)
+
+
+def split_panels(result: Result, names: list[str], panels: str = "group") -> list[list[str]]:
+    """``names`` split into panels, in the order their first channel appears. ``panels``: 'group'
+    (one panel per unit and channel family: metres of hull height apart from metres of tensioner
+    travel), 'unit' (one per unit), 'channel' (one each), or an explicit grouping, panels
+    separated by ';' and channels or globs within a panel by ',' (``'chassis.pos.*;*.travel'``;
+    then ``names`` adds panels by group for channels not named there). A panel mixing units is a
+    SpecError."""
+    if panels == "channel":
+        return [[n] for n in names]
+    if panels in ("group", "unit"):
+        out: dict = {}
+        for n in names:
+            key = result.units[n] if panels == "unit" else (result.units[n], channel_group(n))
+            out.setdefault(key, []).append(n)
+        return list(out.values())
+    chosen = [expand([p.strip() for p in panel.split(",") if p.strip()], result.channels)
+              for panel in panels.split(";") if panel.strip()]
+    if not chosen:
+        raise SpecError("panels", panels, f"one of {', '.join(PANELS)}, or 'a,b;c' (panels split by ';')")
+    for members in chosen:
+        units = sorted({result.units[n] for n in members})
+        if len(units) > 1:
+            raise SpecError("panels", panels, f"one unit per panel; {', '.join(members)} mix {', '.join(units)}")
+    named = {n for members in chosen for n in members}
+    return chosen + split_panels(result, [n for n in names if n not in named], "group")
+
+
+def panel_label(names: list[str], unit: str, what: str | None = None) -> str:
+    """The y label of a panel of ``names`` in ``unit`` (the unit shown): ``what`` if given, else
+    the one channel's name, or the names' common dotted suffix, or what the unit measures."""
+    if what is None:
+        if len(names) == 1:
+            what = names[0]
+        else:
+            split = [n.split(".") for n in names]
+            common: list[str] = []
+            for parts in zip(*(reversed(p) for p in split)):
+                if len(set(parts)) != 1:
+                    break
+                common.insert(0, parts[0])
+            what = ".".join(common) or quantity(unit)
+    return axis_label(what, unit)
+
+
+def draw_channels(ax, result: Result, names: list[str], scale: float | None = None, ylabel: str | None = None):
+    """Plot ``names`` against time on ``ax``, with legend and labels. Values are shown in the
+    unit ``labels.display_unit`` picks (degrees for radians, kN for large forces) unless ``scale``
+    is given (then ``ylabel`` should say the unit)."""
+    unit = result.units[names[0]] if names else ""
+    shown = unit
+    if scale is None:
+        scale, shown = display_unit(unit, np.concatenate([result[n] for n in names]) if names else None)
     for n in names:
         ax.plot(result.time, result[n] * scale, label=n, linewidth=1.2)
-    unit = result.units[names[0]] if names else ""
-    ax.set_ylabel(ylabel if ylabel is not None else group_label(names, unit))
+    ax.set_ylabel(relabel(ylabel) if ylabel is not None else panel_label(names, shown))
     ax.grid(True, alpha=0.3)
     if len(names) > _LEGEND_INSIDE:
         # Many curves fill the axes: the legend goes beside them, where it hides nothing.
@@ -41,17 +109,20 @@ def draw_channels(ax, result: Result, names: list[str], scale: float = 1.0, ylab
         ax.legend(loc="best", fontsize="small")
 
 
-def plot_channels(result: Result, channels, out_png, title: str | None = None) -> Path:
-    """One subplot per unit among ``channels`` (names or globs such as ``left.roadwheel*.pos.z``),
-    time on the shared x axis. Returns the path written. Unknown channels raise KeyError."""
-    names = expand([channels] if isinstance(channels, str) else channels, result.channels)
-    groups = group_by_unit(names, result.units)
+def plot_channels(result: Result, channels, out_png, title: str | None = None, panels: str = "group") -> Path:
+    """Channels (names or globs such as ``left.roadwheel*.pos.z``) against time on a shared time
+    axis, split into panels by ``panels`` (``split_panels``: 'group', 'unit', 'channel' or an
+    explicit 'a,b;c'). Returns the path written. Unknown channels raise KeyError."""
+    names = expand([channels] if isinstance(channels, str) else list(channels or []), result.channels)
+    groups = split_panels(result, names, panels)
+    if not groups:
+        raise SpecError("channels", None, "no channels to plot: name channels or globs, or --panels 'a,b;c'")
     fig = Figure(figsize=(10, 0.9 + 2.4 * len(groups)), layout="constrained")
     axes = fig.subplots(len(groups), 1, sharex=True, squeeze=False)[:, 0]
-    for ax, (unit, members) in zip(axes, groups.items()):
+    for ax, members in zip(axes, groups):
         draw_channels(ax, result, members)
-    axes[-1].set_xlabel(label("time", "s"))
-    fig.suptitle(title or _run_title(result))
+    axes[-1].set_xlabel(axis_label("time", "s"))
+    fig.suptitle(title or run_title(result))
     return save_figure(fig, out_png, "png")
 
 
@@ -60,20 +131,24 @@ def plot_channels(result: Result, channels, out_png, title: str | None = None) -
 _OVERVIEW = (
     [("speed: hull and tracks", ["chassis.vel.x", "*.track.speed"], 1.0, "speed [m/s]")],
     [("pitch and roll", ["chassis.pitch", "chassis.roll"], 180 / np.pi, "angle [deg]")],
-    [("vertical acceleration", ["chassis.acc.z"], 1.0, None)],
-    [("road wheel loads, left", ["left.roadwheel*.load"], 1e-3, "load [kN]")],
+    [("vertical acceleration", ["chassis.acc.z"], 1.0, "acceleration [m/s^2]")],
     [("sprocket torques", ["*.sprocket.torque"], 1e-3, "torque [kN m]")],
-    [("slip", ["*.slip"], 1.0, None)],
+    [("slip", ["*.slip"], 1.0, "slip [1]")],
     [("tensioner forces", ["*.tensioner.force"], 1e-3, "force [kN]"),
-     ("sprocket speeds", ["*.sprocket.speed"], 1.0, None)],
+     ("sprocket speeds", ["*.sprocket.speed"], 1.0, "angular speed [rad/s]")],
 )
+_LOADS = "roadwheel*.load"
 
 
 def plot_overview(result: Result, out_png) -> Path:
-    """The demo dashboard: hull and track speeds, pitch/roll, vertical acceleration, left road
-    wheel loads, sprocket torques, slip, tensioner forces (or sprocket speeds) and the path."""
-    fig = Figure(figsize=(13, 11), layout="constrained")
-    axes = fig.subplots(4, 2).ravel()
+    """The demo dashboard: hull and track speeds, pitch/roll, vertical acceleration, sprocket
+    torques, slip, tensioner forces (or sprocket speeds), the path, and the road wheel loads of
+    each side as a heat map (wheel by time, kN) rather than overlaid curves."""
+    fig = Figure(figsize=(13, 12), layout="constrained")
+    grid = fig.add_gridspec(5, 2, height_ratios=[1, 1, 1, 1, 1.2])
+    axes = [fig.add_subplot(grid[r, c]) for r in range(3) for c in range(2)]
+    loads = [fig.add_subplot(grid[3, 0]), fig.add_subplot(grid[3, 1])]
+    path_ax = fig.add_subplot(grid[4, :])
     for ax, choices in zip(axes, _OVERVIEW):
         for title, patterns, scale, ylabel in choices:
             names = expand(patterns, result.channels, strict=False)
@@ -84,10 +159,39 @@ def plot_overview(result: Result, out_png) -> Path:
             draw_channels(ax, result, names, scale, ylabel)
         else:
             _not_recorded(ax, patterns)
-        ax.set_xlabel(label("time", "s"))
-    _draw_path(axes[-1], result)
-    fig.suptitle(_run_title(result))
+        ax.set_xlabel(axis_label("time", "s"))
+    draw_wheel_loads(fig, loads, result)
+    _draw_path(path_ax, result)
+    fig.suptitle(run_title(result))
     return save_figure(fig, out_png, "png")
+
+
+def draw_wheel_loads(fig, axes, result: Result) -> None:
+    """Road wheel loads as heat maps, one per side on ``axes`` (two axes): wheel (front to rear)
+    by time, colour the load in kN on one shared scale. Five overlaid curves are unreadable;
+    a heat map shows which wheel carries what, when, at a glance."""
+    sides = [(s, expand([f"{s}.{_LOADS}"], result.channels, strict=False)) for s in ("left", "right")]
+    sides = [(s, n) for s, n in sides if n]
+    if not sides:
+        for ax in axes:
+            ax.set_title("road wheel loads", fontsize="medium")
+            _not_recorded(ax, [_LOADS])
+        return
+    factor, unit = display_unit("N")
+    top = max(float(np.nanmax(result[n])) for _, names in sides for n in names) * factor
+    t = result.time
+    dt = (t[1] - t[0]) if t.size > 1 else 1.0
+    for ax, (side, names) in zip(axes, sides):
+        loads = np.array([result[n] for n in names]) * factor
+        im = ax.imshow(loads, aspect="auto", origin="upper", cmap="magma", vmin=0.0, vmax=max(top, 1e-9),
+                       extent=(t[0] - dt / 2, t[-1] + dt / 2, len(names) + 0.5, 0.5), interpolation="nearest")
+        ax.set_yticks(range(1, len(names) + 1), [n.split(".")[1].replace("roadwheel", "") for n in names])
+        ax.set_ylabel("road wheel (front first)")
+        ax.set_xlabel(axis_label("time", "s"))
+        ax.set_title(f"road wheel loads, {side}", fontsize="medium")
+        fig.colorbar(im, ax=ax, label=axis_label("load", unit), pad=0.01)
+    for ax in axes[len(sides):]:
+        ax.set_visible(False)
 
 
 def plot_sinkage_map(result: Result, out_png, title: str | None = None) -> Path:
@@ -117,7 +221,7 @@ def plot_sinkage_map(result: Result, out_png, title: str | None = None) -> Path:
         ax.set_xlim(extent[0], extent[1])
         ax.set_ylim(extent[2], extent[3])
     axes[-1].set_xlabel("x [m]")
-    fig.suptitle(title or f"sinkage map · {_run_title(result)}")
+    fig.suptitle(title or f"sinkage map · {run_title(result)}")
     return save_figure(fig, out_png, "png")
 
 
@@ -145,7 +249,7 @@ def _not_recorded(ax, patterns) -> None:
             ha="center", va="center", color="0.4")
 
 
-def _run_title(result: Result) -> str:
+def run_title(result: Result) -> str:
     """'m113 · massless · 10 s simulated in 0.12 s (rtf 0.012)' from meta and stats."""
     parts = [str(result.meta[k]) for k in ("vehicle", "track_model") if result.meta.get(k)]
     wall, rtf = result.stats.get("wall_time"), result.stats.get("rtf")

@@ -19,7 +19,7 @@ import numpy as np
 
 from ..errors import SpecError
 from ..soil import closed_form
-from ..soil.grid import SOILCELL_ZS, SOILCELL_ZU, SoilGrid, fixed_grid, moving_grid
+from ..soil.grid import SOILCELL_ZS, SOILCELL_ZU, SOILGRID_DX, SOILGRID_DY, SOILGRID_X0, SOILGRID_Y0, SOILWIN_I0, SOILWIN_J0, SoilGrid, fixed_grid, moving_grid
 from ..soil.params import soil_params
 from ..model import layout as L
 
@@ -138,11 +138,65 @@ def node_count(soil: SoilBuild, spacing: float) -> int:
     return max(int(math.ceil((a - b) / spacing)) + 1 for a, b in zip(soil.u0, soil.u1))
 
 
-def soil_map(workspace, model) -> dict | None:
+class SinkageHarvest:
+    """The sinkage map of the whole path: a moving window forgets the cells it leaves behind (a
+    cell re-entering it is virgin soil again), so the run loop hands the window to ``take``
+    between kernel chunks, often enough that no pressed cell leaves unseen (sim/run.py), and
+    this keeps every cell seen, on the grid's global cell indices, growing as the window moves.
+
+    A cell keeps the values of its latest visit unless an earlier visit pressed it deeper
+    (larger z_u): within a visit z_u only grows, and a cell the window left and took back is
+    reset to virgin, which must not erase the rut it had."""
+
+    def __init__(self):
+        self.i0 = self.j0 = 0               # global index of the map's first cell
+        self.z_u = self.z_s = None          # (nx, ny) m
+
+    def take(self, workspace, model) -> None:
+        """Merge the window's cells now into the map."""
+        if model.layout[L.LAYOUT_SOIL] == 0:
+            return
+        g = SoilGrid(model.soil_grid, workspace.soil_window, workspace.soil_cells)
+        z_u, z_s = g._field(SOILCELL_ZU), g._field(SOILCELL_ZS)
+        i0, j0 = int(g.window[SOILWIN_I0]), int(g.window[SOILWIN_J0])
+        nx, ny = z_u.shape
+        if self.z_u is None:
+            self.i0, self.j0, self.z_u, self.z_s = i0, j0, z_u.copy(), z_s.copy()
+            return
+        # Grow the map to cover the window: whole cells, virgin (0) where never seen.
+        lo_i, lo_j = min(self.i0, i0), min(self.j0, j0)
+        hi_i = max(self.i0 + self.z_u.shape[0], i0 + nx)
+        hi_j = max(self.j0 + self.z_u.shape[1], j0 + ny)
+        if (lo_i, lo_j, hi_i - lo_i, hi_j - lo_j) != (self.i0, self.j0) + self.z_u.shape:
+            grown = [np.zeros((hi_i - lo_i, hi_j - lo_j)) for _ in range(2)]
+            a, b = self.i0 - lo_i, self.j0 - lo_j
+            for big, old in zip(grown, (self.z_u, self.z_s)):
+                big[a:a + old.shape[0], b:b + old.shape[1]] = old
+            self.i0, self.j0, (self.z_u, self.z_s) = lo_i, lo_j, grown
+        a, b = i0 - self.i0, j0 - self.j0
+        old_u, old_s = self.z_u[a:a + nx, b:b + ny], self.z_s[a:a + nx, b:b + ny]
+        newer = z_u >= old_u
+        old_u[newer], old_s[newer] = z_u[newer], z_s[newer]
+
+    def map(self, model) -> dict | None:
+        """The map so far as ``soil_map`` returns it."""
+        if self.z_u is None:
+            return None
+        grid = model.soil_grid
+        x = grid[SOILGRID_X0] + (self.i0 + np.arange(self.z_u.shape[0]) + 0.5) * grid[SOILGRID_DX]
+        y = grid[SOILGRID_Y0] + (self.j0 + np.arange(self.z_u.shape[1]) + 0.5) * grid[SOILGRID_DY]
+        return {"x": x, "y": y, "z_u": self.z_u.copy(), "z_s": self.z_s.copy()}
+
+
+def soil_map(workspace, model, harvest: SinkageHarvest | None = None) -> dict | None:
     """The grid's memory as the sinkage map a Result keeps: cell centres x (nx,), y (ny,) and
-    z_u, z_s (nx, ny), the deepest sinkage and the rut depth (m, below the undisturbed surface)."""
+    z_u, z_s (nx, ny), the deepest sinkage and the rut depth (m, below the undisturbed surface).
+    With ``harvest`` (the cells a moving window saw along the run), the whole path's map."""
     if model.layout[L.LAYOUT_SOIL] == 0:
         return None
+    if harvest is not None:
+        harvest.take(workspace, model)
+        return harvest.map(model)
     g = SoilGrid(model.soil_grid, workspace.soil_window, workspace.soil_cells)
     x, y = g.cell_centres()
     return {"x": x, "y": y, "z_u": g._field(SOILCELL_ZU), "z_s": g._field(SOILCELL_ZS)}

@@ -7,6 +7,7 @@ import math
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..analysis.labels import axis_label, relabel
 from ..results.frames import to_world
 
 
@@ -28,12 +29,27 @@ def timeseries(result_or_list, channels, ylabel: str, title: str, scale: float =
         ax.axvline(t, color="k", linestyle=":", linewidth=0.8)
     if t_range is not None:
         ax.set_xlim(*t_range)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel(ylabel)
+    ax.set_xlabel(axis_label("time", "s"))
+    # Units spelt as in every other figure (analysis/labels.py): 'slip [-]', 'torque [N·m]'.
+    ax.set_ylabel(relabel(ylabel))
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
     if len(ax.lines) > 1:
         ax.legend(loc="best", fontsize="x-small")
+    return fig
+
+
+def wheel_loads(result, title: str) -> Figure:
+    """Road wheel loads as heat maps (wheel by time, one panel per side, kN on one colour scale):
+    the report's figure for loads that overlaid curves would tangle (analysis/plot.py draws it)."""
+    from ..analysis.plot import draw_wheel_loads
+
+    sides = [s for s in ("left", "right") if any(n.startswith(f"{s}.roadwheel") and n.endswith(".load")
+                                                 for n in result.channels)]
+    fig = Figure(figsize=(9, 1.2 + 2.0 * max(1, len(sides))), layout="constrained")
+    axes = fig.subplots(max(1, len(sides)), 1, sharex=True, squeeze=False)[:, 0]
+    draw_wheel_loads(fig, list(axes), result)
+    fig.suptitle(title)
     return fig
 
 

@@ -4,6 +4,8 @@
     result["chassis.vel.x"]     (nt,) in the channel's SI unit (result.units[name])
     result.poses["chassis"]     (nt, 7) world frame [x, y, z, qw, qx, qy, qz] (ISO 8855)
     result.to_pandas()          DataFrame indexed by time, one column per channel
+    result.to_xarray()          xarray Dataset on a ``time`` coordinate, units in attrs
+    result.to_parquet("c.parquet")   channels as a Parquet table (Result.from_parquet reads it)
     result.save("out/r.h5")     HDF5 (or .csv); grouser.load_result reads HDF5 back exactly
 
 A Result holds plain NumPy arrays and JSON-able dicts, so it needs no engine to be built: the
@@ -98,6 +100,55 @@ class Result:
             raise ImportError("Result.to_pandas needs pandas: pip install pandas") from None
         index = pd.Index(self.time, name="time")
         return pd.DataFrame(self.data, index=index, columns=self.channels)
+
+    def to_xarray(self):
+        """An xarray Dataset on the coordinate ``time`` (s): one variable per channel, its unit in
+        the variable's ``attrs["units"]`` (CF convention); meta and stats as the Dataset's attrs
+        (JSON text, so the Dataset writes to netCDF as is)."""
+        import json
+
+        import xarray as xr
+
+        time = xr.DataArray(self.time, dims="time", attrs={"units": "s", "long_name": "time"})
+        data = {n: xr.DataArray(v, dims="time", coords={"time": time}, attrs={"units": self.units[n]})
+                for n, v in self.data.items()}
+        attrs = {"meta": json.dumps(self.meta, default=str), "stats": json.dumps(self.stats, default=str)}
+        return xr.Dataset(data, coords={"time": time}, attrs=attrs)
+
+    def to_parquet(self, path) -> Path:
+        """Write the channels to ``path`` as a Parquet table: a ``time`` column (s), then one
+        float64 column per channel in recording order, each field's unit in its metadata
+        (``unit``), meta and stats as JSON in the schema's metadata. Atomic like ``save``."""
+        import json
+
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        from .io import atomic_path
+
+        fields = [pa.field("time", pa.float64(), metadata={"unit": "s"})]
+        fields += [pa.field(n, pa.float64(), metadata={"unit": self.units[n]}) for n in self.channels]
+        meta = {"grouser": json.dumps({"meta": self.meta, "stats": self.stats}, default=str)}
+        table = pa.Table.from_arrays([pa.array(self.time)] + [pa.array(self.data[n]) for n in self.channels],
+                                     schema=pa.schema(fields, metadata=meta))
+        with atomic_path(path) as tmp:
+            pq.write_table(table, tmp)
+        return Path(path)
+
+    @classmethod
+    def from_parquet(cls, path) -> "Result":
+        """Read channels written by ``to_parquet`` (time, channels, units, meta, stats; poses,
+        bodies and the soil map are not in the table)."""
+        import json
+
+        import pyarrow.parquet as pq
+
+        table = pq.read_table(path)
+        units = {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in table.schema}
+        extra = json.loads((table.schema.metadata or {}).get(b"grouser", b"{}"))
+        data = {n: table.column(n).to_numpy() for n in table.column_names if n != "time"}
+        return cls(table.column("time").to_numpy(), data, {n: units[n] for n in data},
+                   meta=extra.get("meta"), stats=extra.get("stats"))
 
     def channel_stats(self) -> dict[str, dict]:
         """Per channel: unit, min, max, mean and rms over the finite samples (None if none)."""

@@ -64,6 +64,7 @@ def synthetic_result(duration: float = 4.0, output_step: float = 0.02, speed: fl
         data[f"{side}.tensioner.force"] = 2.0e4 + 3.0e3 * ramp + 5e2 * np.sin(2 * np.pi * 0.5 * t + k)
         data[f"{side}.sprocket.torque"] = 4.0e3 * np.exp(-t / tau) + 1.5e3 + turn * 8e2 * ramp
         data[f"{side}.sprocket.speed"] = v / (_SPROCKET[2] + 0.06) * (1 + 0.05 * turn * ramp)
+        data[f"{side}.track.speed"] = data[f"{side}.sprocket.speed"] * (_SPROCKET[2] + 0.06)
         data[f"{side}.slip"] = 0.05 * np.exp(-t / tau) + 0.02 * ramp * (1 + turn * 0.5)
 
     gx = np.linspace(-10.0, float(x.max()) + 10.0, 400)

@@ -251,6 +251,7 @@ def simulate(scenario, progress=None):
     done = 0
     rec = 0
     chunk = min(nsteps, 50)
+    harvest, travel = _harvest(b, scenario)
     run_wall = 0.0
     error = None
     run_cpu = 0.0
@@ -272,13 +273,20 @@ def simulate(scenario, progress=None):
             progress(done * dt, nsteps * dt, run_wall / max(done * dt, 1e-12))
         per_step = elapsed / max(n, 1)
         chunk = int(min(nsteps - done, max(50, CHUNK_WALL / max(per_step, 1e-9))))
+        if harvest is not None:
+            # Keep the cells the moving soil window leaves behind: take them before the hull
+            # can have moved the window past them (sinkage map of the whole path).
+            harvest.take(b.workspace, b.model)
+            V = x[o.V:o.V + 6]
+            speed = math.hypot(*V[3:6]) + math.hypot(*V[0:3]) * travel[1]
+            chunk = max(1, min(chunk, int(travel[0] / max(speed * dt, 1e-12))))
     if error is None and rec < nrec:
         # The last sample, at t = duration, after the final step.
         _record_final(b, out, poses, rec, dt)
         rec += 1
     wall = _time.perf_counter() - wall0
     result = _result(b, scenario, layout, out[:rec], poses[:rec], rec_every * dt, done, dt, run_wall,
-                     wall, settle_time, run_cpu)
+                     wall, settle_time, run_cpu, harvest)
     if error is not None:
         error.result = result
         raise error
@@ -301,7 +309,28 @@ def _record_final(b, out, poses, rec, dt):
     b.workspace.counter[0] = scratch_counter
 
 
-def _result(b, scenario, layout, out, poses, out_dt, steps, dt, run_wall, wall, settle_time, run_cpu):
+def _harvest(b, scenario):
+    """(SinkageHarvest, (travel, radius)) for a moving soil window, else (None, None): the hull
+    may travel ``travel`` m between two harvests, half the gap between the tracks' footprint
+    (a circle of ``radius`` m about the point the window follows) and the window's edge."""
+    from ..compiler.soil import SinkageHarvest
+    from ..soil.grid import SOILGRID_DX, SOILGRID_DY, SOILWIN_NX, SOILWIN_NY
+
+    spec = scenario.terrain.soil_grid
+    if b.model.layout[L.LAYOUT_SOIL] == 0 or (spec is not None and spec.extent is not None):
+        return None, None
+    g, w = b.model.soil_grid, b.workspace.soil_window
+    box = b.body_geometry["chassis"]["box"]
+    wheels = [v for v in b.body_geometry.values() if v.get("kind") == "wheel"]
+    r = max(v["radius"] for v in wheels)
+    half_w = max(v.get("width", 0.0) for v in wheels) / 2
+    radius = math.hypot((box[1] - box[0]) / 2 + r, (box[3] - box[2]) / 2 + half_w)
+    edge = min(w[SOILWIN_NX] * g[SOILGRID_DX], w[SOILWIN_NY] * g[SOILGRID_DY]) / 2
+    return SinkageHarvest(), (max(0.5 * (edge - radius), min(g[SOILGRID_DX], g[SOILGRID_DY])), radius)
+
+
+def _result(b, scenario, layout, out, poses, out_dt, steps, dt, run_wall, wall, settle_time, run_cpu,
+            harvest=None):
     from ..results.result import Result
 
     t = np.arange(out.shape[0]) * out_dt
@@ -336,7 +365,7 @@ def _result(b, scenario, layout, out, poses, out_dt, steps, dt, run_wall, wall, 
 
     return Result(t, data, units=units, poses=pose, bodies=b.body_geometry,
                   scenario=scenario.model_dump(mode="json", by_alias=True), meta=meta, stats=stats,
-                  warnings=[], ground=ground, soil=soil_map(b.workspace, b.model))
+                  warnings=[], ground=ground, soil=soil_map(b.workspace, b.model, harvest))
 
 
 def _ground(b, data):

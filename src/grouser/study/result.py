@@ -140,6 +140,23 @@ class StudyResult:
                 "wall_time": self.wall_time, "worker": self.worker}
         return pd.DataFrame(cols, index=pd.RangeIndex(len(self), name="sample"))
 
+    def to_parquet(self, path) -> Path:
+        """Write the table of ``to_pandas`` (one row per sample: parameters, scalars, status,
+        error, wall_time, worker, and the row's ``sample`` index first) as Parquet. Atomic."""
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        from ..results.io import atomic_path
+
+        cols = {"sample": np.arange(len(self), dtype=np.int64), **self.parameters, **self.scalars,
+                "status": self.status, "error": [s if s else None for s in self.data.strings["error"]],
+                "wall_time": self.wall_time, "worker": self.worker}
+        table = pa.table({k: pa.array(v) for k, v in cols.items()},
+                         metadata={"study": self.name})
+        with atomic_path(path) as tmp:
+            pq.write_table(table, tmp)
+        return Path(path)
+
     def __repr__(self) -> str:
         n_done, n_failed = int(self.done.sum()), len(self.failed)
         return (f"<StudyResult {self.name}: {len(self)} samples, {n_done} done, {n_failed} failed, "
