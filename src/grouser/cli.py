@@ -211,9 +211,12 @@ def channels(scenario: Annotated[str, typer.Argument(help="scenario YAML file or
 def plot(result: Annotated[Path, typer.Argument(help="result.h5 or a run directory")],
          channel: Annotated[Optional[list[str]], typer.Argument(help="channels or globs; none: the overview")] = None,
          out: Annotated[Optional[Path], typer.Option("-o", "--out", help="PNG file [default: beside RESULT]")] = None,
-         sinkage_map: Annotated[bool, typer.Option("--sinkage-map", help="the soil's sinkage map (runs on soft soil)")] = False):
-    """Plot channels of a saved result (grouped by unit), the overview dashboard, or the sinkage map."""
-    from .analysis.plot import plot_channels, plot_overview, plot_sinkage_map
+         sinkage_map: Annotated[bool, typer.Option("--sinkage-map", help="the soil's sinkage map (runs on soft soil)")] = False,
+         panels: Annotated[str, typer.Option("--panels", help="group (by unit and channel family) | unit | channel | "
+                                             "an explicit grouping 'chassis.pos.*;*.tensioner.travel' (';' between panels)")] = "group"):
+    """Plot channels of a saved result (panels by unit and channel family, or --panels), the
+    overview dashboard, or the sinkage map."""
+    from .analysis.plot import PANELS, plot_channels, plot_overview, plot_sinkage_map
     from .results.io import load_result
 
     res = load_result(result)
@@ -224,11 +227,11 @@ def plot(result: Annotated[Path, typer.Argument(help="result.h5 or a run directo
         if res.soil is None:
             raise SpecError("result", str(result), "has no sinkage map: it was not run on soft soil (terrain.soil)")
         path = plot_sinkage_map(res, out or base / "sinkage_map.png")
-    elif not channel:
+    elif not channel and panels in PANELS:
         path = plot_overview(res, out or base / "overview.png")
     else:
         try:
-            path = plot_channels(res, channel, out or base / "plot.png")
+            path = plot_channels(res, channel or [], out or base / "plot.png", panels=panels)
         except KeyError as exc:
             raise SpecError("channels", None, exc.args[0]) from None
     console.print(f"wrote {path}")
@@ -236,16 +239,19 @@ def plot(result: Annotated[Path, typer.Argument(help="result.h5 or a run directo
 
 @_command()
 def animate(result: Annotated[Path, typer.Argument(help="result.h5 or a run directory")],
-            out: Annotated[Optional[Path], typer.Option("-o", "--out", help="GIF file [default: beside RESULT]")] = None,
-            fps: Annotated[int, typer.Option(min=1, help="frames per second")] = 20,
-            max_frames: Annotated[int, typer.Option(min=1, help="at most this many frames")] = 200):
-    """Animate a saved result: side and top views following the hull, as a GIF."""
+            out: Annotated[Optional[Path], typer.Option("-o", "--out", help=".gif or .mp4 file [default: animation.gif beside RESULT]")] = None,
+            fps: Annotated[int, typer.Option(min=1, max=100, help="frames per second")] = 20,
+            speed: Annotated[float, typer.Option(min=0.01, help="playback speed, times real time")] = 1.0,
+            max_frames: Annotated[int, typer.Option(min=2, help="at most this many frames (longer runs: fewer "
+                                                    "frames per second, then faster playback)")] = 300):
+    """Animate a saved result in the hull's frame (side and top views), at real time unless
+    --speed says otherwise, as a GIF or (where ffmpeg is available) an MP4."""
     from .analysis.animate import animate as _animate
     from .results.io import load_result
 
     res = load_result(result)
     base = result if result.is_dir() else result.parent
-    path = _animate(res, out or base / "animation.gif", fps=fps, max_frames=max_frames)
+    path = _animate(res, out or base / "animation.gif", fps=fps, max_frames=max_frames, speed=speed)
     console.print(f"wrote {path}")
 
 

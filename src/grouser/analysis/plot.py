@@ -178,12 +178,15 @@ def draw_wheel_loads(fig, axes, result: Result) -> None:
             _not_recorded(ax, [_LOADS])
         return
     factor, unit = display_unit("N")
+    # One colour scale for both sides, over the loads' range: the differences between wheels are
+    # what the map is for (a wheel off the ground is the scale's dark end when any lifts).
+    lo = max(0.0, min(float(np.nanmin(result[n])) for _, names in sides for n in names) * factor)
     top = max(float(np.nanmax(result[n])) for _, names in sides for n in names) * factor
     t = result.time
     dt = (t[1] - t[0]) if t.size > 1 else 1.0
     for ax, (side, names) in zip(axes, sides):
         loads = np.array([result[n] for n in names]) * factor
-        im = ax.imshow(loads, aspect="auto", origin="upper", cmap="magma", vmin=0.0, vmax=max(top, 1e-9),
+        im = ax.imshow(loads, aspect="auto", origin="upper", cmap="magma", vmin=lo, vmax=max(top, lo + 1e-9),
                        extent=(t[0] - dt / 2, t[-1] + dt / 2, len(names) + 0.5, 0.5), interpolation="nearest")
         ax.set_yticks(range(1, len(names) + 1), [n.split(".")[1].replace("roadwheel", "") for n in names])
         ax.set_ylabel("road wheel (front first)")
@@ -194,33 +197,57 @@ def draw_wheel_loads(fig, axes, result: Result) -> None:
         ax.set_visible(False)
 
 
+def sinkage_extent(result: Result, margin: float = 0.5) -> tuple[float, float, float, float]:
+    """(x0, x1, y0, y1) m of the sinkage map worth drawing: the cells the tracks pressed (z_u > 0)
+    and the hull's path, ``margin`` m around them, within the map."""
+    soil = result.soil
+    x, y = soil["x"], soil["y"]
+    dx = x[1] - x[0] if x.size > 1 else 1.0
+    dy = y[1] - y[0] if y.size > 1 else 1.0
+    full = (x[0] - dx / 2, x[-1] + dx / 2, y[0] - dy / 2, y[-1] + dy / 2)
+    i, j = np.nonzero(soil["z_u"] > 0)
+    px, py = list(x[i]), list(y[j])
+    if "chassis" in result.poses:
+        px += list(result.poses["chassis"][:, 0])
+        py += list(result.poses["chassis"][:, 1])
+    if not px:
+        return full
+    return (max(full[0], min(px) - margin), min(full[1], max(px) + margin),
+            max(full[2], min(py) - margin), min(full[3], max(py) + margin))
+
+
 def plot_sinkage_map(result: Result, out_png, title: str | None = None) -> Path:
     """The soil's memory at the end of a run on soft soil (``result.soil``, Madsen et al. 2010,
-    section 5.2.1): the rut depth z_s and the deepest sinkage z_u of each cell (mm, top views),
-    with the hull's path. Raises ValueError for a result without a sinkage map."""
+    section 5.2.1): the rut depth z_s and the deepest sinkage z_u of each cell (m, like the
+    channels; top views) along the whole path driven, with the hull's path. The view is the
+    pressed cells and the path (``sinkage_extent``), not the whole grid. Raises ValueError for
+    a result without a sinkage map."""
     soil = result.soil
     if soil is None:
         raise ValueError("this result has no sinkage map: it was not run on soft soil (terrain.soil)")
     x, y = soil["x"], soil["y"]
     dx = x[1] - x[0] if x.size > 1 else 1.0
     dy = y[1] - y[0] if y.size > 1 else 1.0
-    extent = (x[0] - dx / 2, x[-1] + dx / 2, y[0] - dy / 2, y[-1] + dy / 2)
-    # Two top views stacked, each as tall as the map's aspect asks (within reason).
-    aspect = min(1.5, max(0.3, (extent[3] - extent[2]) / (extent[1] - extent[0])))
-    fig = Figure(figsize=(11, 1.2 + 2 * min(5.0, max(2.2, 8.5 * aspect))), layout="constrained")
+    grid = (x[0] - dx / 2, x[-1] + dx / 2, y[0] - dy / 2, y[-1] + dy / 2)
+    view = sinkage_extent(result)
+    # Two top views stacked, each as tall as the view's aspect asks (within reason).
+    aspect = (view[3] - view[2]) / max(view[1] - view[0], 1e-9)
+    panel = min(5.0, max(1.6, 9.0 * aspect))
+    fig = Figure(figsize=(11, 1.0 + 2 * panel), layout="constrained")
     axes = fig.subplots(2, 1, sharex=True, sharey=True, squeeze=False)[:, 0]
+    top = max(float(np.nanmax(soil["z_u"])), 1e-6)
     for ax, key, name in zip(axes, ("z_s", "z_u"), ("rut depth z_s", "deepest sinkage z_u")):
-        im = ax.imshow(1e3 * soil[key].T, origin="lower", extent=extent, aspect="equal", cmap="viridis",
-                       interpolation="nearest")
-        fig.colorbar(im, ax=ax, label=f"{name} [mm]", shrink=0.9)
+        im = ax.imshow(soil[key].T, origin="lower", extent=grid, aspect="equal", cmap="viridis",
+                       interpolation="nearest", vmin=0.0, vmax=top)
+        fig.colorbar(im, ax=ax, label=axis_label(name, "m"), shrink=0.9)
         if "chassis" in result.poses:
             path = result.poses["chassis"]
             ax.plot(path[:, 0], path[:, 1], color="w", linewidth=1.0, linestyle="--", label="hull reference")
             ax.legend(loc="upper right", fontsize="small")
-        ax.set_ylabel("y [m]")
-        ax.set_xlim(extent[0], extent[1])
-        ax.set_ylim(extent[2], extent[3])
-    axes[-1].set_xlabel("x [m]")
+        ax.set_ylabel(axis_label("y", "m"))
+        ax.set_xlim(view[0], view[1])
+        ax.set_ylim(view[2], view[3])
+    axes[-1].set_xlabel(axis_label("x", "m"))
     fig.suptitle(title or f"sinkage map · {run_title(result)}")
     return save_figure(fig, out_png, "png")
 
@@ -238,8 +265,8 @@ def _draw_path(ax, result: Result) -> None:
     ax.plot(x[:1], y[:1], "o", color="C2", label="start")
     ax.plot(x[-1:], y[-1:], "s", color="C3", label="end")
     ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
+    ax.set_xlabel(axis_label("x", "m"))
+    ax.set_ylabel(axis_label("y", "m"))
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize="small")
 
@@ -250,10 +277,18 @@ def _not_recorded(ax, patterns) -> None:
 
 
 def run_title(result: Result) -> str:
-    """'m113 · massless · 10 s simulated in 0.12 s (rtf 0.012)' from meta and stats."""
+    """'m113 · massless · 10 s simulated · stepping 0.12 s (rtf 0.012) · 3.1 s in all' from meta
+    and stats: rtf is the stepping's wall time over the simulated time; the total adds building,
+    placing and settling."""
     parts = [str(result.meta[k]) for k in ("vehicle", "track_model") if result.meta.get(k)]
-    wall, rtf = result.stats.get("wall_time"), result.stats.get("rtf")
-    text = f"{result.duration:.3g} s simulated"
-    if isinstance(wall, (int, float)) and isinstance(rtf, (int, float)):
-        text += f" in {wall:.3g} s (rtf {rtf:.3g})"
-    return " · ".join(parts + [text])
+    s = result.stats
+    wall, rtf = s.get("wall_time"), s.get("rtf")
+    stepping = s.get("run_wall_time")
+    text = [f"{result.duration:.3g} s simulated"]
+    if isinstance(stepping, (int, float)) and isinstance(rtf, (int, float)):
+        text.append(f"stepping {stepping:.3g} s (rtf {rtf:.3g})")
+        if isinstance(wall, (int, float)):
+            text.append(f"{wall:.3g} s in all")
+    elif isinstance(wall, (int, float)) and isinstance(rtf, (int, float)):
+        text.append(f"in {wall:.3g} s (rtf {rtf:.3g})")
+    return " · ".join(parts + text)
