@@ -94,7 +94,7 @@ class RunProgress:
             self.bar.stop()
 
 
-def _simulate_to(scenario, out_dir: Path):
+def _simulate_to(scenario, out_dir: Path, parquet: bool = False):
     """Simulate with a progress bar and write the run directory (the partial one on failure)."""
     import grouser
     from .results.io import write_run_dir
@@ -108,8 +108,9 @@ def _simulate_to(scenario, out_dir: Path):
                 errors.print(f"[yellow]what was computed up to then is saved in {out_dir}[/]", soft_wrap=True)
             raise
     paths = write_run_dir(result, out_dir)
-    # The channels again as Parquet, for pandas/polars/Arrow users (CSV stays for spreadsheets).
-    paths["parquet"] = result.to_parquet(Path(out_dir) / "channels.parquet")
+    if parquet:
+        # The channels again as Parquet, for pandas/polars/Arrow users (CSV stays for spreadsheets).
+        paths["parquet"] = result.to_parquet(Path(out_dir) / "channels.parquet")
     _print_summary(result, paths)
     return result
 
@@ -147,16 +148,19 @@ def run(scenario: Annotated[str, typer.Argument(help="scenario YAML file or libr
         set_: Annotated[Optional[list[str]], typer.Option("--set", help="override key=value, e.g. vehicle.hull.mass=9000 (repeatable)")] = None,
         track_model: Annotated[Optional[str], typer.Option("--track-model", help="wheeled | massless | segmented")] = None,
         t_end: Annotated[Optional[str], typer.Option("--t-end", help="duration, e.g. 5 or '5 s'")] = None,
-        dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '1 ms'")] = None):
-    """Run SCENARIO; write DIR/result.h5, DIR/channels.csv (time first), DIR/channels.parquet
-    and DIR/summary.json."""
+        dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '1 ms'")] = None,
+        format_: Annotated[str, typer.Option("--format", help="csv | parquet: parquet also writes DIR/channels.parquet")] = "csv"):
+    """Run SCENARIO; write DIR/result.h5, DIR/channels.csv (time first) and DIR/summary.json
+    (and DIR/channels.parquet with --format parquet)."""
     import grouser
     from .spec.io import parse_assignment
 
     overrides = dict(parse_assignment(s) for s in set_ or [])
     spec = grouser.load_scenario(scenario, overrides=overrides or None, track_model=track_model,
                                  duration=t_end, step=dt)
-    _simulate_to(spec, out or Path("out") / Path(scenario).stem)
+    if format_ not in ("csv", "parquet"):
+        raise SpecError("--format", format_, "csv | parquet")
+    _simulate_to(spec, out or Path("out") / Path(scenario).stem, parquet=format_ == "parquet")
 
 
 @_command("list")

@@ -45,14 +45,14 @@ def test_playback_is_real_time_times_speed(res, tmp_path, speed, fps):
     assert [p.name for p in tmp_path.iterdir()] == ["a.gif"]
 
 
-def test_frame_plan_slows_the_rate_then_speeds_up_playback():
+def test_frame_plan_speeds_up_playback_beyond_max_frames():
     times, delay, fps, speed = anim.frame_plan(10.0, fps=20, speed=1.0, max_frames=300)
     assert (len(times), delay, fps, speed) == (201, 0.05, 20, 1.0)
-    # 60 s at 20 frames/s would be 1201 frames: 10 frames/s still needs 601 > 300, so the
-    # playback speeds up to 60 s / (299 x 0.1 s) = 2.007x and the frames span the whole run.
+    # 60 s at 20 frames/s would be 1201 frames: 300 frames at 20 frames/s play the run at
+    # 60 s / (299 x 0.05 s) = 4.01x real time and span the whole run.
     times, delay, fps, speed = anim.frame_plan(60.0, fps=20, speed=1.0, max_frames=300)
-    assert (len(times), delay, fps) == (300, 0.1, 10)
-    assert speed == pytest.approx(60.0 / 29.9) and times[-1] == pytest.approx(60.0)
+    assert (len(times), delay, fps) == (300, 0.05, 20)
+    assert speed == pytest.approx(60.0 / 14.95) and times[-1] == pytest.approx(60.0)
     with pytest.raises(SpecError, match="speed"):
         anim.frame_plan(1.0, speed=0.0)
 

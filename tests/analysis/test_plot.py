@@ -53,7 +53,7 @@ def test_plot_channels_unknown_channel(res, tmp_path):
 
 def test_overview_dashboard(res, tmp_path):
     out = plot_overview(res, tmp_path / "o.png")
-    assert _size(out) == ((13 * DPI, 12 * DPI), "PNG")
+    assert _size(out) == ((13 * DPI, 11 * DPI), "PNG")
     with Image.open(out) as im:
         assert np.asarray(im.convert("L")).std() > 10  # not blank
     assert out.stat().st_size > 50_000
@@ -62,7 +62,7 @@ def test_overview_dashboard(res, tmp_path):
 def test_overview_copes_with_missing_channels(tmp_path):
     t = np.linspace(0, 1, 11)
     r = Result(t, {"chassis.vel.x": t, "chassis.pos.x": t, "chassis.pos.y": 0 * t})
-    assert _size(plot_overview(r, tmp_path / "o.png"))[0] == (13 * DPI, 12 * DPI)
+    assert _size(plot_overview(r, tmp_path / "o.png"))[0] == (13 * DPI, 11 * DPI)
 
 
 def _travel_result():

@@ -75,3 +75,24 @@ def _study_data():
                      wall_time=np.array([1.0, 1.1, 0.2, np.nan]), started=np.full(n, np.nan),
                      strings={"error_type": ["", "", "SimulationError", ""], "error": ["", "", "diverged", ""],
                               "worker": ["a:1", "a:2", "b:1", ""], "warnings": [""] * n})
+
+
+def test_cli_run_format_parquet(tmp_path, monkeypatch):
+    import grouser
+    from typer.testing import CliRunner
+
+    from grouser.cli import app
+
+    res = synthetic_result(duration=0.5, output_step=0.05)
+    monkeypatch.setattr(grouser, "load_scenario", lambda name, **kw: name)
+    monkeypatch.setattr(grouser, "simulate", lambda spec, progress=None: res)
+    runner = CliRunner()
+    r = runner.invoke(app, ["run", "m113_flat", "-o", str(tmp_path / "p"), "--format", "parquet"])
+    assert r.exit_code == 0, r.output
+    back = Result.from_parquet(tmp_path / "p" / "channels.parquet")
+    np.testing.assert_array_equal(back["chassis.vel.x"], res["chassis.vel.x"])
+    assert (tmp_path / "p" / "channels.csv").is_file()
+    r = runner.invoke(app, ["run", "m113_flat", "-o", str(tmp_path / "c")])
+    assert r.exit_code == 0 and not (tmp_path / "c" / "channels.parquet").exists()
+    r = runner.invoke(app, ["run", "m113_flat", "-o", str(tmp_path / "x"), "--format", "xlsx"])
+    assert r.exit_code == 2 and "csv | parquet" in r.output and "Traceback" not in r.output

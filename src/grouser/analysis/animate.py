@@ -48,7 +48,6 @@ _SPOKES = 3        # marks per wheel, so a turning wheel is seen to turn
 _NEAR = "right"    # the side facing a viewer of the x-z view (x right, z up: looking along +y)
 _NORTH = (1.07, 0.5)   # axes fraction of the top view's world-x arrow (right of the view)
 _COLOURS = 128     # GIF palette size
-_MIN_FPS = 10      # below this a film stutters; longer runs play faster than real time instead
 _HULL_STYLE = {"fc": "#8fa37a", "ec": "#2f3b24", "closed": True, "animated": True}
 _SHOE_STYLE = {"facecolors": "#3a3a3a", "edgecolors": "#111111", "linewidths": 0.4, "animated": True}
 
@@ -56,18 +55,13 @@ _SHOE_STYLE = {"facecolors": "#3a3a3a", "edgecolors": "#111111", "linewidths": 0
 def frame_plan(duration: float, fps: int = 20, speed: float = 1.0, max_frames: int = 300):
     """(times, delay, fps, speed): the run times of the frames (s from the start), the delay
     between frames on screen (s, a whole number of centiseconds: GIF's unit), the frame rate and
-    the playback speed that fit ``max_frames``. The frame rate drops to _MIN_FPS first, then the
-    playback speeds up; ``speed`` times real time otherwise."""
+    the playback speed: ``speed`` times real time, faster where that needs more than
+    ``max_frames`` frames (the frames then span the run at the rate asked)."""
     if speed <= 0:
         raise SpecError("speed", speed, "a playback factor > 0 (1: real time)")
-    fps = max(1, min(int(fps), 100))
-    n = int(np.floor(duration * fps / speed + 1e-9)) + 1
-    if n > max_frames and fps > _MIN_FPS:
-        fps = max(_MIN_FPS, int(np.floor((max_frames - 1) * speed / max(duration, 1e-12))))
-        n = int(np.floor(duration * fps / speed + 1e-9)) + 1
-    delay = max(1, round(100 / fps)) / 100
-    if n > max_frames:
-        speed = duration / (delay * (max_frames - 1))
+    delay = max(1, round(100 / max(1, min(int(fps), 100)))) / 100
+    if duration / (delay * speed) + 1 > max_frames + 1e-9:
+        speed = duration / (delay * max(max_frames - 1, 1))
     step = delay * speed
     times = np.arange(int(np.floor(duration / step + 1e-9)) + 1) * step
     return times, delay, round(1 / delay), speed

@@ -144,8 +144,8 @@ def plot_overview(result: Result, out_png) -> Path:
     """The demo dashboard: hull and track speeds, pitch/roll, vertical acceleration, sprocket
     torques, slip, tensioner forces (or sprocket speeds), the path, and the road wheel loads of
     each side as a heat map (wheel by time, kN) rather than overlaid curves."""
-    fig = Figure(figsize=(13, 12), layout="constrained")
-    grid = fig.add_gridspec(5, 2, height_ratios=[1, 1, 1, 1, 1.2])
+    fig = Figure(figsize=(13, 11), layout="constrained")
+    grid = fig.add_gridspec(5, 2, height_ratios=[1, 1, 1, 1, 1.1])
     axes = [fig.add_subplot(grid[r, c]) for r in range(3) for c in range(2)]
     loads = [fig.add_subplot(grid[3, 0]), fig.add_subplot(grid[3, 1])]
     path_ax = fig.add_subplot(grid[4, :])
