@@ -228,9 +228,12 @@ def geometry(result: Result, hull: str, idx: np.ndarray) -> dict:
     # Hull pitch in the side view: the angle of the hull's x axis in the (u, w) plane.
     ax = view(to_world(pose, np.array([[1.0, 0.0, 0.0]])))[:, 0, :] - view(pose[:, None, :3])[:, 0, :]
     tilt = np.arctan2(ax[:, 2], ax[:, 0])
+    # The near side faces the viewer; a planar half-vehicle has only one side, drawn whichever.
+    sides = {b.get("side") for b in wheels.values()} | set(_shoes(result))
+    near_side = _NEAR if _NEAR in sides or not sides else sorted(sides)[0]
     near = []
     for n, b in wheels.items():
-        if b.get("side") != _NEAR:
+        if b.get("side") != near_side:
             continue
         c = view(result.poses[n][idx][:, None, :3])[:, 0, :]
         near.append({"name": n, "centre": c[:, [0, 2]], "radius": float(b["radius"]),
@@ -243,7 +246,7 @@ def geometry(result: Result, hull: str, idx: np.ndarray) -> dict:
                           [length / 2, width / 2, -thick], [-length / 2, width / 2, -thick]])
         for n in names:
             p = result.poses[n][idx]
-            if side == _NEAR:
+            if side == near_side:
                 face = np.array([[-length / 2, 0, -thick], [length / 2, 0, -thick], [length / 2, 0, 0],
                                  [-length / 2, 0, 0]]) * [0.92, 1, 1]
                 shoe_side.append(view(to_world(p, face))[:, :, [0, 2]])
@@ -397,7 +400,7 @@ def _update(art: dict, geo: dict, k: int, t: float) -> list:
     o, r = np.array(_NORTH), 0.05
     art["north"].set_positions(tuple(o - r * np.array([cy, -sy])), tuple(o + r * np.array([cy, -sy])))
     art["clock"].set_text(f"t = {t:6.2f} s   x = {geo['world_x'][k]:7.2f} m   yaw = {np.degrees(yaw):6.1f}°")
-    order = ["grid_side", "ground_fill", "ground", "side_hull", "track_side", "shoe_side", "wheels", "spokes",
+    order = ["grid_side", "ground_fill", "ground", "side_hull", "track_side", "wheels", "spokes", "shoe_side",
              "grid_top", "path", "top_hull", "tracks", "shoe_top", "north", "clock"]
     return [a for name in order for a in (art[name] if isinstance(art[name], list) else [art[name]])]
 

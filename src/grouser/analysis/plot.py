@@ -232,7 +232,7 @@ def plot_sinkage_map(result: Result, out_png, title: str | None = None) -> Path:
     view = sinkage_extent(result)
     # Two top views stacked, each as tall as the view's aspect asks (within reason).
     aspect = (view[3] - view[2]) / max(view[1] - view[0], 1e-9)
-    panel = min(5.0, max(1.6, 9.0 * aspect))
+    panel = min(5.0, max(1.6, 8.6 * aspect + 0.6))
     fig = Figure(figsize=(11, 1.0 + 2 * panel), layout="constrained")
     axes = fig.subplots(2, 1, sharex=True, sharey=True, squeeze=False)[:, 0]
     top = max(float(np.nanmax(soil["z_u"])), 1e-6)

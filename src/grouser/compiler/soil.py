@@ -19,7 +19,7 @@ import numpy as np
 
 from ..errors import SpecError
 from ..soil import closed_form
-from ..soil.grid import SOILCELL_ZS, SOILCELL_ZU, SOILGRID_DX, SOILGRID_DY, SOILGRID_X0, SOILGRID_Y0, SOILWIN_I0, SOILWIN_J0, SoilGrid, fixed_grid, moving_grid
+from ..soil.grid import SOILCELL_ZS, SOILCELL_ZU, SOILGRID_DX, SOILGRID_DY, SOILGRID_X0, SOILGRID_Y0, SOILWIN_I0, SOILWIN_J0, SOILWIN_NX, SOILWIN_NY, SoilGrid, fixed_grid, moving_grid
 from ..soil.params import soil_params
 from ..model import layout as L
 
@@ -146,46 +146,68 @@ class SinkageHarvest:
 
     A cell keeps the values of its latest visit unless an earlier visit pressed it deeper
     (larger z_u): within a visit z_u only grows, and a cell the window left and took back is
-    reset to virgin, which must not erase the rut it had."""
+    reset to virgin, which must not erase the rut it had. The store grows by doubling, so a
+    long drive costs amortized O(window) a take, not a copy of the whole map."""
 
     def __init__(self):
-        self.i0 = self.j0 = 0               # global index of the map's first cell
-        self.z_u = self.z_s = None          # (nx, ny) m
+        self.lo = self.hi = None            # global (i, j) of the first cell seen, and past the last
+        self._origin = (0, 0)               # global (i, j) of the store's [0, 0]
+        self._store = None                  # (2, si, sj): z_u, z_s, m
+        self._last = None                   # the window's (i0, j0) at the last take
 
-    def take(self, workspace, model) -> None:
-        """Merge the window's cells now into the map."""
+    def take(self, workspace, model, moved_only: bool = False) -> None:
+        """Merge the window's cells now into the map; with ``moved_only``, only if the window
+        moved since the last take (cells that stay in the window can wait: they are taken
+        before they leave it, or at the end)."""
         if model.layout[L.LAYOUT_SOIL] == 0:
             return
-        g = SoilGrid(model.soil_grid, workspace.soil_window, workspace.soil_cells)
-        z_u, z_s = g._field(SOILCELL_ZU), g._field(SOILCELL_ZS)
-        i0, j0 = int(g.window[SOILWIN_I0]), int(g.window[SOILWIN_J0])
-        nx, ny = z_u.shape
-        if self.z_u is None:
-            self.i0, self.j0, self.z_u, self.z_s = i0, j0, z_u.copy(), z_s.copy()
+        w = workspace.soil_window
+        i0, j0, nx, ny = int(w[SOILWIN_I0]), int(w[SOILWIN_J0]), int(w[SOILWIN_NX]), int(w[SOILWIN_NY])
+        if moved_only and self._last == (i0, j0):
             return
-        # Grow the map to cover the window: whole cells, virgin (0) where never seen.
-        lo_i, lo_j = min(self.i0, i0), min(self.j0, j0)
-        hi_i = max(self.i0 + self.z_u.shape[0], i0 + nx)
-        hi_j = max(self.j0 + self.z_u.shape[1], j0 + ny)
-        if (lo_i, lo_j, hi_i - lo_i, hi_j - lo_j) != (self.i0, self.j0) + self.z_u.shape:
-            grown = [np.zeros((hi_i - lo_i, hi_j - lo_j)) for _ in range(2)]
-            a, b = self.i0 - lo_i, self.j0 - lo_j
-            for big, old in zip(grown, (self.z_u, self.z_s)):
-                big[a:a + old.shape[0], b:b + old.shape[1]] = old
-            self.i0, self.j0, (self.z_u, self.z_s) = lo_i, lo_j, grown
-        a, b = i0 - self.i0, j0 - self.j0
-        old_u, old_s = self.z_u[a:a + nx, b:b + ny], self.z_s[a:a + nx, b:b + ny]
+        self._last = (i0, j0)
+        # Both fields in window order at once ([a, b] is global cell (i0 + a, j0 + b); the
+        # window's store is cyclic, as SoilGrid._field reads it).
+        # (np.roll: [a] is [(a + i0) % nx], ~4x faster than fancy indexing.)
+        both = np.roll(workspace.soil_cells.reshape(nx, ny, -1), (-i0, -j0), axis=(0, 1))
+        z_u, z_s = both[:, :, SOILCELL_ZU], both[:, :, SOILCELL_ZS]
+        lo = (i0, j0) if self.lo is None else (min(self.lo[0], i0), min(self.lo[1], j0))
+        hi = (i0 + nx, j0 + ny) if self.hi is None else (max(self.hi[0], i0 + nx), max(self.hi[1], j0 + ny))
+        self._reserve(lo, hi)
+        self.lo, self.hi = lo, hi
+        a, b = i0 - self._origin[0], j0 - self._origin[1]
+        old_u, old_s = self._store[0, a:a + nx, b:b + ny], self._store[1, a:a + nx, b:b + ny]
         newer = z_u >= old_u
         old_u[newer], old_s[newer] = z_u[newer], z_s[newer]
 
+    def _reserve(self, lo, hi) -> None:
+        # Grow the store to hold [lo, hi), by at least its own size on each side that grows.
+        if self._store is None:
+            self._origin, self._store = lo, np.zeros((2, hi[0] - lo[0], hi[1] - lo[1]))
+            return
+        o, (si, sj) = self._origin, self._store.shape[1:]
+        if lo[0] >= o[0] and lo[1] >= o[1] and hi[0] <= o[0] + si and hi[1] <= o[1] + sj:
+            return
+        new_lo = (o[0] - si if lo[0] < o[0] else o[0], o[1] - sj if lo[1] < o[1] else o[1])
+        new_lo = (min(new_lo[0], lo[0]), min(new_lo[1], lo[1]))
+        new_hi = (o[0] + 2 * si if hi[0] > o[0] + si else o[0] + si, o[1] + 2 * sj if hi[1] > o[1] + sj else o[1] + sj)
+        new_hi = (max(new_hi[0], hi[0]), max(new_hi[1], hi[1]))
+        store = np.zeros((2, new_hi[0] - new_lo[0], new_hi[1] - new_lo[1]))
+        a, b = o[0] - new_lo[0], o[1] - new_lo[1]
+        store[:, a:a + si, b:b + sj] = self._store
+        self._origin, self._store = new_lo, store
+
     def map(self, model) -> dict | None:
-        """The map so far as ``soil_map`` returns it."""
-        if self.z_u is None:
+        """The cells seen so far as ``soil_map`` returns them."""
+        if self.lo is None:
             return None
         grid = model.soil_grid
-        x = grid[SOILGRID_X0] + (self.i0 + np.arange(self.z_u.shape[0]) + 0.5) * grid[SOILGRID_DX]
-        y = grid[SOILGRID_Y0] + (self.j0 + np.arange(self.z_u.shape[1]) + 0.5) * grid[SOILGRID_DY]
-        return {"x": x, "y": y, "z_u": self.z_u.copy(), "z_s": self.z_s.copy()}
+        (i0, j0), (i1, j1) = self.lo, self.hi
+        a, b = i0 - self._origin[0], j0 - self._origin[1]
+        x = grid[SOILGRID_X0] + (np.arange(i0, i1) + 0.5) * grid[SOILGRID_DX]
+        y = grid[SOILGRID_Y0] + (np.arange(j0, j1) + 0.5) * grid[SOILGRID_DY]
+        sub = self._store[:, a:a + i1 - i0, b:b + j1 - j0]
+        return {"x": x, "y": y, "z_u": sub[0].copy(), "z_s": sub[1].copy()}
 
 
 def soil_map(workspace, model, harvest: SinkageHarvest | None = None) -> dict | None:

@@ -276,7 +276,7 @@ def simulate(scenario, progress=None):
         if harvest is not None:
             # Keep the cells the moving soil window leaves behind: take them before the hull
             # can have moved the window past them (sinkage map of the whole path).
-            harvest.take(b.workspace, b.model)
+            harvest.take(b.workspace, b.model, moved_only=True)
             V = x[o.V:o.V + 6]
             speed = math.hypot(*V[3:6]) + math.hypot(*V[0:3]) * travel[1]
             chunk = max(1, min(chunk, int(travel[0] / max(speed * dt, 1e-12))))
@@ -311,7 +311,7 @@ def _record_final(b, out, poses, rec, dt):
 
 def _harvest(b, scenario):
     """(SinkageHarvest, (travel, radius)) for a moving soil window, else (None, None): the hull
-    may travel ``travel`` m between two harvests, half the gap between the tracks' footprint
+    may travel ``travel`` m between two harvests, 0.9 of the gap between the tracks' footprint
     (a circle of ``radius`` m about the point the window follows) and the window's edge."""
     from ..compiler.soil import SinkageHarvest
     from ..soil.grid import SOILGRID_DX, SOILGRID_DY, SOILWIN_NX, SOILWIN_NY
@@ -326,7 +326,7 @@ def _harvest(b, scenario):
     half_w = max(v.get("width", 0.0) for v in wheels) / 2
     radius = math.hypot((box[1] - box[0]) / 2 + r, (box[3] - box[2]) / 2 + half_w)
     edge = min(w[SOILWIN_NX] * g[SOILGRID_DX], w[SOILWIN_NY] * g[SOILGRID_DY]) / 2
-    return SinkageHarvest(), (max(0.5 * (edge - radius), min(g[SOILGRID_DX], g[SOILGRID_DY])), radius)
+    return SinkageHarvest(), (max(0.9 * (edge - radius), min(g[SOILGRID_DX], g[SOILGRID_DY])), radius)
 
 
 def _result(b, scenario, layout, out, poses, out_dt, steps, dt, run_wall, wall, settle_time, run_cpu,
