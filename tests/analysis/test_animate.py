@@ -178,3 +178,19 @@ def test_track_rectangles_span_the_wheels(res):
     # the heading frame's origin is the hull box's centre (-1.975, 0).
     np.testing.assert_allclose(sorted(set(np.round(left[:, 0], 9))), np.array([-4.205, 0.2605]) + 1.975, atol=1e-6)
     np.testing.assert_allclose(sorted(set(np.round(left[:, 1], 9))), [1.0795 - 0.0905, 1.0795 + 0.0905], atol=1e-6)
+
+
+def test_cli_animate_speed_and_bad_suffix(res, tmp_path):
+    from typer.testing import CliRunner
+
+    from grouser.cli import app
+
+    path = res.save(tmp_path / "r.h5")
+    runner = CliRunner()
+    r = runner.invoke(app, ["animate", str(path), "-o", str(tmp_path / "a.gif"), "--speed", "2", "--fps", "10"])
+    assert r.exit_code == 0, r.output
+    n, _, delay_ms, _ = _frames(tmp_path / "a.gif")
+    # 1 s at twice real time: 0.5 s on screen, 5 delays of 100 ms.
+    assert (n, delay_ms) == (6, 100)
+    r = runner.invoke(app, ["animate", str(path), "-o", str(tmp_path / "a.webm")])
+    assert r.exit_code == 2 and ".mp4" in r.output and "Traceback" not in r.output

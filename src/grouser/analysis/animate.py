@@ -202,18 +202,18 @@ def _shoe_size(result: Result, side: str, names: list[str]) -> tuple[float, floa
 
 def _spin(result: Result, name: str, body: dict) -> np.ndarray:
     """(nt,) spin angle of a wheel about the hull's y axis, rad (positive: rolling forward): its
-    own speed channel integrated, else the sprocket's (sprockets), else the track speed over its
-    radius (a wheel rolling on the belt), else zero."""
+    own angular speed channel integrated (``<wheel>.speed``; a sprocket's is recorded), else the
+    track speed over its radius (a wheel rolling on the belt), else zero."""
     side = body.get("side", "")
-    t = result.time
-    for ch, scale in ((f"{name}.speed", 1.0), (f"{side}.sprocket.speed", 1.0 if ".sprocket" in name else None),
-                      (f"{side}.track.speed", 1.0 / max(body.get("radius", 1.0), 1e-6))):
-        if scale is not None and ch in result.data and result.units.get(ch) in ("rad/s", "m/s"):
-            if result.units[ch] == "m/s" and not ch.endswith("track.speed"):
-                continue
-            w = np.nan_to_num(result[ch]) * scale
-            return np.concatenate([[0.0], np.cumsum(0.5 * (w[1:] + w[:-1]) * np.diff(t))])
-    return np.zeros(len(result))
+    own = f"{name}.speed"
+    if own in result.data and result.units.get(own) == "rad/s":
+        w = result[own]
+    elif f"{side}.track.speed" in result.data:
+        w = result[f"{side}.track.speed"] / max(float(body.get("radius", 1.0)), 1e-6)
+    else:
+        return np.zeros(len(result))
+    w = np.nan_to_num(w)
+    return np.concatenate([[0.0], np.cumsum(0.5 * (w[1:] + w[:-1]) * np.diff(result.time))])
 
 
 def geometry(result: Result, hull: str, idx: np.ndarray) -> dict:
