@@ -123,8 +123,7 @@ def _with_shoes(result, n=40):
         for k, a in enumerate(s):
             p = to_world(chassis, np.array([[-2.0 + 2.1 * np.cos(a), y, 0.05 + 0.3 * np.sin(a)]]))[:, 0, :]
             poses[f"{side}.shoe{k + 1}"] = np.column_stack([p, chassis[:, 3:]])
-    scenario = {"vehicle": {"left": {"track": {"pitch": 0.15, "width": 0.38}},
-                            "right": {"track": {"pitch": 0.15, "width": 0.38}}}}
+    scenario = {"vehicle": {"tracks": {"left": {"track": {"pitch": 0.15, "width": 0.38}}, "right": "mirror"}}}
     return Result(result.time, result.data, result.units, poses, result.bodies, scenario, result.meta,
                   result.stats)
 

@@ -192,7 +192,10 @@ def _shoes(result: Result) -> dict[str, list[str]]:
 def _shoe_size(result: Result, side: str, names: list[str]) -> tuple[float, float, float]:
     """(length along the chain, width, thickness) of one side's shoes, m: the track's pitch and
     width from the scenario where it says, else the spacing of the shoes' centres."""
-    track = (((result.scenario.get("vehicle") or {}).get(side) or {}).get("track") or {})
+    tracks = (result.scenario.get("vehicle") or {}).get("tracks") or {}
+    # vehicle.tracks.<side>.track; a mirrored right side ('right: mirror') is the left's.
+    assembly = tracks.get(side) if isinstance(tracks.get(side), dict) else tracks.get("left")
+    track = (assembly.get("track") if isinstance(assembly, dict) else None) or {}
     first = np.stack([result.poses[n][0, :3] for n in names])
     spacing = float(np.median(np.linalg.norm(np.diff(first, axis=0), axis=1))) if len(names) > 1 else 0.15
     pitch = float(track.get("pitch") or spacing)
