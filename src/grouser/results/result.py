@@ -41,7 +41,9 @@ class Result:
     soil : optional sinkage map of a run on soft soil, the soil grid's memory at the end:
         ``{"x": (nx,), "y": (ny,), "z_u": (nx, ny), "z_s": (nx, ny)}``, cell centres (m, world)
         and each cell's deepest sinkage z_u and rut depth z_s (m below the undisturbed surface;
-        Madsen et al. 2010, section 5.2.1). A moving window holds only the cells it covers.
+        Madsen et al. 2010, section 5.2.1). With a soil window moving with the vehicle, the map
+        covers the whole path: the run keeps the cells the window leaves (build/soil.py
+        SinkageHarvest); cells never under the window are 0 (virgin soil).
     """
 
     def __init__(self, time, data, units=None, poses=None, bodies=None, scenario=None, meta=None,
