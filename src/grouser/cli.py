@@ -246,8 +246,8 @@ def animate(result: Annotated[Path, typer.Argument(help="result.h5 or a run dire
             out: Annotated[Optional[Path], typer.Option("-o", "--out", help=".gif or .mp4 file [default: animation.gif beside RESULT]")] = None,
             fps: Annotated[int, typer.Option(min=1, max=100, help="frames per second")] = 20,
             speed: Annotated[float, typer.Option(min=0.01, help="playback speed, times real time")] = 1.0,
-            max_frames: Annotated[int, typer.Option(min=2, help="at most this many frames (longer runs: fewer "
-                                                    "frames per second, then faster playback)")] = 300):
+            max_frames: Annotated[int, typer.Option(min=2, help="at most this many frames (a run that needs "
+                                                    "more plays faster than --speed; the title says how fast)")] = 300):
     """Animate a saved result in the hull's frame (side and top views), at real time unless
     --speed says otherwise, as a GIF or (where ffmpeg is available) an MP4."""
     from .analysis.animate import animate as _animate
