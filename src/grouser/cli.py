@@ -244,7 +244,7 @@ def plot(result: Annotated[Path, typer.Argument(help="result.h5 or a run directo
 @_command()
 def animate(result: Annotated[Path, typer.Argument(help="result.h5 or a run directory")],
             out: Annotated[Optional[Path], typer.Option("-o", "--out", help=".gif or .mp4 file [default: animation.gif beside RESULT]")] = None,
-            fps: Annotated[int, typer.Option(min=1, max=100, help="frames per second")] = 20,
+            fps: Annotated[int, typer.Option(min=1, max=50, help="frames per second")] = 20,
             speed: Annotated[float, typer.Option(min=0.01, help="playback speed, times real time")] = 1.0,
             max_frames: Annotated[int, typer.Option(min=2, help="at most this many frames (a run that needs "
                                                     "more plays faster than --speed; the title says how fast)")] = 300):

@@ -53,6 +53,8 @@ def test_frame_plan_speeds_up_playback_beyond_max_frames():
     times, delay, fps, speed = anim.frame_plan(60.0, fps=20, speed=1.0, max_frames=300)
     assert (len(times), delay, fps) == (300, 0.05, 20)
     assert speed == pytest.approx(60.0 / 14.95) and times[-1] == pytest.approx(60.0)
+    # GIF delays are whole centiseconds, and browsers slow delays under 2 cs: 50 frames/s at most.
+    assert anim.frame_plan(1.0, fps=100)[1:3] == (0.02, 50)
     with pytest.raises(SpecError, match="speed"):
         anim.frame_plan(1.0, speed=0.0)
 

@@ -54,12 +54,13 @@ _SHOE_STYLE = {"facecolors": "#3a3a3a", "edgecolors": "#111111", "linewidths": 0
 
 def frame_plan(duration: float, fps: int = 20, speed: float = 1.0, max_frames: int = 300):
     """(times, delay, fps, speed): the run times of the frames (s from the start), the delay
-    between frames on screen (s, a whole number of centiseconds: GIF's unit), the frame rate and
-    the playback speed: ``speed`` times real time, faster where that needs more than
-    ``max_frames`` frames (the frames then span the run at the rate asked)."""
+    between frames on screen (s, a whole number of centiseconds, GIF's unit: at most 50 frames/s),
+    the frame rate (rounded) and the playback speed: ``speed`` times real time, faster where that
+    needs more than ``max_frames`` frames (the frames then span the run at the rate asked)."""
     if speed <= 0:
         raise SpecError("speed", speed, "a playback factor > 0 (1: real time)")
-    delay = max(1, round(100 / max(1, min(int(fps), 100)))) / 100
+    # At most 50 frames/s: browsers play GIF delays under 2 cs as 10 cs, far slower than asked.
+    delay = max(2, round(100 / max(1, min(int(fps), 50)))) / 100
     if duration / (delay * speed) + 1 > max_frames + 1e-9:
         speed = duration / (delay * max(max_frames - 1, 1))
     step = delay * speed
@@ -106,7 +107,7 @@ def animate(result: Result, out, fps: int = 20, max_frames: int = 300, speed: fl
                                 "raw", "RGBA", 0, 1).convert("RGB")
 
     if out.suffix.lower() == ".mp4":
-        return _write_mp4(out, (frame(k) for k in range(len(idx))), fps, canvas.get_width_height())
+        return _write_mp4(out, (frame(k) for k in range(len(idx))), 1 / delay, canvas.get_width_height())
     # One palette for all frames, from the first and last (which hold every colour drawn): mapping
     # onto a fixed palette is ~40x faster than quantizing each frame and does not flicker.
     first, last = frame(0), frame(len(idx) - 1)
@@ -121,7 +122,7 @@ def animate(result: Result, out, fps: int = 20, max_frames: int = 300, speed: fl
     return out
 
 
-def _write_mp4(out: Path, frames, fps: int, size) -> Path:
+def _write_mp4(out: Path, frames, fps: float, size) -> Path:
     """H.264 MP4 through the ffmpeg binary imageio-ffmpeg ships; a SpecError without it."""
     try:
         import imageio_ffmpeg
