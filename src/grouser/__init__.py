@@ -6,6 +6,9 @@ segmented chain on soft soil, from one vehicle description.
     result = grouser.simulate(scenario)
     result["chassis.vel.x"]
 
+    sim = grouser.Simulation(scenario)       # the same run, stepped from outside
+    out = sim.step(10, **{"left.sprocket.torque": 2e3})
+
 Importing grouser does not import numba; the engine loads on the first simulate().
 """
 from __future__ import annotations
@@ -18,6 +21,7 @@ __version__ = "0.1.0"
 __all__ = [
     "GrouserError",
     "Result",
+    "Simulation",
     "SimulationError",
     "SpecError",
     "channels",
@@ -59,4 +63,9 @@ def __getattr__(name):
         from .results.result import Result
 
         return Result
+    if name == "Simulation":
+        # The stepping API (sim/simulation.py); lazy like Result, so importing grouser stays light.
+        from .sim.simulation import Simulation
+
+        return Simulation
     raise AttributeError(f"module 'grouser' has no attribute {name!r}")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..spec.driver import profile_points
+from ..spec.driver import SpeedControl, profile_points
 from ..model.arrays import Inputs
 
 
@@ -25,6 +25,9 @@ def driver_inputs(scenario) -> Inputs:
     for s, r in enumerate(rows):
         t[s, :len(r)] = [p[0] for p in r]
         v[s, :len(r)] = [p[1] for p in r]
+    # Gains of the speed controller; a driver of another kind carries the controller's defaults,
+    # for a speed target given live (grouser.Simulation.step) to have a controller to drive.
+    gains = d if kind == 3 else SpeedControl.model_construct()
     return Inputs(kind=kind, t=t, v=v, n=np.array([len(rows[0]), len(rows[1])], np.int64),
-                  kp=float(getattr(d, "gain", 0.0)), ki=float(getattr(d, "integral_gain", 0.0)),
+                  kp=float(gains.gain), ki=float(gains.integral_gain),
                   integral_limit=5.0, yaw_rate=float(getattr(d, "yaw_rate", 0.0)))

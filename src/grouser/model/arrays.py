@@ -73,6 +73,18 @@ class Workspace(NamedTuple):
     soil_window: np.ndarray = np.zeros(SOILWIN_NCOL, np.int64)   # (SOILWIN_NCOL,) int
     soil_cells: np.ndarray = np.zeros((1, SOILCELL_NCOL))          # (ncell, SOILCELL_NCOL)
     soil_nodes: np.ndarray = np.zeros((WS_NODE_NROW, 1))          # (WS_NODE_NROW, max_nodes)
+    # (NLIVE,) live inputs from grouser.Simulation.step (sim/simulation.py), NaN where the
+    # scenario's driver and set-point tables hold; columns LIVE_* below. make_workspace gives
+    # every workspace its own (a NamedTuple default would be one array shared by all).
+    live: np.ndarray = np.full(7, np.nan)
+
+
+# Columns of Workspace.live. LIVE_KIND overrides the driver kind (sim/drive.py NONE, SPEED,
+# TORQUE, SPEED_CONTROL); LIVE_SIDE + s is side s's sprocket speed (rad/s) or torque (N m) in that
+# kind; LIVE_TARGET / LIVE_YAW the speed controller's target (m/s) and yaw rate (rad/s);
+# LIVE_SET + s side s's hydraulic adjuster set-point force (N, along the adjuster).
+LIVE_KIND, LIVE_SIDE, LIVE_TARGET, LIVE_YAW, LIVE_SET = 0, 1, 3, 4, 5
+NLIVE = 7
 
 
 def make_workspace(nlink: int, nwheel: int, max_samples: int, nshoe: int = 0, soil_window=None,
@@ -84,7 +96,7 @@ def make_workspace(nlink: int, nwheel: int, max_samples: int, nshoe: int = 0, so
                      counter=z(1, np.int64), shoe=z((nshoe, WS_SHOE_NCOL)),
                      soil_window=z(SOILWIN_NCOL, np.int64) if soil_window is None else soil_window,
                      soil_cells=z((1, SOILCELL_NCOL)) if soil_cells is None else soil_cells,
-                     soil_nodes=z((WS_NODE_NROW, max(1, soil_nodes))))
+                     soil_nodes=z((WS_NODE_NROW, max(1, soil_nodes))), live=np.full(NLIVE, np.nan))
 
 
 def no_chain() -> np.ndarray:

@@ -18,6 +18,7 @@ from ..model.layout import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_NSPAN,
                             WS_SIDE_NORMAL, WS_SIDE_TEETH, WS_SIDE_TORQUE, WS_SIDE_VT, WS_SHOE_BUSH, WS_SHOE_GROUND, WS_SHOE_R)
 from ..model.layout import (LAYOUT_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_WHEEL_SINK, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION,
                             WS_SHOE_SINK)
+from ..model.arrays import LIVE_SET
 from .drive import forward_speed, profile_value
 
 SLIP_MIN_SPEED = 0.1   # m/s of track speed below which slip is reported as 0 (0/0 at rest)
@@ -216,11 +217,8 @@ def _record_chain(model, ws, x, row, i, poses, p0):
                 lift = lk[LINK_SIGN] * x[lay[LAYOUT_Q] + j]
                 rate = lk[LINK_SIGN] * x[lay[LAYOUT_QD] + j]
                 f_ten = lk[LINK_PRELOAD] + lk[LINK_K] * lift + lk[LINK_C] * rate
-                first_t = int(lk[LINK_TABLE])
-                if first_t >= 0:
-                    nt = int(lk[LINK_TABLE_N])
-                    f_ten += profile_value(model.tables[first_t:first_t + nt, 0],
-                                           model.tables[first_t:first_t + nt, 1], nt, t)
+                if int(lk[LINK_TABLE]) >= 0:
+                    f_ten += adjuster_set_point(model, ws, j, t)
                 lever = _lever(model, j)
                 f_ten /= lever
         row[i] = f_ten
@@ -267,6 +265,18 @@ def _link_wheel(model, j):
         if int(model.wheel[k, WHEEL_LINK]) == j:
             return k
     return 0
+
+
+@njit
+def adjuster_set_point(model, ws, j, t):
+    """Link j's hydraulic adjuster set-point in joint units (force times lever, as the tables
+    hold it): the live one (ws.live LIVE_SET + side, N along the adjuster) or the table's."""
+    f = ws.live[LIVE_SET + int(model.wheel[_link_wheel(model, j), WHEEL_SIDE])]
+    if not math.isnan(f):
+        return f * _lever(model, j)
+    first = int(model.link[j, LINK_TABLE])
+    n = int(model.link[j, LINK_TABLE_N])
+    return profile_value(model.tables[first:first + n, 0], model.tables[first:first + n, 1], n, t)
 
 
 @njit

@@ -223,11 +223,12 @@ def _cause(b, dt) -> str:
             f"{b.dt_max:.3g} s), or the vehicle left the terrain or was driven beyond reason")
 
 
-def simulate(scenario, progress=None):
+def prepare(scenario):
+    """The vehicle at t = 0 of the run: built, placed, settled and (``initial.speed``) rolling.
+    Returns (build, settle_time, channel layout). simulate() and grouser.Simulation both start
+    here, so a run stepped through Simulation is the run simulate() makes."""
     from .recorder import channel_layout
 
-    scenario = _as_scenario(scenario)
-    wall0 = _time.perf_counter()
     b = build(scenario)
     o, x = b.off, b.state
     dt = scenario.step
@@ -241,7 +242,22 @@ def simulate(scenario, progress=None):
         if b.shoes:
             _start_shoes_rolling(b, scenario.initial.speed)
     b.workspace.counter[0] = 0
-    layout = channel_layout(b.wheel_names, b.link_names, b.chain_names, b.soil_names)
+    return b, settle_time, channel_layout(b.wheel_names, b.link_names, b.chain_names, b.soil_names)
+
+
+def divergence(b, done, body, dt) -> SimulationError:
+    """The SimulationError of a run that diverged after ``done`` steps in ``body``."""
+    t_fail = done * dt
+    return SimulationError(f"the simulation diverged at t = {t_fail:.4f} s in {_body_name(b, body)}",
+                           time=t_fail, body=_body_name(b, body), cause=_cause(b, dt))
+
+
+def simulate(scenario, progress=None):
+    scenario = _as_scenario(scenario)
+    wall0 = _time.perf_counter()
+    b, settle_time, layout = prepare(scenario)
+    o = b.off
+    dt = scenario.step
     rec_every = max(1, int(round(scenario.output_step / dt)))
     nsteps = int(round(scenario.duration / dt))
     nrec = nsteps // rec_every + 1
@@ -263,10 +279,7 @@ def simulate(scenario, progress=None):
         run_wall += elapsed
         done += n
         if status != 0:
-            t_fail = done * dt
-            error = SimulationError(
-                f"the simulation diverged at t = {t_fail:.4f} s in {_body_name(b, body)}",
-                time=t_fail, body=_body_name(b, body), cause=_cause(b, dt))
+            error = divergence(b, done, body, dt)
             break
         if progress is not None:
             progress(done * dt, nsteps * dt, run_wall / max(done * dt, 1e-12))
@@ -285,20 +298,30 @@ def simulate(scenario, progress=None):
     return result
 
 
-def _record_final(b, out, poses, rec, dt):
+def peek_buffers(b):
+    """Buffers for _record_final to keep the state in, allocated once (Simulation.step peeks
+    every call)."""
+    ws = b.workspace
+    return b.state.copy(), ws.soil_cells.copy(), ws.soil_window.copy()
+
+
+def _record_final(b, out, poses, rec, dt, keep=None):
     from .step import run_steps_entry as run_steps
 
-    # The final sample, at t = duration: a step records before it integrates, so run one step
-    # from a copy of the state and throw the step away.
-    scratch_counter = b.workspace.counter[0]
-    b.workspace.counter[0] = 0
-    saved = b.state.copy()
+    # The sample at the current time (simulate: t = duration): a step records before it
+    # integrates, so run one step from a copy of the state and throw the step away.
     ws = b.workspace
-    soil_saved = (ws.soil_cells.copy(), ws.soil_window.copy())
-    run_steps(b.model, b.terrain, b.inputs, b.workspace, b.state, dt, 1, 1, rec, out, poses, False)
+    saved, cells, window = peek_buffers(b) if keep is None else keep
+    scratch_counter = ws.counter[0]
+    ws.counter[0] = 0
+    saved[:] = b.state
+    cells[:] = ws.soil_cells
+    window[:] = ws.soil_window
+    run_steps(b.model, b.terrain, b.inputs, ws, b.state, dt, 1, 1, rec, out, poses, False)
     b.state[:] = saved
-    ws.soil_cells[:], ws.soil_window[:] = soil_saved
-    b.workspace.counter[0] = scratch_counter
+    ws.soil_cells[:] = cells
+    ws.soil_window[:] = window
+    ws.counter[0] = scratch_counter
 
 
 def _result(b, scenario, layout, out, poses, out_dt, steps, dt, run_wall, wall, settle_time, run_cpu):

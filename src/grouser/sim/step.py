@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from .._jit import njit
 from ..model.layout import (DOF_DAMP, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F,
-                            WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, LINK_SIGN, LINK_TABLE, LINK_TABLE_N,
+                            WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, LINK_SIGN, LINK_TABLE,
                             WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WHEEL_C0, WHEEL_LINK, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING)
 from ..chassis.dynamics import articulated_accelerations, update_link_inertias
 from ..chassis.rotation import quat_integrate, quat_to_matrix
@@ -21,8 +21,8 @@ from ..soil.grid import grid_follow
 from ..track.massless.forces import massless_forces
 from ..track.massless.soil import massless_soil_forces
 from ..track.segmented.forces import integrate_shoes, segmented_forces
-from .drive import drive_speeds, drive_torques, profile_value
-from .recorder import record
+from .drive import drive_speeds, drive_torques
+from .recorder import adjuster_set_point, record
 
 OK, DIVERGED = 0, 1
 
@@ -108,11 +108,9 @@ def running_gear_forces(model, ws, x, settle):
     t = x[lay[LAYOUT_TIME]]
     for j in range(nl):
         # Hydraulic tension adjusters: the set-point force from its table, pushing the idler out.
-        first = int(model.link[j, LINK_TABLE])
-        if first >= 0:
-            n = int(model.link[j, LINK_TABLE_N])
-            f_set = profile_value(model.tables[first:first + n, 0], model.tables[first:first + n, 1], n, t)
-            wl[j, WS_LINK_TAU] -= model.link[j, LINK_SIGN] * f_set
+        # (or the live one of Simulation.step, recorder.adjuster_set_point).
+        if int(model.link[j, LINK_TABLE]) >= 0:
+            wl[j, WS_LINK_TAU] -= model.link[j, LINK_SIGN] * adjuster_set_point(model, ws, j, t)
     if settle:
         # Dynamic relaxation towards static equilibrium: mass-proportional damping on every DOF.
         ov = lay[LAYOUT_V]
