@@ -1,5 +1,5 @@
 """The ``grouser`` command (DESIGN.md "Public contract"): run, list, show, channels, plot, animate,
-bench, demo, sweep and report.
+bench, demo, sweep, report, realtime and fmu.
 
 Bad input (a SpecError, a missing file) prints its message in red and exits 2; a run that diverges
 (SimulationError) saves what it computed, says why and exits 1. Neither shows a traceback.
@@ -385,6 +385,132 @@ def report(out: Annotated[Path, typer.Option("-o", "--out", help="report directo
     console.print(f"wrote {out / 'index.html'}")
     if any(p.error for p in pages):
         raise typer.Exit(1)
+
+
+def _seconds(value: str | None, field: str) -> float | None:
+    from .spec.units import to_si
+
+    if value is None:
+        return None
+    try:
+        v = to_si(value, "s")
+    except ValueError as exc:
+        raise SpecError(field, value, f"a time, e.g. '1 ms' ({exc})") from None
+    if not (math.isfinite(v) and v > 0):
+        raise SpecError(field, value, "a time > 0")
+    return v
+
+
+def _names(text: str | None) -> list[str] | None:
+    return [n.strip() for n in text.split(",") if n.strip()] if text else None
+
+
+@_command()
+def realtime(scenario: Annotated[str, typer.Argument(help="scenario YAML file or library name")],
+             period: Annotated[str, typer.Option("--period", help="frame period, e.g. '1 ms'")] = "1 ms",
+             duration: Annotated[Optional[str], typer.Option("--duration", help="simulated time to run [default: the scenario's]")] = None,
+             udp: Annotated[Optional[int], typer.Option("--udp", help="UDP port to listen on for input packets (hil/udp.py)")] = None,
+             send: Annotated[Optional[str], typer.Option("--send", help="HOST:PORT to send output packets to")] = None,
+             inputs: Annotated[Optional[str], typer.Option("--inputs", help="input names in packet order, comma-separated [default: the scenario's io.inputs]")] = None,
+             outputs: Annotated[Optional[str], typer.Option("--outputs", help="output channels in packet order, comma-separated [default: io.outputs]")] = None,
+             host: Annotated[str, typer.Option("--host", help="address to listen on")] = "127.0.0.1",
+             out: Annotated[Optional[Path], typer.Option("-o", "--out", help="output directory [default: out/<scenario>]")] = None,
+             set_: Annotated[Optional[list[str]], typer.Option("--set", help="override key=value (repeatable)")] = None,
+             track_model: Annotated[Optional[str], typer.Option("--track-model", help="wheeled | massless | segmented")] = None,
+             dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '0.1 ms'")] = None,
+             as_json: Annotated[bool, typer.Option("--json", help="last line of stdout: the stats as one JSON object")] = False):
+    """Run SCENARIO paced to the wall clock, frame by frame (soft real time, sim/realtime.py);
+    optionally exchange UDP packets with hardware or another program each frame. Prints the
+    frames, overruns, lateness p50/p99/max (s) and rtf; writes the run directory like `run`
+    (Ctrl-C stops the loop and still writes it)."""
+    import grouser
+    from .results.io import write_run_dir
+    from .sim.realtime import run_realtime
+    from .spec.io import parse_assignment
+
+    period_s = _seconds(period, "--period")
+    duration_s = _seconds(duration, "--duration")
+    if (udp is None) != (send is None) and udp is None:
+        raise SpecError("--send", send, "--send goes with --udp LISTEN_PORT")
+    overrides = dict(parse_assignment(s) for s in set_ or [])
+    spec = grouser.load_scenario(scenario, overrides=overrides or None, track_model=track_model,
+                                 duration=duration_s, step=dt)
+    console.print(f"building {spec.name} ({spec.track_model}, step {spec.step:g} s) ...", style="dim")
+    sim = grouser.Simulation(spec)
+    link = None
+    if udp is not None:
+        from .hil.udp import UdpLink, check_port, parse_address
+
+        link = UdpLink(sim, (host, check_port(udp)), parse_address(send) if send else None,
+                       _names(inputs), _names(outputs))
+        console.print(f"UDP: listening on {host}:{link.port} for {', '.join(link.inputs)}; "
+                      f"sending {', '.join(link.outputs)} to {send or 'nobody'}", soft_wrap=True)
+    # Warm the kernel's dispatch up before the clock starts.
+    state = sim.save_state()
+    sim.advance(1)
+    sim.peek()
+    sim.restore_state(state)
+    live = _RealtimeStatus(spec.duration if duration_s is None else duration_s)
+    try:
+        with live:
+            stats = run_realtime(sim, period_s, duration_s, link=link, status=live)
+    finally:
+        if link is not None:
+            link.close()
+    result = sim.result()
+    result.stats["realtime"] = stats
+    paths = write_run_dir(result, out or Path("out") / Path(scenario).stem)
+    table = Table(show_header=False, box=None, pad_edge=False)
+    table.add_column(style="bold")
+    table.add_column()
+    for title, value in _realtime_rows(stats):
+        table.add_row(title, value)
+    for kind, path in paths.items():
+        table.add_row(kind, str(path))
+    console.print(table)
+    if as_json:
+        typer.echo(json.dumps(stats))
+    if stats["interrupted"]:
+        raise typer.Exit(130)
+
+
+def _realtime_rows(stats: dict) -> list[tuple[str, str]]:
+    ms = lambda v: f"{1e3 * v:.3f} ms"
+    rows = [("frames", f"{stats['frames']} of {ms(stats['period'])}"),
+            ("overruns", str(stats["overruns"])),
+            ("lateness p50 / p99 / max", f"{ms(stats['lateness_p50'])} / {ms(stats['lateness_p99'])} / {ms(stats['lateness_max'])}"),
+            ("compute p50 / p99 / max", f"{ms(stats['compute_p50'])} / {ms(stats['compute_p99'])} / {ms(stats['compute_max'])}"),
+            ("achieved ratio (wall / sim)", f"{stats['rtf']:.4f}"),
+            ("load average (1 min)", f"{stats['load_average']:.2f}")]
+    if "udp" in stats:
+        rows.append(("udp", ", ".join(f"{k} {v}" for k, v in stats["udp"].items())))
+    if stats.get("interrupted"):
+        rows.append(("interrupted", "Ctrl-C"))
+    return rows
+
+
+class _RealtimeStatus:
+    """The live status line of ``grouser realtime`` (rich), redrawn from the loop's slack."""
+
+    def __init__(self, total: float):
+        from rich.live import Live
+
+        self.total = total
+        self.live = Live(console=console, auto_refresh=False, transient=True)
+
+    def __call__(self, s: dict) -> None:
+        ms = 1e3
+        self.live.update(f"[bold]{s['sim_time']:.1f}[/] / {self.total:.4g} s  frames {s['frames']}  "
+                         f"overruns [{'red' if s['overruns'] else 'green'}]{s['overruns']}[/]  "
+                         f"lateness p99 {ms * s['lateness_p99']:.3f} ms  max {ms * s['lateness_max']:.3f} ms  "
+                         f"compute p99 {ms * s['compute_p99']:.3f} ms  ratio {s['rtf']:.3f}", refresh=True)
+
+    def __enter__(self):
+        self.live.start()
+        return self
+
+    def __exit__(self, *exc):
+        self.live.stop()
 
 
 def main() -> None:

@@ -32,25 +32,20 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import SpecError
-from ..spec.scenario import Scenario
+from ..spec.scenario import INPUT_UNITS, Scenario
 from . import run as _run
 
 NONE, SPEED, TORQUE, SPEED_CONTROL = 0, 1, 2, 3   # sim/drive.py's driver kinds
 
-#: Live inputs: name -> (unit, kind it drives in, column role). The sprocket inputs switch the
-#: driver to that kind; a side not given then runs at the scenario's value if the scenario drives
-#: in the same kind, else 0. ``speed``/``yaw_rate`` drive the speed controller (with the
-#: scenario's gains, or the speed driver's defaults). The set-points act on hydraulic adjusters.
-INPUTS = {
-    "left.sprocket.speed": ("rad/s", SPEED),
-    "right.sprocket.speed": ("rad/s", SPEED),
-    "left.sprocket.torque": ("N m", TORQUE),
-    "right.sprocket.torque": ("N m", TORQUE),
-    "speed": ("m/s", SPEED_CONTROL),
-    "yaw_rate": ("rad/s", SPEED_CONTROL),
-    "left.tensioner.setpoint": ("N", None),
-    "right.tensioner.setpoint": ("N", None),
-}
+#: Live inputs: name -> (unit, the driver kind it drives in; None for the set-points). The
+#: sprocket inputs switch the driver to that kind; a side not given then runs at the scenario's
+#: value if the scenario drives in the same kind, else 0. ``speed``/``yaw_rate`` drive the speed
+#: controller (with the scenario's gains, or the speed driver's defaults). The set-points act on
+#: hydraulic adjusters. Names and units: spec/scenario.py INPUT_UNITS.
+_KINDS = {"left.sprocket.speed": SPEED, "right.sprocket.speed": SPEED, "left.sprocket.torque": TORQUE,
+          "right.sprocket.torque": TORQUE, "speed": SPEED_CONTROL, "yaw_rate": SPEED_CONTROL,
+          "left.tensioner.setpoint": None, "right.tensioner.setpoint": None}
+INPUTS = {name: (unit, _KINDS[name]) for name, unit in INPUT_UNITS.items()}
 
 
 @dataclass(frozen=True)

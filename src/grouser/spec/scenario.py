@@ -13,6 +13,48 @@ from .vehicle import Vehicle
 
 TRACK_MODELS = ("wheeled", "massless", "segmented")
 
+#: The live inputs grouser.Simulation.step takes (sim/simulation.py), name -> SI unit.
+INPUT_UNITS = {
+    "left.sprocket.speed": "rad/s", "right.sprocket.speed": "rad/s",
+    "left.sprocket.torque": "N m", "right.sprocket.torque": "N m",
+    "speed": "m/s", "yaw_rate": "rad/s",
+    "left.tensioner.setpoint": "N", "right.tensioner.setpoint": "N",
+}
+
+
+class IO(Spec):
+    """What an outside program exchanges with the running model (``grouser realtime --udp``, the
+    FMU): the inputs it sends and the output channels it gets, by name and in packet order
+    (hil/udp.py). Output names are checked against the scenario's channels when it is built."""
+
+    inputs: list[str] = Field(default_factory=list, description="live inputs, in packet order")
+    outputs: list[str] = Field(default_factory=list, description="output channels, in packet order")
+
+    @field_validator("inputs")
+    @classmethod
+    def _known_inputs(cls, v):
+        for name in v:
+            if name not in INPUT_UNITS:
+                raise ValueError(f"unknown input {name!r}; inputs are {', '.join(INPUT_UNITS)}")
+        return _unique(v)
+
+    @field_validator("outputs")
+    @classmethod
+    def _named_outputs(cls, v):
+        for name in v:
+            if not name or name != name.strip():
+                raise ValueError(f"an output channel name, not {name!r}")
+        return _unique(v)
+
+
+def _unique(names):
+    seen = set()
+    for name in names:
+        if name in seen:
+            raise ValueError(f"{name!r} is named twice")
+        seen.add(name)
+    return names
+
 
 class Initial(Spec):
     position: tuple[Length, Length] = Field((0.0, 0.0), description="hull reference (x, y) on the ground, m")
@@ -35,6 +77,7 @@ class Scenario(Spec):
     initial: Initial = Initial()
     planar: bool = Field(False, description="restrict to the x-z plane (seed 000 half-vehicle)")
     gravity: float = 9.81
+    io: IO = IO()
 
     @field_validator("step")
     @classmethod

@@ -1,0 +1,124 @@
+"""A Simulation paced to the wall clock (``grouser realtime``; grouser issue 12 item 2).
+
+Time is cut into frames of ``period`` seconds. Frame k brings the simulation to (k + 1) period:
+it reads the inputs that arrived (UDP), runs as many engine steps as fit (period / step; where
+the period is not a whole number of steps, the count varies by one so simulated time never drifts
+from the wall clock), then waits for its deadline, t0 + (k + 1) period: it sleeps until
+``spin`` before it, then spins on the clock. At the deadline it sends its outputs (UDP) and the
+next frame begins. Deadlines are absolute: a late frame does not push the later ones back, the
+loop catches up when it can.
+
+Measured per frame: its *lateness*, how long after its deadline the frame was released (0 to a
+few microseconds when the frame's computing fits, the whole overshoot when it does not), and
+its *overrun*, a frame whose computing finished after its deadline. ``rtf`` = wall time /
+simulated time as in ``grouser bench`` (1.0 when the pacing holds).
+
+What is guaranteed: soft real time. On a general-purpose OS the scheduler, other processes,
+interrupts and Python's garbage collector can take the core for longer than a frame; the loop
+counts such frames and goes on. What helps: a core to itself (``taskset``/``isolcpus``), a
+real-time kernel (PREEMPT_RT) with SCHED_FIFO (``chrt -f 80 grouser realtime ...``), a
+frequency governor fixed at ``performance``. The collector is paused during the loop
+(``gc.disable``): nothing in it makes reference cycles.
+"""
+from __future__ import annotations
+
+import gc
+import math
+import os
+import time as _time
+
+import numpy as np
+
+from ..errors import SpecError
+
+SPIN = 3e-4          # s before a deadline where sleeping stops and spinning starts
+STATUS_EVERY = 0.5   # s of wall time between status reports
+
+
+def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=None, status=None,
+                 spin: float = SPIN) -> dict:
+    """Run ``sim`` (a grouser.Simulation) paced to the wall clock for ``duration`` simulated
+    seconds (default: the scenario's), ``period`` seconds a frame. ``link`` (hil/udp.UdpLink)
+    exchanges packets each frame; ``status(stats)`` is called about every STATUS_EVERY s, in
+    a frame's slack. Ctrl-C (KeyboardInterrupt) ends the loop cleanly: the stats say
+    ``interrupted``. Returns the stats (module docstring; times in s)."""
+    if not (isinstance(period, (int, float)) and math.isfinite(period) and period > 0):
+        raise SpecError("--period", period, "a frame period > 0 s, e.g. '1 ms'")
+    if period < sim.dt:
+        raise SpecError("--period", period, f"at least one engine step ({sim.dt:g} s)")
+    duration = sim.scenario.duration if duration is None else duration
+    if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
+        raise SpecError("--duration", duration, "a duration > 0 s")
+    nframes = max(1, int(round(duration / period)))
+    lateness = np.zeros(nframes)
+    compute = np.zeros(nframes)
+    steps0 = sim._steps
+    per_step = period / sim.dt
+    dt = sim.dt
+    clock = _time.perf_counter
+    sleep = _time.sleep
+    overruns = 0
+    frames = 0
+    interrupted = False
+    gc_was = gc.isenabled()
+    gc.disable()
+    t0 = clock()
+    next_status = t0 + STATUS_EVERY
+    status_cost = 0.5 * period
+    try:
+        for k in range(nframes):
+            deadline = t0 + (k + 1) * period
+            start = clock()
+            if link is not None:
+                link.receive()
+            # Steps to bring the simulation to (k + 1) period; the 1e-9 keeps a whole ratio whole.
+            target = int(math.floor((k + 1) * per_step + 1e-9))
+            n = steps0 + target - sim._steps
+            if n > 0:
+                sim.advance(n)
+            done = clock()
+            compute[k] = done - start
+            if done > deadline:
+                overruns += 1
+            else:
+                # A status report only where the frame's slack holds what the last one cost.
+                if status is not None and done >= next_status and deadline - done > status_cost + spin:
+                    status(_stats(sim, period, frames, overruns, lateness, compute, t0, done, steps0, dt, link))
+                    now = clock()
+                    status_cost = now - done
+                    next_status = now + STATUS_EVERY
+                rest = deadline - clock() - spin
+                if rest > 0:
+                    sleep(rest)
+                while clock() < deadline:
+                    pass
+            lateness[k] = clock() - deadline
+            frames = k + 1
+            if link is not None:
+                link.send()
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        if gc_was:
+            gc.enable()
+    stats = _stats(sim, period, frames, overruns, lateness, compute, t0, clock(), steps0, dt, link)
+    stats["interrupted"] = interrupted
+    return stats
+
+
+def _stats(sim, period, frames, overruns, lateness, compute, t0, now, steps0, dt, link) -> dict:
+    late = lateness[:frames]
+    busy = compute[:frames]
+    sim_time = (sim._steps - steps0) * dt
+    q = (lambda a, p: float(np.percentile(a, p))) if frames else (lambda a, p: float("nan"))
+    out = {"frames": frames, "period": period, "overruns": overruns,
+           "lateness_p50": q(late, 50), "lateness_p99": q(late, 99),
+           "lateness_max": float(late.max()) if frames else float("nan"),
+           "rtf": (now - t0) / sim_time if sim_time > 0 else float("nan"),
+           "sim_time": sim_time, "wall_time": now - t0, "steps": sim._steps - steps0,
+           "compute_p50": q(busy, 50), "compute_p99": q(busy, 99),
+           "compute_max": float(busy.max()) if frames else float("nan"),
+           "load_average": os.getloadavg()[0]}
+    if link is not None:
+        out["udp"] = dict(link.counts)
+    return out
