@@ -19,7 +19,10 @@ from pathlib import Path
 
 
 # Packages no kernel reads: editing them must not throw the compiled kernels away.
-_NOT_KERNELS = ("spec", "study", "analysis", "results", "library", "cli.py", "bench.py", "__init__.py")
+_NOT_KERNELS = ("spec", "study", "analysis", "results", "library", "hil", "cli.py", "bench.py", "__init__.py")
+# Files inside kernel packages that hold no kernel and that no kernel imports (the stepping API
+# and the real-time pacing call the kernels from Python).
+_NOT_KERNEL_FILES = ("sim/simulation.py", "sim/realtime.py")
 
 
 def _cache_dir() -> str:
@@ -30,7 +33,7 @@ def _cache_dir() -> str:
     h = hashlib.sha1()
     for f in sorted(root.rglob("*.py")):
         rel = f.relative_to(root).parts
-        if rel[0] in _NOT_KERNELS:
+        if rel[0] in _NOT_KERNELS or "/".join(rel) in _NOT_KERNEL_FILES:
             continue
         h.update(str(f.relative_to(root)).encode())
         h.update(f.read_bytes())

@@ -74,12 +74,135 @@ CASES: dict[str, dict] = {
 }
 
 
+#: Real-time targets (grouser issue 12), NOT in the default set: each runs its scenario paced to
+#: the wall clock (sim/realtime.py) for 30-60 s. name -> (scenario, frame period s). The road
+#: is 300 m, so 60 s at 15 km/h stays on it.
+_LONG_ROAD = {"type": "iso8608", "class": "D", "seed": 1, "length": 300.0}
+REALTIME_CASES: dict[str, tuple[dict, float]] = {
+    # The massless M113 at 1 ms steps, one frame one step; 60 s.
+    "realtime_m113_iso_d_massless": (
+        {**CASES["m113_iso_d_massless"], "terrain": _LONG_ROAD, "step": 0.001, "duration": 60.0}, 1e-3),
+    # Seed 000's off-line model, the planar hsv50 chain at its bench step (0.33 ms: 3 steps a
+    # frame, 4 every third); 60 s.
+    "realtime_hsv50_segmented": (
+        {**CASES["hsv50_ride_segmented"], "terrain": _LONG_ROAD, "duration": 60.0}, 1e-3),
+    # The 3-D M113 with both chains at 0.1 ms, 10 steps a frame; 30 s.
+    "realtime_m113_segmented": ({**CASES["m113_iso_d_segmented"], "duration": 30.0}, 1e-3),
+}
+#: Overheads, also not in the default set: Simulation.step's Python cost per call over the
+#: kernel's, and the UDP round trip on loopback.
+EXTRA_CASES = ("step_overhead", "udp_round_trip")
+
+
+def run_realtime_case(name: str) -> dict:
+    """Run a REALTIME_CASES case paced to the wall clock; the row says what was run, the frame
+    stats (sim/realtime.py) and the load average before and after."""
+    from .sim.realtime import run_realtime
+    from .sim.simulation import Simulation
+    from .spec.io import load_scenario
+
+    spec, period = REALTIME_CASES[name]
+    load0 = os.getloadavg()[0]
+    sim = Simulation(load_scenario(dict(spec)))
+    state = sim.save_state()
+    sim.advance(1)          # the dispatch warmed up before the clock starts
+    sim.peek()
+    sim.restore_state(state)
+    stats = run_realtime(sim, period)
+    sc = sim.scenario
+    return {"case": name, "vehicle": sc.vehicle.name, "track_model": sc.track_model,
+            "terrain": sc.terrain.type, "dt": sc.step, **stats, "load_before": load0}
+
+
+def step_overhead(calls: int = 20000) -> list[dict]:
+    """Python's cost per Simulation call over the kernel's own: N calls of advance(1) against
+    one kernel call of N steps (the same steps, from the same state), and what peek() and a
+    whole step(1) (advance, peek, the dict of every channel) cost. Median of 5, in us."""
+    from .sim.simulation import Simulation
+    from .spec.io import load_scenario
+
+    rows = []
+    for name in ("m113_flat_massless", "hsv50_ride_segmented"):
+        spec = dict(CASES[name])
+        sim = Simulation(load_scenario({**spec, "duration": 4 * calls * spec["step"]}), record=False)
+        sim.advance(10)
+        sim.peek()
+        state = sim.save_state()
+        clock = time.perf_counter
+        res = {"batch": [], "advance": [], "peek": [], "step": []}
+        for _ in range(5):
+            sim.restore_state(state)
+            t0 = clock()
+            sim.advance(calls)
+            res["batch"].append((clock() - t0) / calls)
+            sim.restore_state(state)
+            t0 = clock()
+            for _ in range(calls):
+                sim.advance(1)
+            res["advance"].append((clock() - t0) / calls)
+            t0 = clock()
+            for _ in range(calls // 10):
+                sim.peek()
+            res["peek"].append((clock() - t0) / (calls // 10))
+            sim.restore_state(state)
+            t0 = clock()
+            for _ in range(calls // 10):
+                sim.step(1)
+            res["step"].append((clock() - t0) / (calls // 10))
+        med = {k: 1e6 * statistics.median(v) for k, v in res.items()}
+        rows.append({"case": f"step_overhead_{name}", "channels": len(sim.outputs),
+                     "us_per_step_batch": med["batch"], "us_per_advance_call": med["advance"],
+                     "advance_overhead_us": med["advance"] - med["batch"], "us_per_peek": med["peek"],
+                     "us_per_step_call": med["step"],
+                     "step_overhead_us": med["step"] - 2 * med["batch"], "load": os.getloadavg()[0]})
+    return rows
+
+
+def udp_round_trip(seconds: float = 10.0) -> dict:
+    """The UDP round trip on loopback: the sample client (examples/hil/client.py, another
+    process) answers each output packet; the time from its input's send to the first output
+    whose ack shows it applied, with the model paced at 1 ms frames (so up to a frame of the
+    wait is the frame's own)."""
+    import socket
+    from pathlib import Path
+
+    from .hil.udp import UdpLink
+    from .sim.realtime import run_realtime
+    from .sim.simulation import Simulation
+    from .spec.io import load_scenario
+
+    spec, period = REALTIME_CASES["realtime_m113_iso_d_massless"]
+    sim = Simulation(load_scenario({**spec, "duration": seconds + 5.0}), record=False)
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        client_port = s.getsockname()[1]
+    inputs = ["left.sprocket.speed", "right.sprocket.speed"]
+    link = UdpLink(sim, ("127.0.0.1", 0), ("127.0.0.1", client_port), inputs, ["chassis.pos.x"])
+    client = Path(__file__).resolve().parents[2] / "examples" / "hil" / "client.py"
+    proc = subprocess.Popen([sys.executable, str(client), "--listen", str(client_port), "--model",
+                             f"127.0.0.1:{link.port}", "--frames", str(10 ** 9)], stdout=subprocess.PIPE, text=True)
+    try:
+        for _ in range(5000):        # until the client is up and answering (bounded)
+            if link.receive():
+                break
+            link.send()
+            time.sleep(0.002)
+        stats = run_realtime(sim, period, seconds, link=link)
+    finally:
+        link.close()
+        out, _ = proc.communicate(timeout=60)
+    c = json.loads(out.strip().splitlines()[-1])
+    return {"case": "udp_round_trip", "period": period, "seconds": seconds, "round_trips": c["round_trips"],
+            "rtt_p50": c["rtt_p50"], "rtt_p99": c["rtt_p99"], "overruns": stats["overruns"],
+            "udp": stats["udp"], "load": os.getloadavg()[0]}
+
+
 def _scenario(name: str, **settings):
     from .errors import SpecError
     from .spec.io import load_scenario
 
     if name not in CASES:
-        raise SpecError("bench case", name, f"allowed: {', '.join(CASES)}")
+        raise SpecError("bench case", name, f"allowed: {', '.join([*CASES, *REALTIME_CASES, *EXTRA_CASES])}")
     return load_scenario(dict(CASES[name]), **settings)
 
 
@@ -128,9 +251,19 @@ def run_bench(cases: list[str] | None = None, repeats: int = 5, cold: bool = Fal
     """Run the named cases (all when None); with ``cold`` add each case's ``cold_start`` (s)."""
     names = list(cases) if cases else list(CASES)
     for n in names:
-        _scenario(n)  # validate every name before spending time
+        if n not in REALTIME_CASES and n not in EXTRA_CASES:
+            _scenario(n)  # validate every name before spending time
     rows = []
     for n in names:
+        if n in REALTIME_CASES:
+            rows.append(run_realtime_case(n))
+            continue
+        if n == "step_overhead":
+            rows.extend(step_overhead())
+            continue
+        if n == "udp_round_trip":
+            rows.append(udp_round_trip())
+            continue
         row = run_case(n, repeats)
         if cold:
             row["cold_start"] = cold_start(n)

@@ -430,7 +430,7 @@ def realtime(scenario: Annotated[str, typer.Argument(help="scenario YAML file or
 
     period_s = _seconds(period, "--period")
     duration_s = _seconds(duration, "--duration")
-    if (udp is None) != (send is None) and udp is None:
+    if send is not None and udp is None:
         raise SpecError("--send", send, "--send goes with --udp LISTEN_PORT")
     overrides = dict(parse_assignment(s) for s in set_ or [])
     spec = grouser.load_scenario(scenario, overrides=overrides or None, track_model=track_model,
@@ -511,6 +511,27 @@ class _RealtimeStatus:
 
     def __exit__(self, *exc):
         self.live.stop()
+
+
+@_command()
+def fmu(scenario: Annotated[str, typer.Argument(help="scenario YAML file or library name")],
+        out: Annotated[Path, typer.Option("-o", "--out", help="the FMU file to write (.fmu)")],
+        inputs: Annotated[Optional[str], typer.Option("--inputs", help="FMU inputs, comma-separated [default: io.inputs, else every input the model takes]")] = None,
+        outputs: Annotated[Optional[str], typer.Option("--outputs", help="FMU outputs (channels), comma-separated [default: io.outputs]")] = None,
+        parameter: Annotated[Optional[list[str]], typer.Option("--parameter", help="a scenario spec path to expose as an FMU parameter, e.g. vehicle.hull.mass (repeatable)")] = None,
+        set_: Annotated[Optional[list[str]], typer.Option("--set", help="override key=value (repeatable)")] = None,
+        track_model: Annotated[Optional[str], typer.Option("--track-model", help="wheeled | massless | segmented")] = None,
+        dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '1 ms'")] = None):
+    """Build an FMI 2.0 co-simulation FMU of SCENARIO (pythonfmu; hil/fmu.py). It runs in a
+    Python that has grouser installed, as every pythonfmu FMU needs."""
+    import grouser
+    from .hil.fmu import build_fmu
+    from .spec.io import parse_assignment
+
+    overrides = dict(parse_assignment(s) for s in set_ or [])
+    spec = grouser.load_scenario(scenario, overrides=overrides or None, track_model=track_model, step=dt)
+    path = build_fmu(spec, out, _names(inputs), _names(outputs), parameter or ())
+    console.print(f"wrote {path}")
 
 
 def main() -> None:

@@ -15,7 +15,7 @@ from .html import write_index, write_page
 
 def experiments() -> dict[str, Experiment]:
     """Every registered experiment, in report order (seed, then as defined)."""
-    from . import seed000, seed001, seed002, seed002_lhs, seed003  # noqa: F401  (they register)
+    from . import seed000, seed000_hil, seed001, seed002, seed002_lhs, seed003  # noqa: F401  (they register)
 
     return dict(sorted(REGISTRY.items(), key=lambda kv: kv[1].seed))
 
