@@ -9,43 +9,80 @@ and leading arms alike. Stops are stiff one-sided springs with damping beyond th
 """
 from __future__ import annotations
 
+import math
+
 from .._jit import njit
+from ..model.arrays import LIVE_SET
+from ..model.layout import (LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LINK_C, LINK_HI, LINK_K, LINK_LO, LINK_PIVOT,
+                            LINK_PRELOAD, LINK_SIGN, LINK_STOP_C, LINK_STOP_K, LINK_TABLE, LINK_TABLE_N, LINK_TYPE,
+                            LINK_WHEEL0, WHEEL_LINK, WHEEL_SIDE, WS_LINK_TAU)
 from ..tables import profile_value
-from ..model.layout import (LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LINK_C, LINK_HI, LINK_K, LINK_LO, LINK_PRELOAD,
-                            LINK_SIGN, LINK_STOP_C, LINK_STOP_K, LINK_TABLE, LINK_TABLE_N, WS_LINK_TAU)
 
 
 @njit(inline="always")
-def link_force(row, lift, rate, t, tables):
+def link_force(row, lift, rate, set_point):
     """Force of a link's element along its lift (joint units; negative pushes the wheel down, or
     the idler out against the track): spring with preload, damper, stops beyond the travel, and
-    a hydraulic adjuster's set-point from its table at time t."""
+    a hydraulic adjuster's ``set_point`` (joint units; 0 for every other link)."""
     f = -(row[LINK_PRELOAD] + row[LINK_K] * lift) - row[LINK_C] * rate
     if lift > row[LINK_HI]:
         f -= row[LINK_STOP_K] * (lift - row[LINK_HI]) + row[LINK_STOP_C] * rate
     elif lift < row[LINK_LO]:
         f -= row[LINK_STOP_K] * (lift - row[LINK_LO]) + row[LINK_STOP_C] * rate
-    first = int(row[LINK_TABLE])
-    if first >= 0:
-        n = int(row[LINK_TABLE_N])
-        f -= profile_value(tables[first:first + n, 0], tables[first:first + n, 1], n, t)
-    return f
+    return f - set_point
 
 
 @njit
-def suspension_forces(link, wl, q_links, qd_links, t, tables):
-    """Joint forces of every link's element into wl[:, WS_LINK_TAU]."""
-    for j in range(link.shape[0]):
-        row = link[j]
-        s = row[LINK_SIGN]
-        wl[j, WS_LINK_TAU] = s * link_force(row, s * q_links[j], s * qd_links[j], t, tables)
+def link_wheel(model, j):
+    """The wheel row link j carries."""
+    for k in range(model.wheel.shape[0]):
+        if int(model.wheel[k, WHEEL_LINK]) == j:
+            return k
+    return 0
+
+
+@njit
+def link_lever(model, j):
+    """Joint units per unit of force at the wheel: the arm's length (1 for a slide)."""
+    lk = model.link[j]
+    if lk[LINK_TYPE] != 0.0:
+        return 1.0
+    dx = lk[LINK_WHEEL0] - lk[LINK_PIVOT]
+    dz = lk[LINK_WHEEL0 + 2] - lk[LINK_PIVOT + 2]
+    return math.sqrt(dx * dx + dz * dz)
 
 
 @njit(inline="always")
-def tensioner_force(model, x, j, lever):
+def adjuster_set_point(model, ws, j, t):
+    """Link j's hydraulic adjuster set-point in joint units (force times lever, as the tables
+    hold it): the live one of grouser.Simulation (ws.live LIVE_SET + side, N along the adjuster,
+    NaN where the table holds), else its table's at time t; 0 for a link without an adjuster."""
+    first = int(model.link[j, LINK_TABLE])
+    if first < 0:
+        return 0.0
+    f = ws.live[LIVE_SET + int(model.wheel[link_wheel(model, j), WHEEL_SIDE])]
+    if not math.isnan(f):
+        return f * link_lever(model, j)
+    n = int(model.link[j, LINK_TABLE_N])
+    return profile_value(model.tables[first:first + n, 0], model.tables[first:first + n, 1], n, t)
+
+
+@njit
+def suspension_forces(model, ws, q_links, qd_links, t):
+    """Joint forces of every link's element into ws.link[:, WS_LINK_TAU]."""
+    link, wl = model.link, ws.link
+    for j in range(link.shape[0]):
+        row = link[j]
+        s = row[LINK_SIGN]
+        wl[j, WS_LINK_TAU] = s * link_force(row, s * q_links[j], s * qd_links[j], adjuster_set_point(model, ws, j, t))
+
+
+@njit(inline="always")
+def tensioner_force(model, ws, x, j):
     """The tension adjuster's force along the idler's push, N, for link j (the idler's)."""
     lay = model.layout
     row = model.link[j]
     s = row[LINK_SIGN]
-    return -link_force(row, s * x[lay[LAYOUT_Q] + j], s * x[lay[LAYOUT_QD] + j], x[lay[LAYOUT_TIME]],
-                       model.tables) / lever
+    t = x[lay[LAYOUT_TIME]]
+    return -link_force(row, s * x[lay[LAYOUT_Q] + j], s * x[lay[LAYOUT_QD] + j],
+                       adjuster_set_point(model, ws, j, t)) / link_lever(model, j)

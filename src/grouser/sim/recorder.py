@@ -11,11 +11,11 @@ import math
 
 from .._jit import njit
 from ..chassis.rotation import matrix_to_euler
-from ..model.layout import (LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_SHOE, LAYOUT_V, WS_LINK_C, WS_LINK_QDD, WS_LINK_WHEEL, LINK_KIND, LINK_KIND_IDLER, LINK_PIVOT, LINK_S, LINK_SIGN, LINK_TYPE, LINK_WHEEL0, WS_M3_HULL, SIDE_Y, WS_V6_AHULL, WS_V6_T1, WS_V6_T2, WHEEL_LINK, WHEEL_SIDE, WS_WHEEL_C, WS_WHEEL_LOAD, WS_SIDE_NORMAL, WS_SIDE_TEETH, WS_SIDE_TORQUE, WS_SIDE_VT)
+from ..model.layout import (LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_SHOE, LAYOUT_V, WS_LINK_C, WS_LINK_QDD, WS_LINK_WHEEL, LINK_KIND, LINK_KIND_IDLER, LINK_S, LINK_SIGN, WS_M3_HULL, SIDE_Y, WS_V6_AHULL, WS_V6_T1, WS_V6_T2, WHEEL_SIDE, WS_WHEEL_C, WS_WHEEL_LOAD, WS_SIDE_NORMAL, WS_SIDE_TEETH, WS_SIDE_TORQUE, WS_SIDE_VT)
 from ..model.segmented import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_NSPAN, CHAIN_SPANS, SHOE_NSTATE, WS_SHOE_BUSH, WS_SHOE_GROUND, WS_SHOE_R)
 from ..model.layout import (KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_WHEEL_SINK, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION)
 from ..model.segmented import WS_SHOE_SINK
-from ..chassis.suspension import tensioner_force
+from ..chassis.suspension import link_wheel, tensioner_force
 from .drive import forward_speed
 
 SLIP_MIN_SPEED = 0.1   # m/s of track speed below which slip is reported as 0 (0/0 at rest)
@@ -219,8 +219,8 @@ def _record_chain(model, ws, x, row, i, poses, p0):
         f_ten = 0.0
         for j in range(nl):
             lk = model.link[j]
-            if lk[LINK_KIND] == LINK_KIND_IDLER and int(model.wheel[_link_wheel(model, j), WHEEL_SIDE]) == s:
-                f_ten = tensioner_force(model, x, j, _lever(model, j))
+            if lk[LINK_KIND] == LINK_KIND_IDLER and int(model.wheel[link_wheel(model, j), WHEEL_SIDE]) == s:
+                f_ten = tensioner_force(model, ws, x, j)
         row[i] = f_ten
         row[i + 1] = ws.side[s, WS_SIDE_TEETH]
         i += 2
@@ -259,19 +259,3 @@ def _record_chain(model, ws, x, row, i, poses, p0):
                 poses[pk, m] = x[o + m]
 
 
-@njit
-def _link_wheel(model, j):
-    for k in range(model.wheel.shape[0]):
-        if int(model.wheel[k, WHEEL_LINK]) == j:
-            return k
-    return 0
-
-
-@njit
-def _lever(model, j):
-    lk = model.link[j]
-    if lk[LINK_TYPE] != 0.0:
-        return 1.0
-    dx = lk[LINK_WHEEL0] - lk[LINK_PIVOT]
-    dz = lk[LINK_WHEEL0 + 2] - lk[LINK_PIVOT + 2]
-    return math.sqrt(dx * dx + dz * dz)

@@ -102,7 +102,7 @@ def running_gear_forces(model, ws, x, settle):
             add_point_force(f_hull, cx, cy, cz, fx, fy, fz)
     q = x[lay[LAYOUT_Q]:lay[LAYOUT_Q] + nl]
     qd = x[lay[LAYOUT_QD]:lay[LAYOUT_QD] + nl]
-    suspension_forces(model.link, wl, q, qd, x[lay[LAYOUT_TIME]], model.tables)
+    suspension_forces(model, ws, q, qd, x[lay[LAYOUT_TIME]])
     if settle:
         # Dynamic relaxation towards static equilibrium: mass-proportional damping on every DOF.
         ov = lay[LAYOUT_V]
