@@ -1,5 +1,5 @@
-"""The ``grouser`` command (DESIGN.md "Public contract"): run, list, show, channels, plot, animate,
-bench, demo, sweep and report.
+"""The ``grouser`` command (DESIGN.md "Public contract"): run, list, show, new, schema, channels,
+plot, animate, bench, demo, sweep and report.
 
 Bad input (a SpecError, a missing file) prints its message in red and exits 2; a run that diverges
 (SimulationError) saves what it computed, says why and exits 1. Neither shows a traceback.
@@ -28,6 +28,20 @@ app = typer.Typer(name="grouser", no_args_is_help=True, add_completion=False,
                   help="Tracked-vehicle dynamics: run scenarios, inspect specs, plot and animate results.")
 console = Console(highlight=False)
 errors = Console(stderr=True, highlight=False)
+
+def _version(value: bool):
+    if value:
+        from . import __version__
+
+        typer.echo(f"grouser {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(version: Annotated[bool, typer.Option("--version", callback=_version, is_eager=True,
+                                                help="print grouser's version and exit")] = False):
+    """Tracked-vehicle dynamics: run scenarios, inspect specs, plot and animate results."""
+
 
 # A progress bar appears only for runs that last longer than this (wall time, s).
 PROGRESS_DELAY = 1.0
@@ -120,18 +134,41 @@ def _print_summary(result, paths: dict) -> None:
     for key in ("vehicle", "track_model"):
         if key in result.meta:
             table.add_row(key.replace("_", " "), str(result.meta[key]))
-    rows = [("simulated", "sim_time", "{:.4g} s"), ("wall time", "wall_time", "{:.4g} s"),
-            ("steps", "steps", "{:d}"), ("real-time factor", "rtf", "{:.4g}"), ("per step", "us_per_step", "{:.3g} µs")]
-    for title, key, fmt in rows:
-        if isinstance(s.get(key), (int, float)):
-            table.add_row(title, fmt.format(s[key]))
-    if isinstance(s.get("rtf"), (int, float)) and s["rtf"] > 0:
-        table.add_row("", f"({_speed(s['rtf'])})")
+    if isinstance(result.meta.get("step"), (int, float)):
+        table.add_row("step", f"{1e3 * result.meta['step']:.4g} ms")
+    for title, value in _timing_rows(s):
+        table.add_row(title, value)
     for kind, path in paths.items():
         table.add_row(kind, str(path))
     console.print(table)
     for w in result.warnings:
         console.print(f"[yellow]warning:[/] {escape(w)}", soft_wrap=True)
+
+
+def _num(stats: dict, key: str):
+    v = stats.get(key)
+    return v if isinstance(v, (int, float)) and math.isfinite(v) else None
+
+
+def _timing_rows(s: dict) -> list[tuple[str, str]]:
+    """The run's timings, each labelled with what it counts: the total wall time, the set-up
+    (build, place, settle: paid once per run) and the stepping alone, whose real-time factor is
+    what grows with the simulated time (docs/performance.md)."""
+    rows = []
+    sim, wall, setup, stepping = (_num(s, k) for k in ("sim_time", "wall_time", "setup_time", "run_wall_time"))
+    if sim is not None:
+        rows.append(("simulated", f"{sim:.4g} s"))
+    if wall is not None:
+        rows.append(("wall time, total", f"{wall:.3g} s" + (f" ({_speed(wall / sim)})" if sim else "")))
+    if setup is not None:
+        rows.append(("set-up", f"{setup:.3g} s (build, place on the ground, settle)"))
+    if stepping is not None:
+        rows.append(("stepping", f"{stepping:.3g} s" + (f", {_num(s, 'steps')} steps of {_num(s, 'us_per_step'):.3g} µs"
+                                                       if _num(s, "steps") and _num(s, "us_per_step") else "")))
+    rtf = _num(s, "rtf")
+    if rtf is not None and rtf > 0:
+        rows.append(("stepping real-time factor", f"{rtf:.3g} (stepping wall time / simulated time: {_speed(rtf)})"))
+    return rows
 
 
 def _speed(rtf: float) -> str:
@@ -157,33 +194,67 @@ def run(scenario: Annotated[str, typer.Argument(help="scenario YAML file or libr
 
 
 @_command("list")
-def list_(kind: Annotated[str, typer.Argument(help="vehicles | soils | scenarios | terrains")]):
-    """List the library's vehicles, soils or scenarios, one name a line."""
-    from .spec.io import library_names
+def list_(kind: Annotated[Optional[str], typer.Argument(
+              help="vehicles | scenarios | soils | studies | terrains [default: all of them]")] = None,
+          names_only: Annotated[bool, typer.Option("--names", help="names only, one a line (for scripts)")] = False):
+    """List the library's entries, each with a one-line description.
 
-    names = library_names(kind)
-    for n in names:
-        typer.echo(n)
-    if not names:
-        errors.print(f"the library has no {kind}")
+    The description is the file's description field or its header comment. `grouser show KIND
+    NAME` prints one entry; `grouser new KIND NAME --from ENTRY` copies it."""
+    from .spec.library import KINDS, entries, kind_of
+
+    kinds = [kind_of(kind)] if kind else list(KINDS)
+    for k in kinds:
+        found = entries(k)
+        if names_only:
+            for e in found:
+                typer.echo(e.name)
+            continue
+        if len(kinds) > 1:
+            typer.echo(f"{k}:")
+        width = max((len(e.name) for e in found), default=0)
+        indent = "  " if len(kinds) > 1 else ""
+        for e in found:
+            typer.echo(f"{indent}{e.name.ljust(width)}  {e.description}")
+        if not found:
+            errors.print(f"the library has no {k}")
+
+
+_SHOW_KINDS = ("vehicle", "scenario", "soil", "study", "terrain")
 
 
 @_command()
-def show(kind: Annotated[str, typer.Argument(help="vehicle | scenario")],
-         name: Annotated[str, typer.Argument(help="library name or YAML file")],
+def show(kind: Annotated[str, typer.Argument(help="vehicle | scenario | soil | study | terrain")],
+         name: Annotated[str, typer.Argument(help="library name or a file")],
          as_json: Annotated[bool, typer.Option(
-             "--json", help="JSON, with derived total_mass (kg), cg (m) and track_speed_radius (m)")] = False):
-    """Print a resolved vehicle or scenario spec (YAML, or JSON with --json)."""
-    import grouser
-    from .spec.io import dump_yaml
+             "--json", help="the resolved spec as JSON (a vehicle's with derived total_mass (kg), cg (m) "
+                            "and track_speed_radius (m))")] = False):
+    """Print a library file as written, with its comments and units.
 
-    loaders = {"vehicle": grouser.load_vehicle, "scenario": grouser.load_scenario}
-    if kind not in loaders:
-        raise SpecError("show", kind, f"allowed: {', '.join(loaders)}")
-    spec = loaders[kind](name)
+    The first line names the file's path (copy it with `grouser new`); --json prints the
+    resolved, validated spec instead, in SI units."""
+    from .spec.library import find
+
+    if kind not in _SHOW_KINDS:
+        raise SpecError("show", kind, f"allowed: {', '.join(_SHOW_KINDS)}")
+    path = Path(name)
+    if not path.is_file():
+        path = find(kind, name).path
     if not as_json:
-        typer.echo(dump_yaml(spec), nl=False)
+        if path.suffix.lower() in (".png",):
+            from .spec.library import _terrain_description
+
+            typer.echo(f"# {path}\n# {_terrain_description(path)}")
+            return
+        typer.echo(f"# {path}")
+        typer.echo(path.read_text(), nl=False)
         return
+    if kind == "terrain":
+        from .spec.library import _terrain_description
+
+        typer.echo(json.dumps({"name": path.name, "path": str(path), "description": _terrain_description(path)}, indent=2))
+        return
+    spec = _load_kind(kind, str(path))
     data = spec.model_dump(mode="json", by_alias=True)
     if kind == "vehicle":
         from .spec.derived import mass_properties, track_speed_radius
@@ -192,6 +263,82 @@ def show(kind: Annotated[str, typer.Argument(help="vehicle | scenario")],
         data.update(total_mass=float(mp.total_mass), cg=[float(c) for c in mp.cg],
                     track_speed_radius=float(track_speed_radius(spec.tracks.left)))
     typer.echo(json.dumps(data, indent=2))
+
+
+def _load_kind(kind: str, ref: str):
+    """The validated spec of a vehicle, scenario, soil or study file (SpecError naming the field)."""
+    import grouser
+
+    if kind == "vehicle":
+        return grouser.load_vehicle(ref)
+    if kind == "scenario":
+        return grouser.load_scenario(ref)
+    if kind == "soil":
+        from .spec.soil import load_soil
+
+        return load_soil(ref)
+    from .study import load_study
+
+    return load_study(ref)
+
+
+_NEW_KINDS = ("vehicle", "scenario", "soil", "study")
+
+
+@_command()
+def new(kind: Annotated[str, typer.Argument(help="vehicle | scenario | soil | study")],
+        name: Annotated[str, typer.Argument(help="the new file's name: writes NAME.yaml")],
+        from_: Annotated[Optional[str], typer.Option("--from", help="the library entry to copy, e.g. farm40 (grouser list KIND)")] = None,
+        out: Annotated[Path, typer.Option("-o", "--out", help="folder to write into")] = Path("."),
+        force: Annotated[bool, typer.Option("--force", help="overwrite NAME.yaml if it exists")] = False):
+    """Copy a commented library file to NAME.yaml, to edit.
+
+    `grouser new vehicle my_crawler --from farm40` writes my_crawler.yaml: every comment and unit
+    as in the library, only its name: line changed to the new name."""
+    import re
+
+    from .spec.library import entries, find
+
+    if kind not in _NEW_KINDS:
+        raise SpecError("new", kind, f"allowed: {', '.join(_NEW_KINDS)}")
+    if not from_:
+        names = ", ".join(e.name for e in entries(kind))
+        raise SpecError("--from", None, f"name the library {kind} to start from: {names}")
+    if not re.fullmatch(r"[A-Za-z0-9_.-]+", name):
+        raise SpecError("name", name, "letters, digits, '_', '-' and '.' (it names the file NAME.yaml)")
+    source = find(kind, from_).path
+    target = out / f"{name.removesuffix('.yaml')}.yaml"
+    if target.exists() and not force:
+        raise SpecError("NAME", str(target), "exists already; give --force to overwrite it")
+    text = source.read_text()
+    # The top-level name: line names the copy; everything else stays as the library has it.
+    text, n = re.subn(r"^name:.*$", f"name: {target.stem}", text, count=1, flags=re.M)
+    if n == 0:
+        text = f"name: {target.stem}\n" + text
+    header = f"# Copied from the library {kind} {from_} ({source.name}) by `grouser new`.\n"
+    out.mkdir(parents=True, exist_ok=True)
+    target.write_text(header + text)
+    _load_kind(kind, str(target))
+    console.print(f"wrote {target} (from {source}); check it with `grouser show {kind} {target} --json`",
+                  soft_wrap=True)
+
+
+@_command()
+def schema(kind: Annotated[str, typer.Argument(help="scenario | vehicle | soil | study")],
+           out: Annotated[Optional[Path], typer.Option("-o", "--out", help="write to FILE instead of stdout")] = None):
+    """Print the JSON Schema of a KIND file, for editors' completion and checking.
+
+    VS Code's YAML extension reads it from a first line `# yaml-language-server:
+    $schema=scenario.schema.json`."""
+    from .spec.schema import json_schema_text
+
+    text = json_schema_text(kind)
+    if out is None:
+        typer.echo(text, nl=False)
+        return
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(text)
+    console.print(f"wrote {out}")
 
 
 @_command()
@@ -293,7 +440,7 @@ def demo(out: Annotated[Path, typer.Option("-o", "--out", help="output directory
     console.print(f"[bold]overview[/] {overview}\n[bold]animation[/] {gif}")
     rtf = result.stats.get("rtf")
     if isinstance(rtf, (int, float)) and rtf > 0:
-        console.print(f"real-time factor {rtf:.3g} ({_speed(rtf)})")
+        console.print(f"stepping real-time factor {rtf:.3g} ({_speed(rtf)}; set-up not counted)")
 
 
 @_command()

@@ -247,6 +247,8 @@ def simulate(scenario, progress=None):
     nrec = nsteps // rec_every + 1
     out = np.full((nrec, len(layout)), np.nan)
     poses = np.full((nrec, 1 + o.nwheel + o.nshoe, 7), np.nan)
+    # Set-up: building, placing and settling, paid once per run, apart from the stepping's rtf.
+    setup_time = _time.perf_counter() - wall0
     # A first short chunk compiles (cached after the first process) and times the kernel.
     done = 0
     rec = 0
@@ -279,6 +281,7 @@ def simulate(scenario, progress=None):
     wall = _time.perf_counter() - wall0
     result = _result(b, scenario, layout, out[:rec], poses[:rec], rec_every * dt, done, dt, run_wall,
                      wall, settle_time, run_cpu)
+    result.stats["setup_time"] = setup_time
     if error is not None:
         error.result = result
         raise error
