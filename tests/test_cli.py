@@ -180,3 +180,107 @@ def test_progress_bar_starts_only_after_the_delay():
         shown(0.5, 1.0, 0.2)
         task = shown.bar.tasks[0]
         assert (task.completed, task.total, task.fields["rtf"]) == (0.5, 1.0, 0.2)
+
+
+def test_version():
+    r = invoke("--version")
+    assert r.exit_code == 0 and r.stdout.strip() == f"grouser {grouser.__version__}"
+
+
+def test_list_every_kind_with_its_files_description():
+    from grouser.spec.io import library_dir
+
+    r = invoke("list")
+    assert r.exit_code == 0
+    for heading in ("vehicles:", "scenarios:", "soils:", "studies:", "terrains:"):
+        assert heading in r.stdout.splitlines()
+    # The m113 line carries the description field of its file, word for word.
+    desc = yaml.safe_load((library_dir("vehicles") / "m113.yaml").read_text())["description"]
+    assert any(line.split()[:1] == ["m113"] and line.endswith(desc) for line in r.stdout.splitlines())
+
+
+def test_list_terrains_and_names_only():
+    r = invoke("list", "terrains")
+    assert r.exit_code == 0
+    names = [line.split()[0] for line in r.stdout.splitlines()]
+    assert names == ["bridge.obj", "hill.png", "washboard.csv"]
+    assert "33 x 33 px" in r.stdout            # the image's size, read from the file
+    r = invoke("list", "soils", "--names")
+    assert r.exit_code == 0 and "dry_sand" in r.stdout.splitlines() and "  " not in r.stdout
+
+
+@pytest.mark.parametrize("kind, name, text", [("vehicle", "farm40", "right: mirror"),
+                                              ("scenario", "m113_flat", "270 deg/s"),
+                                              ("soil", "dry_sand", "Table 2"),
+                                              ("study", "m113_flat_suspension", "parameters:"),
+                                              ("terrain", "washboard.csv", "washboard ripples")])
+def test_show_prints_the_commented_library_file(kind, name, text):
+    from grouser.spec.library import find
+
+    r = invoke("show", kind, name)
+    assert r.exit_code == 0, r.output
+    path = find(kind, name).path
+    first, rest = r.stdout.split("\n", 1)
+    assert first == f"# {path}" and rest == path.read_text() and text in rest
+
+
+def test_show_soil_json_and_unknown_name():
+    r = invoke("show", "soil", "dry_sand", "--json")
+    assert r.exit_code == 0 and json.loads(r.stdout)["bekker"]["n"] == 1.1   # Madsen et al. 2010, Table 2
+    r = invoke("show", "terrain", "nowhere")
+    assert r.exit_code == 2 and "hill.png" in r.output
+
+
+@pytest.mark.parametrize("kind, source", [("vehicle", "farm40"), ("scenario", "m113_flat")])
+def test_new_copies_the_library_file(tmp_path, kind, source):
+    from grouser.cli import _load_kind
+    from grouser.spec.library import find
+
+    r = invoke("new", kind, "mine", "--from", source, "-o", tmp_path)
+    assert r.exit_code == 0, r.output
+    written = tmp_path / "mine.yaml"
+    lib = find(kind, source).path
+    # Every comment kept; the spec equal to the library's but for its name.
+    assert all(line in written.read_text().splitlines() for line in lib.read_text().splitlines()
+               if line.startswith("#"))
+    mine, theirs = _load_kind(kind, str(written)), _load_kind(kind, source)
+    assert mine.name == "mine" and mine == theirs.model_copy(update={"name": "mine"})
+    r = invoke("new", kind, "mine", "--from", source, "-o", tmp_path)
+    assert r.exit_code == 2 and "--force" in r.output
+    written.write_text("changed")
+    assert invoke("new", kind, "mine", "--from", source, "-o", tmp_path, "--force").exit_code == 0
+    assert written.read_text() != "changed"
+
+
+def test_new_needs_a_library_source(tmp_path):
+    r = invoke("new", "vehicle", "mine", "-o", tmp_path)
+    assert r.exit_code == 2 and "farm40" in r.output and not (tmp_path / "mine.yaml").exists()
+
+
+def test_schema_writes_json_schema(tmp_path):
+    from grouser.spec.scenario import Scenario
+
+    r = invoke("schema", "scenario", "-o", tmp_path / "s.json")
+    assert r.exit_code == 0
+    schema = json.loads((tmp_path / "s.json").read_text())
+    # Every field of the model, plus what the loader takes before validation.
+    assert set(schema["properties"]) == set(Scenario.model_fields) | {"overrides"}
+    duration = schema["properties"]["duration"]
+    assert duration["x-unit"] == "s" and duration["anyOf"][1]["type"] == "string"
+    assert duration["anyOf"][0]["exclusiveMinimum"] == 0
+    assert invoke("schema", "tank").exit_code == 2
+
+
+def test_run_labels_total_setup_and_stepping_times(tmp_path, monkeypatch):
+    res = synthetic_result(duration=2.0, output_step=0.05)
+    res.stats.update(wall_time=3.0, setup_time=2.5, run_wall_time=0.5, rtf=0.25, us_per_step=12.5)
+    monkeypatch.setattr(grouser, "simulate", lambda spec, progress=None: res)
+    monkeypatch.setattr(grouser, "load_scenario", lambda *a, **kw: "spec")
+    r = invoke("run", "m113_flat", "-o", tmp_path / "run")
+    assert r.exit_code == 0, r.output
+    out = " ".join(r.stdout.split())
+    # 3 s of wall time for 2 s simulated is slower than real time overall, though the stepping
+    # alone runs 4x faster: both are printed, each labelled.
+    assert "wall time, total 3 s (1.5x slower than real time)" in out
+    assert "set-up 2.5 s (build, place on the ground, settle)" in out
+    assert "stepping real-time factor 0.25 (stepping wall time / simulated time: 4x faster" in out
