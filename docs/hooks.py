@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import re
 
-import click
 from mkdocs.structure.files import File
 
 KINDS = ("scenario", "vehicle", "soil", "study")
@@ -70,7 +69,8 @@ def cli_markdown() -> str:
     from grouser.cli import app
 
     root = typer.main.get_command(app)
-    ctx = click.Context(root, info_name="grouser")
+    # typer may vendor its own click: take the classes from the command tree, not `import click`.
+    ctx = root.context_class(root, info_name="grouser")
     lines = ["# Command-line reference", "",
              "Generated from the `grouser` command itself at every build of these pages; "
              "`grouser COMMAND --help` prints the same.", "",
@@ -82,12 +82,12 @@ def cli_markdown() -> str:
     lines += ["", "Global options: `--version` (print grouser's version), `--help`.", ""]
     for name in commands:
         cmd = root.get_command(ctx, name)
-        sub = click.Context(cmd, info_name=name, parent=ctx)
-        usage = " ".join(cmd.collect_usage_pieces(sub))
+        sub = cmd.context_class(cmd, info_name=name, parent=ctx)
+        usage = " ".join(cmd.collect_usage_pieces(sub)).replace("{", "").replace("}", "").upper().replace("[OPTIONS]", "[OPTIONS]")
         lines += [f"## {name}", "", f"```text\ngrouser {name} {usage}\n```", "",
                   _clean(cmd.help), ""]
-        args = [p for p in cmd.params if isinstance(p, click.Argument)]
-        opts = [p for p in cmd.params if isinstance(p, click.Option) and p.name != "help"]
+        args = [p for p in cmd.params if p.param_type_name == "argument"]
+        opts = [p for p in cmd.params if p.param_type_name == "option" and p.name != "help"]
         if args:
             lines += ["| argument | help |", "|---|---|"]
             for p in args:
@@ -98,12 +98,24 @@ def cli_markdown() -> str:
             lines += ["| option | type | default | help |", "|---|---|---|---|"]
             for p in opts:
                 names = ", ".join(f"`{o}`" for o in p.opts + p.secondary_opts)
-                typ = "flag" if p.is_flag else p.type.name.lower()
-                default = "" if p.default in (None, False, ()) or p.is_flag else f"`{p.default}`"
-                more = " (repeatable)" if p.multiple else ""
+                flag = getattr(p, "is_flag", False) or _typename(p, sub) == "bool"
+                typ = "flag" if flag else _typename(p, sub)
+                default = "" if p.default in (None, False, ()) or flag else f"`{p.default}`"
+                more = " (repeatable)" if getattr(p, "multiple", False) else ""
                 lines.append(f"| {names} | {typ}{more} | {default} | {_cell(p.help or '')} |")
             lines.append("")
     return "\n".join(lines)
+
+
+def _typename(p, ctx) -> str:
+    """'int', 'path', ... across click's API (``p.type``) and typer's own (``display_type``)."""
+    t = getattr(p, "type", None)
+    if t is not None and getattr(t, "name", None):
+        return t.name.lower()
+    try:
+        return p.display_type(ctx).strip("<>").replace("list[str]", "text")
+    except Exception:
+        return ""
 
 
 def _first_line(text: str | None) -> str:
@@ -113,11 +125,12 @@ def _first_line(text: str | None) -> str:
 def _clean(text: str | None) -> str:
     # Docstring paragraphs, re-flowed; typer's \b markers dropped.
     paras = [" ".join(p.split()) for p in (text or "").replace("\b", "").split("\n\n")]
-    return "\n\n".join(p for p in paras if p)
+    return "\n\n".join(p.replace("<", "&lt;").replace(">", "&gt;") for p in paras if p)
 
 
 def _cell(text: str) -> str:
-    return text.replace("|", "\\|").replace("\n", " ")
+    # Help texts say "out/<scenario>": escape what Markdown would take for HTML.
+    return text.replace("<", "&lt;").replace(">", "&gt;").replace("|", "\\|").replace("\n", " ")
 
 
 # ---- the library --------------------------------------------------------------------------------

@@ -10,7 +10,8 @@ How a block is run, by its language:
   ``make venv`` and ``make docs`` are not run (the first is what runs this test, the others set up
   the environment it runs in or serve pages forever); any other line fails the test;
 - ``yaml``: parsed, then validated as the file it is (a scenario, or a fragment of one on the
-  M113; a soil; a study); ``<!-- file: NAME -->`` before it also writes it to NAME for later blocks;
+  M113; a soil; a study); one named like a library file must match it key for key;
+  ``<!-- file: NAME -->`` before it also writes it to NAME for later blocks;
 - ``text``: printed output or usage, shown, not run.
 
 A page's blocks run in a fresh folder holding ``examples/`` (a link to the repository's), so paths
@@ -109,6 +110,7 @@ def _check_yaml(code: str, markers: dict, where: str):
     name = markers.get("file")
     if name:
         Path(name).write_text(code)
+    _same_as_library(data, where)
     try:
         if "bekker" in data:
             from grouser.spec.soil import load_soil
@@ -126,6 +128,20 @@ def _check_yaml(code: str, markers: dict, where: str):
             grouser.load_scenario({"vehicle": "m113", **data} if "vehicle" not in data else data)
     except SpecError as exc:
         pytest.fail(f"{where}: the YAML block is not valid: {exc}")
+
+
+def _same_as_library(data: dict, where: str):
+    """A block named like a library file shows that file: each key it writes has the file's value."""
+    from grouser.spec.library import KINDS, find
+
+    for kind in KINDS[:-1]:
+        try:
+            entry = find(kind, str(data.get("name")))
+        except Exception:
+            continue
+        lib = yaml.safe_load(entry.path.read_text())
+        differs = {k for k in data if lib.get(k) != data[k]}
+        assert not differs, f"{where}: the block names library {kind[:-1]} {entry.name} but differs in {differs}"
 
 
 @pytest.mark.parametrize("page", [p for p in PAGES if blocks(p)], ids=_id)
@@ -191,6 +207,8 @@ def test_site_builds_strict(tmp_path):
     cli = (site / "reference" / "cli" / "index.html").read_text()
     for command in ("run", "list", "show", "new", "schema", "channels", "plot", "sweep", "report"):
         assert f'id="{command}"' in cli, f"the CLI reference has no section for {command}"
+    for option in ("--track-model", "--t-end", "--from", "--force", "--scheduler", "--sinkage-map"):
+        assert f"<code>{option}</code>" in cli, f"the CLI reference does not list {option}"
     channels = (site / "reference" / "channels" / "index.html").read_text()
     assert "left.shoe&lt;k&gt;.bushing.force" in channels and "left.sinkage" in channels
     library = (site / "reference" / "library" / "index.html").read_text()

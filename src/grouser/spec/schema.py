@@ -135,7 +135,7 @@ def _type(s: dict, defs: dict) -> str:
     if "const" in s:
         return f"`{json.dumps(s['const'])}`"
     if "enum" in s:
-        return "one of " + ", ".join(f"`{v}`" for v in s["enum"])
+        return s.get("type", "string")
     for key in ("anyOf", "oneOf"):
         if key in s:
             parts = []
@@ -205,6 +205,9 @@ def _default(field: dict, required: bool) -> str:
         return "**required**"
     if "default" not in field:
         return ""
+    if isinstance(field["default"], dict):
+        # A block's default is its own fields' defaults, listed in its table.
+        return "its fields' defaults"
     return f"`{json.dumps(field['default'])}`"
 
 
