@@ -6,7 +6,8 @@ How a block is run, by its language:
 
 - ``python``: executed; the blocks of one page share a namespace, in page order;
 - ``bash``: each line starting with ``grouser`` runs through the CLI (typer's test runner) and must
-  exit 0; ``make demo`` is ``grouser demo`` (the Makefile's recipe, checked below); ``make test``,
+  exit 0; ``make demo`` is ``grouser demo`` (the Makefile's recipe, checked below), run once per
+  test process; ``make test``,
   ``make venv`` and ``make docs`` are not run (the first is what runs this test, the others set up
   the environment it runs in or serve pages forever); any other line fails the test;
 - ``yaml``: parsed, then validated as the file it is (a scenario, or a fragment of one on the
@@ -102,6 +103,22 @@ def _run_cli(words, expect: int, where: str):
     return result
 
 
+_DEMO: list[Path] = []
+
+
+def _demo_once(where: str):
+    """``make demo`` (= ``grouser demo``, test_make_demo_is_grouser_demo) runs once per test
+    process; a later page gets a copy of its out/demo, as a reader who ran it once has."""
+    import shutil
+
+    if not _DEMO:
+        _run_cli(["grouser", "demo"], 0, where)
+        _DEMO.append(Path("out/demo").resolve())
+    elif not Path("out/demo").exists():
+        shutil.copytree(_DEMO[0], "out/demo")
+    assert {"overview.png", "animation.gif", "result.h5"} <= {p.name for p in Path("out/demo").iterdir()}
+
+
 def _check_yaml(code: str, markers: dict, where: str):
     from grouser.errors import SpecError
 
@@ -163,7 +180,8 @@ def test_code_blocks_run(page, tmp_path, monkeypatch):
                 if raw in SETUP or " ".join(words) in SETUP:
                     continue
                 if words[:2] == ["make", "demo"]:
-                    words = ["grouser", "demo"]
+                    _demo_once(where)
+                    continue
                 assert words[0] == "grouser", f"{where}: `{raw}` is not a grouser command; mark the block " \
                                               "not-run with the reason, or show it as text"
                 _run_cli(words, expect, where)
