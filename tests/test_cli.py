@@ -282,5 +282,5 @@ def test_run_labels_total_setup_and_stepping_times(tmp_path, monkeypatch):
     # 3 s of wall time for 2 s simulated is slower than real time overall, though the stepping
     # alone runs 4x faster: both are printed, each labelled.
     assert "wall time, total 3 s (1.5x slower than real time)" in out
-    assert "set-up 2.5 s (build, place on the ground, settle)" in out
+    assert "set-up 2.5 s (build, place on the ground, settle;" in out and "compiles the kernels" in out
     assert "stepping real-time factor 0.25 (stepping wall time / simulated time: 4x faster" in out

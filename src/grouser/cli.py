@@ -161,7 +161,10 @@ def _timing_rows(s: dict) -> list[tuple[str, str]]:
     if wall is not None:
         rows.append(("wall time, total", f"{wall:.3g} s" + (f" ({_speed(wall / sim)})" if sim else "")))
     if setup is not None:
-        rows.append(("set-up", f"{setup:.3g} s (build, place on the ground, settle)"))
+        # Settling is the kernels' first call: a process that finds no cached kernels compiles
+        # them here (a minute or more), which later runs skip.
+        rows.append(("set-up", f"{setup:.3g} s (build, place on the ground, settle; the first run "
+                               "after an install or an engine change also compiles the kernels)"))
     if stepping is not None:
         rows.append(("stepping", f"{stepping:.3g} s" + (f", {_num(s, 'steps')} steps of {_num(s, 'us_per_step'):.3g} µs"
                                                        if _num(s, "steps") and _num(s, "us_per_step") else "")))
