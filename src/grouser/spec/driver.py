@@ -8,15 +8,27 @@ from __future__ import annotations
 
 from typing import Annotated, Literal, Union
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
-from .base import Spec
+from .base import Spec, bounded
 from .units import AngularSpeed, Speed, Time, Torque
+
+#: Sanity bounds of driver inputs: a tank's sprocket turns at ~50 rad/s and takes ~1e5 N m.
+MAX_SPROCKET_SPEED = 1000.0
+MAX_SPROCKET_TORQUE = 1e7
+MAX_SPEED = 100.0
+MAX_TIME = 1e6
+SprocketOmega = bounded(AngularSpeed, -MAX_SPROCKET_SPEED, MAX_SPROCKET_SPEED)
+SprocketTau = bounded(Torque, -MAX_SPROCKET_TORQUE, MAX_SPROCKET_TORQUE)
+TargetSpeed = bounded(Speed, -MAX_SPEED, MAX_SPEED)
+Ramp = bounded(Time, 0, MAX_TIME)
 
 
 class Table(Spec):
-    table: Annotated[list[tuple[float, float]], Field(min_length=1)] = Field(
-        description="(time s, value SI) points; linear between, held after the last")
+    table: Annotated[list[tuple[bounded(float, 0, MAX_TIME), bounded(float, -1e12, 1e12)]],
+                     Field(min_length=1)] = Field(
+        description=f"(time s, value SI) points; linear between, held after the last; bounds: "
+                    f"0 <= time <= {MAX_TIME:g}, each value within its input's bounds")
 
     @model_validator(mode="after")
     def _increasing(self):
@@ -24,6 +36,19 @@ class Table(Spec):
         if any(b < a for a, b in zip(ts, ts[1:])):
             raise ValueError(f"table times must not decrease; got {ts}")
         return self
+
+    def within(self, lo: float, hi: float):
+        """Raise ValueError unless every value lies in [lo, hi] (the input's own bounds)."""
+        bad = [v for _, v in self.table if not lo <= v <= hi]
+        if bad:
+            raise ValueError(f"table values must lie in [{lo:g}, {hi:g}]; got {bad[0]:g}")
+        return self
+
+
+def _table_within(lo, hi):
+    def check(v):
+        return v.within(lo, hi) if isinstance(v, Table) else v
+    return check
 
 
 def profile_points(value, ramp: float) -> list[tuple[float, float]]:
@@ -37,16 +62,18 @@ def profile_points(value, ramp: float) -> list[tuple[float, float]]:
 
 class SprocketSpeed(Spec):
     type: Literal["sprocket_speed"] = "sprocket_speed"
-    left: AngularSpeed | Table
-    right: AngularSpeed | Table
-    ramp: Annotated[Time, Field(ge=0)] = 0.0
+    left: SprocketOmega | Table
+    right: SprocketOmega | Table
+    ramp: Ramp = 0.0
+    check_table_bounds = field_validator("left", "right")(_table_within(-MAX_SPROCKET_SPEED, MAX_SPROCKET_SPEED))
 
 
 class SprocketTorque(Spec):
     type: Literal["sprocket_torque"] = "sprocket_torque"
-    left: Torque | Table
-    right: Torque | Table
-    ramp: Annotated[Time, Field(ge=0)] = 0.0
+    left: SprocketTau | Table
+    right: SprocketTau | Table
+    ramp: Ramp = 0.0
+    check_table_bounds = field_validator("left", "right")(_table_within(-MAX_SPROCKET_TORQUE, MAX_SPROCKET_TORQUE))
 
 
 class SpeedControl(Spec):
@@ -54,11 +81,12 @@ class SpeedControl(Spec):
     sprocket speed; ``yaw_rate`` adds a left/right speed difference for steering."""
 
     type: Literal["speed"] = "speed"
-    target: Speed | Table
-    ramp: Annotated[Time, Field(ge=0)] = 0.0
-    yaw_rate: AngularSpeed = 0.0
-    gain: Annotated[float, Field(ge=0)] = Field(2.0, description="proportional gain, 1/s per m/s error")
-    integral_gain: Annotated[float, Field(ge=0)] = Field(1.0, description="integral gain, 1/s^2")
+    target: TargetSpeed | Table
+    ramp: Ramp = 0.0
+    yaw_rate: bounded(AngularSpeed, -10.0, 10.0) = 0.0
+    gain: bounded(float, 0, 1e4) = Field(2.0, description="proportional gain, 1/s per m/s error")
+    integral_gain: bounded(float, 0, 1e4) = Field(1.0, description="integral gain, 1/s^2")
+    check_table_bounds = field_validator("target")(_table_within(-MAX_SPEED, MAX_SPEED))
 
 
 class NoDriver(Spec):

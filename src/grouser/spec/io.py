@@ -32,17 +32,111 @@ def library_names(kind: str) -> list[str]:
     return sorted(p.stem for p in d.glob("*.yaml")) if d.is_dir() else []
 
 
-def _read_yaml(path: Path, what: str) -> dict:
+#: Largest spec file read, bytes: a vehicle with every part written out is ~20 kB.
+MAX_FILE_BYTES = 4 * 2 ** 20
+#: Deepest nesting of mappings and lists a spec file may have (a vehicle nests ~8 deep).
+MAX_DEPTH = 100
+#: Most nodes a file may hold once its aliases are expanded (a library vehicle has ~1500): a
+#: "billion laughs" file of a few hundred bytes expands to ~1e9 nodes when pydantic walks it.
+MAX_NODES = 200_000
+
+
+class _TooDeep(Exception):
+    pass
+
+
+class BoundedLoader(yaml.SafeLoader):
+    """yaml.SafeLoader that refuses nesting deeper than MAX_DEPTH while it composes (before
+    Python's recursion limit is met); `bounded_load` also counts the nodes aliases expand to."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self._depth = 0
+
+    def compose_node(self, parent, index):
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                raise _TooDeep(self.peek_event().start_mark)
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
+def _expanded_size(root) -> int:
+    """Nodes of the tree ``root`` stands for with every alias expanded, counted without expanding
+    (each node's size is kept by identity); stops counting once past MAX_NODES."""
+    size: dict[int, int] = {}
+    stack = [(root, False)]
+    while stack:
+        node, done = stack.pop()
+        if id(node) in size and not done:
+            continue
+        if isinstance(node, yaml.ScalarNode):
+            size[id(node)] = 1
+            continue
+        kids = [c for kv in node.value for c in kv] if isinstance(node, yaml.MappingNode) else list(node.value)
+        if done:
+            size[id(node)] = min(1 + sum(size.get(id(c), 0) for c in kids), MAX_NODES + 1)
+        else:
+            size[id(node)] = 0   # in progress: an alias back to it (a recursive anchor) counts 0
+            stack.append((node, True))
+            stack.extend((c, False) for c in kids if id(c) not in size)
+    return size[id(root)]
+
+
+def bounded_load(text: str, what: str = "yaml", source: str = ""):
+    """yaml.safe_load with the limits above; raises SpecError(what, source, ...) when one is hit
+    or the text is not valid YAML."""
+    loader = BoundedLoader(text)
     try:
-        text = path.read_text()
-    except OSError as exc:
-        raise SpecError(what, str(path), f"cannot read the file: {exc.strerror}") from None
-    try:
-        data = yaml.safe_load(text)
+        node = loader.get_single_node()
+        if node is None:
+            return None
+        n = _expanded_size(node)
+        if n > MAX_NODES:
+            raise SpecError(what, source, f"the YAML expands to more than {MAX_NODES} values through "
+                                          f"its aliases (&anchor / *alias); write it out, or use fewer")
+        return loader.construct_document(node)
+    except _TooDeep as exc:
+        mark = exc.args[0]
+        raise SpecError(what, source, f"nested deeper than {MAX_DEPTH} levels at line {mark.line + 1}") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        raise SpecError(what, str(path), f"not valid YAML{where}: {getattr(exc, 'problem', exc)}") from None
+        raise SpecError(what, source, f"not valid YAML{where}: {getattr(exc, 'problem', None) or exc}") from None
+    except RecursionError:
+        raise SpecError(what, source, f"nested too deep (at most {MAX_DEPTH} levels)") from None
+    finally:
+        loader.dispose()
+
+
+def read_text(path: Path, what: str, max_bytes: int = MAX_FILE_BYTES) -> str:
+    """The UTF-8 text of a regular file of at most ``max_bytes``; SpecError(what, path, ...) for a
+    file that cannot be read, is not a regular file, is too large, or is binary or not UTF-8."""
+    path = Path(path)
+    try:
+        if not path.is_file():
+            raise SpecError(what, str(path), "not a regular file")
+        size = path.stat().st_size
+        if size > max_bytes:
+            raise SpecError(what, str(path), f"{size} bytes; a spec file is at most {max_bytes} bytes")
+        raw = path.read_bytes()[:max_bytes + 1]
+    except OSError as exc:
+        raise SpecError(what, str(path), f"cannot read the file: {exc.strerror or exc}") from None
+    if raw.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise SpecError(what, str(path), "a UTF-16 file; save it as UTF-8 text")
+    if b"\0" in raw:
+        raise SpecError(what, str(path), "a binary file (it holds NUL bytes); expected UTF-8 text")
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = raw[:exc.start].count(b"\n") + 1
+        raise SpecError(what, str(path), f"not UTF-8 text (byte {raw[exc.start]:#04x} on line {line})") from None
+
+
+def _read_yaml(path: Path, what: str) -> dict:
+    data = bounded_load(read_text(path, what), what, str(path))
     if not isinstance(data, dict):
         raise SpecError(what, str(path), "the file must hold a mapping of keys to values")
     return data
@@ -139,8 +233,10 @@ def parse_assignment(text: str) -> tuple[str, Any]:
         raise SpecError("--set", text, "key=value, e.g. vehicle.hull.mass=9000")
     key, raw = text.split("=", 1)
     try:
-        value = yaml.safe_load(raw)
-    except yaml.YAMLError:
+        value = bounded_load(raw, "--set", text)
+    except SpecError as exc:
+        if "not valid YAML" not in exc.allowed:
+            raise
         value = raw
     return key.strip(), value
 
@@ -151,9 +247,10 @@ def validation_to_spec_error(exc: ValidationError, root: str = "", data: Any = N
     problems = []
     for err in exc.errors():
         loc = _user_loc(err["loc"], data)
-        path = _fmt(([root] if root else []) + list(loc))
-        msg = err["msg"].removeprefix("Value error, ")
         ctx = err.get("ctx") or {}
+        sub = getattr(ctx.get("error"), "sub", None)   # spec.base.At: a field below the model
+        path = _fmt(([root] if root else []) + list(loc) + ([sub] if sub else []))
+        msg = err["msg"].removeprefix("Value error, ")
         value = err.get("input") if err["type"] not in ("missing",) else None
         if err["type"] == "extra_forbidden":
             msg = "unknown field (check the spelling)"

@@ -3,23 +3,32 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field, field_validator
+from pydantic import Field, field_validator, model_validator
 
-from .base import Spec
+from . import budget
+from .base import MAX_WORLD, Spec, bounded
 from .driver import Driver, NoDriver
 from .terrain import Plane, Terrain
 from .units import Angle, Length, Speed, Time
 from .vehicle import Vehicle
 
 TRACK_MODELS = ("wheeled", "massless", "segmented")
+#: Fastest speed a scenario may ask for, m/s (360 km/h: no tracked vehicle comes near).
+MAX_SPEED = 100.0
+#: Recorded values per sample, upper estimate: hull channels, and per body its pose (7) and its
+#: channels (sim/recorder.py records about 10 a wheel).
+_VALUES_FIXED, _VALUES_PER_BODY = 40, 27
 
 
 class Initial(Spec):
-    position: tuple[Length, Length] = Field((0.0, 0.0), description="hull reference (x, y) on the ground, m")
-    yaw: Angle = 0.0
-    speed: Speed = Field(0.0, description="initial forward speed, m/s (tracks rolling with it)")
+    position: tuple[bounded(Length, -MAX_WORLD, MAX_WORLD), bounded(Length, -MAX_WORLD, MAX_WORLD)] = Field(
+        (0.0, 0.0), description=f"hull reference (x, y) on the ground, m; bounds: within {MAX_WORLD:g} m of the origin")
+    yaw: bounded(Angle, -100.0, 100.0) = 0.0
+    speed: bounded(Speed, -MAX_SPEED, MAX_SPEED) = Field(
+        0.0, description="initial forward speed, m/s (tracks rolling with it)")
     settle: bool = Field(True, description="start from static equilibrium; false drops from drop_height")
-    drop_height: Annotated[Length, Field(ge=0)] = Field(0.0, description="clearance under the wheels at t=0 when settle is false, m")
+    drop_height: bounded(Length, 0, 100.0) = Field(
+        0.0, description="clearance under the wheels at t=0 when settle is false, m")
 
 
 class Scenario(Spec):
@@ -29,12 +38,13 @@ class Scenario(Spec):
     track_model: Literal["wheeled", "massless", "segmented"] = "massless"
     terrain: Terrain = Plane()
     driver: Driver = NoDriver()
-    duration: Annotated[Time, Field(gt=0)] = 10.0
-    step: Annotated[Time, Field(gt=0)] = 0.002
-    output_step: Annotated[Time, Field(gt=0)] = 0.01
+    duration: bounded(Time, gt=0, hi=1e6) = Field(10.0, description="simulated time, s")
+    step: bounded(Time, 1e-6, 1.0) = Field(0.002, description="integration step, s")
+    output_step: bounded(Time, 1e-6, 1e4) = Field(0.01, description="time between recorded samples, s")
     initial: Initial = Initial()
     planar: bool = Field(False, description="restrict to the x-z plane (seed 000 half-vehicle)")
-    gravity: float = 9.81
+    gravity: bounded(float, 0.1, 100.0) = Field(
+        9.81, description="magnitude of gravity, m/s^2, pointing down (-z); the Moon's is 1.62")
 
     @field_validator("step")
     @classmethod
@@ -51,3 +61,20 @@ class Scenario(Spec):
         if step is not None and v < step:
             raise ValueError(f"output_step ({v} s) must not be smaller than step ({step} s)")
         return v
+
+    @model_validator(mode="after")
+    def _sizes(self):
+        # Steps and recorded samples, estimated before the run allocates its record.
+        steps = self.duration / self.step
+        if steps > budget.MAX_STEPS:
+            raise ValueError(f"duration / step = {steps:.3g} steps, over {budget.MAX_STEPS:.3g}; "
+                             f"shorten duration or raise step")
+        samples = self.duration / self.output_step + 2
+        bodies = 1 + sum(len(a.roadwheels) + 2 + len(a.support_rollers)
+                         + (a.track.shoes if self.track_model == "segmented" else 0)
+                         for a in (self.vehicle.tracks.left, self.vehicle.tracks.right))
+        nbytes = 8.0 * samples * (_VALUES_FIXED + _VALUES_PER_BODY * bodies)
+        budget.check_bytes("output_step", self.output_step, nbytes,
+                           f"recording {samples:.3g} samples of {bodies} bodies",
+                           "raise output_step or shorten duration")
+        return self

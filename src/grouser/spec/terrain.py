@@ -17,26 +17,38 @@ from typing import Annotated, Literal, Union
 
 from pydantic import Field, field_validator, model_validator
 
-from .base import Spec
+from . import budget
+from .base import MAX_WORLD, Friction, Spec, bounded
 from .soil import Soil
 from .units import Angle, Length
 
-NonNegLength = Annotated[Length, Field(ge=0)]
-PosLength = Annotated[Length, Field(gt=0)]
+#: Tallest terrain feature (a height, a depth, a rise), m.
+MAX_HEIGHT = 1e4
+#: Finest feature a generated terrain may have (a bump's length, a stair's run, a road's grid), m:
+#: below a millimetre no track model resolves it.
+MIN_FEATURE = 1e-3
+NonNegLength = bounded(Length, 0, MAX_WORLD)
+PosLength = bounded(Length, gt=0, hi=MAX_WORLD)
+FeatureLength = bounded(Length, MIN_FEATURE, MAX_WORLD)
+WorldX = bounded(Length, -MAX_WORLD, MAX_WORLD)
+Height = bounded(Length, -MAX_HEIGHT, MAX_HEIGHT)
+#: Slopes and banks: strictly inside +-90 deg (tan is finite).
+Tilt = bounded(Angle, gt=-1.5707, lt=1.5707)
 
 
 class MovingWindow(Spec):
     """A soil window that follows the vehicle; cells that leave it are forgotten."""
 
-    size: tuple[PosLength, PosLength] | None = Field(
+    size: tuple[FeatureLength, FeatureLength] | None = Field(
         None, description="(Lx, Ly), m; default: the vehicle's footprint diagonal plus 1 m, square")
 
 
 class SoilGrid(Spec):
     """Cells that remember the deepest sinkage they reached (Madsen et al. 2010, section 5.2.1)."""
 
-    cell: PosLength | None = Field(None, description="cell size, m; default: a third of the track pitch")
-    extent: tuple[tuple[Length, Length], tuple[Length, Length]] | None = Field(
+    cell: bounded(Length, 1e-3, 10.0) | None = Field(
+        None, description="cell size, m; default: a third of the track pitch; bounds: >= 1e-3 and <= 10 m")
+    extent: tuple[tuple[WorldX, WorldX], tuple[WorldX, WorldX]] | None = Field(
         None, description="fixed grid over [[x0, x1], [y0, y1]], m; outside it the soil is virgin")
     moving: MovingWindow | None = Field(None, description="a window following the vehicle (the default)")
 
@@ -48,6 +60,14 @@ class SoilGrid(Spec):
             (x0, x1), (y0, y1) = self.extent
             if not (x1 > x0 and y1 > y0):
                 raise ValueError(f"extent must be [[x0, x1], [y0, y1]] with x1 > x0 and y1 > y0, got {self.extent}")
+        if self.cell is not None:
+            windows = [((x1 - x0), (y1 - y0))] if self.extent is not None else (
+                [self.moving.size] if self.moving is not None and self.moving.size is not None else [])
+            for lx, ly in windows:
+                cells = (lx / self.cell + 2) * (ly / self.cell + 2)
+                # Each cell keeps a few float64 values (sinkage, rut, memory) and index scratch.
+                budget.check_bytes("cell", self.cell, 64.0 * cells, f"a soil grid of {cells:.3g} cells",
+                                   "coarsen cell or shrink the grid")
         return self
 
 
@@ -69,7 +89,7 @@ def _soil_ref(v):
 
 
 class _Terrain(Spec):
-    friction: Annotated[float, Field(ge=0)] | None = None
+    friction: Friction | None = None
     soil: Soil | None = Field(None, description="soft soil on the terrain: library name, path or mapping")
     soil_grid: SoilGrid | None = Field(None, description="the soil's memory grid (needs soil)")
 
@@ -90,9 +110,9 @@ class Plane(_Terrain):
     """Flat ground through the origin, rising in +x at ``slope`` and tilted in +y at ``bank``."""
 
     type: Literal["plane"] = "plane"
-    slope: Angle = 0.0
-    bank: Angle = 0.0
-    height: Length = 0.0
+    slope: Tilt = 0.0
+    bank: Tilt = 0.0
+    height: Height = 0.0
 
 
 class Profile(_Terrain):
@@ -100,7 +120,8 @@ class Profile(_Terrain):
 
     type: Literal["profile"] = "profile"
     file: str | None = None
-    points: list[tuple[float, float]] | None = None
+    points: list[tuple[bounded(float, -MAX_WORLD, MAX_WORLD), bounded(float, -MAX_HEIGHT, MAX_HEIGHT)]] | None = Field(
+        None, description=f"(x, z) points, m; bounds: |x| <= {MAX_WORLD:g}, |z| <= {MAX_HEIGHT:g}")
 
     @model_validator(mode="after")
     def _one_source(self):
@@ -117,15 +138,17 @@ class Heightmap(_Terrain):
 
     type: Literal["heightmap"] = "heightmap"
     file: str | None = None
-    heights: list[list[float]] | None = Field(None, description="rows along y, columns along x, m")
-    size: tuple[PosLength, PosLength] = Field(description="extent (Lx, Ly), m")
-    origin: tuple[Length, Length] = Field((0.0, 0.0), description="world (x, y) of the first sample")
-    height_range: tuple[Length, Length] = Field((0.0, 1.0), description="heights of black and white, m")
+    heights: list[list[Height]] | None = Field(None, description="rows along y, columns along x, m")
+    size: tuple[FeatureLength, FeatureLength] = Field(description="extent (Lx, Ly), m")
+    origin: tuple[WorldX, WorldX] = Field((0.0, 0.0), description="world (x, y) of the first sample")
+    height_range: tuple[Height, Height] = Field((0.0, 1.0), description="heights of black and white, m")
 
     @model_validator(mode="after")
     def _one_source(self):
         if (self.file is None) == (self.heights is None):
             raise ValueError("give exactly one of file (grayscale PNG) or heights")
+        if self.heights is not None and sum(len(r) for r in self.heights) > budget.MAX_PIXELS:
+            raise ValueError(f"more than {budget.MAX_PIXELS} heights; give a PNG file, or fewer")
         return self
 
 
@@ -134,46 +157,54 @@ class Mesh(_Terrain):
 
     type: Literal["mesh"] = "mesh"
     file: str
-    scale: Annotated[float, Field(gt=0)] = 1.0
-    offset: tuple[Length, Length, Length] = (0.0, 0.0, 0.0)
-    margin: NonNegLength = Field(
+    scale: bounded(float, gt=0, hi=1e4) = 1.0
+    offset: tuple[WorldX, WorldX, WorldX] = (0.0, 0.0, 0.0)
+    margin: bounded(Length, 0, MAX_HEIGHT) = Field(
         0.5, description="ground may lie this far above the query's z hint (overhangs), m")
 
 
 class Stairs(_Terrain):
     type: Literal["stairs"] = "stairs"
-    start: Length = Field(2.0, description="x of the first riser, m")
-    rise: PosLength = 0.17
-    run: PosLength = 0.28
-    steps: Annotated[int, Field(ge=1)] = 6
+    start: WorldX = Field(2.0, description="x of the first riser, m")
+    rise: bounded(Length, gt=0, hi=100.0) = 0.17
+    run: FeatureLength = 0.28
+    steps: Annotated[int, Field(ge=1, le=10_000)] = 6
     landing: NonNegLength = Field(3.0, description="flat top beyond the last step, m")
+
+    @model_validator(mode="after")
+    def _fits(self):
+        if not abs(self.start) + self.steps * self.run + self.landing <= MAX_WORLD:
+            raise ValueError(f"the flight ends beyond x = {MAX_WORLD:g} m")
+        if not self.steps * self.rise <= MAX_HEIGHT:
+            raise ValueError(f"the flight rises {self.steps * self.rise:.3g} m, over {MAX_HEIGHT:g} m")
+        return self
 
 
 class Step(_Terrain):
     """A curb or vertical obstacle: ground steps up (or down, negative height) at x = start."""
 
     type: Literal["step"] = "step"
-    start: Length = 2.0
-    height: Length = 0.1
+    start: WorldX = 2.0
+    height: Height = 0.1
 
 
 class Bump(_Terrain):
     """A cosine bump across the road."""
 
     type: Literal["bump"] = "bump"
-    start: Length = 2.0
-    height: Length = 0.1
-    length: PosLength = 0.5
+    start: WorldX = 2.0
+    height: Height = 0.1
+    length: FeatureLength = 0.5
 
 
 class Ditch(_Terrain):
     """A trapezoidal ditch across the road."""
 
     type: Literal["ditch"] = "ditch"
-    start: Length = 2.0
-    depth: PosLength = 0.3
-    width: PosLength = 1.0
-    wall_slope: Angle = Field(1.0, description="wall angle from horizontal, rad")
+    start: WorldX = 2.0
+    depth: bounded(Length, gt=0, hi=MAX_HEIGHT) = 0.3
+    width: FeatureLength = 1.0
+    wall_slope: bounded(Angle, gt=0, hi=1.5707963267948966) = Field(1.0, description="wall angle from horizontal, rad")
 
 
 class ISO8608(_Terrain):
@@ -181,11 +212,11 @@ class ISO8608(_Terrain):
 
     type: Literal["iso8608"] = "iso8608"
     road_class: Literal["A", "B", "C", "D", "E", "F", "G", "H"] = Field("D", alias="class")
-    length: PosLength = 200.0
-    width: PosLength = 6.0
-    start: Length = Field(-20.0, description="x where the road begins, m")
-    resolution: PosLength = Field(0.05, description="grid spacing, m")
-    seed: int = 0
+    length: FeatureLength = 200.0
+    width: FeatureLength = 6.0
+    start: WorldX = Field(-20.0, description="x where the road begins, m")
+    resolution: FeatureLength = Field(0.05, description="grid spacing, m")
+    seed: Annotated[int, Field(ge=0, le=2 ** 63 - 1)] = Field(0, description="random seed (numpy Generator)")
     lateral: Literal["independent", "extruded"] = Field(
         "independent", description="independent left/right wheel tracks, or one profile across")
     gauge: PosLength | None = Field(
@@ -195,6 +226,11 @@ class ISO8608(_Terrain):
     def _gauge_fits(self):
         if self.gauge is not None and self.gauge > self.width:
             raise ValueError(f"gauge ({self.gauge} m) must not exceed width ({self.width} m)")
+        nx = self.length / self.resolution + 2
+        ny = 1 if self.lateral == "extruded" else self.width / self.resolution + 2
+        # The grid, its two paths and their complex spectra (generators.iso8608_grid), float64.
+        budget.check_bytes("resolution", self.resolution, 8.0 * nx * (ny + 8),
+                           f"a road of {nx:.3g} x {ny:.3g} samples", "coarsen resolution or shorten the road")
         return self
 
 

@@ -11,6 +11,15 @@ from typing import Annotated
 from pydantic import BeforeValidator, PlainSerializer
 
 
+class Unit(str):
+    """Marks a quantity type with its SI unit (spec/base.py states it beside the bounds)."""
+
+
+def unit_of(metadata) -> str:
+    """The SI unit of a field's metadata, or ""."""
+    return next((str(m) for m in metadata if isinstance(m, Unit)), "")
+
+
 @lru_cache(maxsize=1)
 def _registry():
     import pint
@@ -47,7 +56,7 @@ def to_si(value, unit: str) -> float:
 
 def quantity(unit: str):
     """Annotated float that accepts a bare SI number or a string with units convertible to ``unit``."""
-    return Annotated[float, BeforeValidator(lambda v: to_si(v, unit)), PlainSerializer(float)]
+    return Annotated[float, BeforeValidator(lambda v: to_si(v, unit)), PlainSerializer(float), Unit(unit)]
 
 
 Length = quantity("m")

@@ -8,15 +8,49 @@ positions are the *design* position; build/ settles the vehicle to its static ri
 """
 from __future__ import annotations
 
+import math
 from typing import Annotated, Literal, Union
 
 from pydantic import Field, field_validator, model_validator
 
-from .base import Inertia3, NonNegativeLength, PlanePoint, PositiveLength, PositiveMass, Spec, Vector3
+from .base import (MAX_MASS, At, MAX_PART_SIZE, Friction, Inertia3, NonNegativeLength, NonNegativeMass, PlanePoint,
+                   PositiveLength, PositiveMass, Spec, Vector3, bounded)
 from .units import (Damping, Force, Length, Pressure, RotDamping, RotStiffness,
                     Stiffness, Torque)
 
 NonNeg = Annotated[float, Field(ge=0)]
+# Sanity bounds of spring, damper and load values: a main battle tank's torsion bar is ~1e6 N m/rad,
+# a stiff track bushing ~1e9 N/m; three decades of margin either way.
+MAX_STIFFNESS = 1e12
+MAX_DAMPING = 1e10
+MAX_FORCE = 1e8
+#: Sprocket teeth: real sprockets have 9-15; a pin-wheel robot a few.
+MAX_TEETH = 100
+#: Shoes of one track: the M113 has 63, a long rubber track ~100 pitches.
+MAX_SHOES = 1000
+#: Track speed radius N p / (2 pi) against the sprocket radius: a chain that meets the teeth sits
+#: near the pin circle (library vehicles: 0.76-1.0); beyond this factor the pitch or the tooth count
+#: is a typo (a pitch of 1e6 m ran the track at 1.5e6 m/s).
+TRACK_RADIUS_FACTOR = 1.5
+#: Belt length over shoes * pitch: library vehicles lie within 1.2 %; a chain 10 % off cannot wrap.
+MAX_STRETCH = 1.1
+#: Overlap of two wheels' circles in the track plane allowed, as a fraction of the smaller radius.
+WHEEL_OVERLAP = 0.1
+Stiff = bounded(Stiffness, 0, MAX_STIFFNESS)
+RotStiff = bounded(RotStiffness, 0, MAX_STIFFNESS)
+Damp = bounded(Damping, 0, MAX_DAMPING)
+RotDamp = bounded(RotDamping, 0, MAX_DAMPING)
+#: Arm angles, rad: a half turn either way.
+ArmAngle = bounded(float, -3.15, 3.15)
+SlideTravel = bounded(Length, -MAX_PART_SIZE, MAX_PART_SIZE)
+
+
+def _ordered(v, what):
+    if not v[0] < v[1]:
+        raise ValueError(f"{what} must be (lower, upper) with lower < upper; got {tuple(v)}")
+    if not v[0] <= 0.0 <= v[1]:
+        raise ValueError(f"{what} must include the design position 0; got {tuple(v)}")
+    return v
 
 
 class Hull(Spec):
@@ -28,7 +62,7 @@ class Hull(Spec):
 class Sprocket(Spec):
     position: PlanePoint
     radius: PositiveLength = Field(description="pitch (tip) radius the track wraps on, m")
-    teeth: Annotated[int, Field(ge=3)] = 10
+    teeth: Annotated[int, Field(ge=3, le=MAX_TEETH)] = 10
     mass: PositiveMass
     inertia: Inertia3
 
@@ -38,25 +72,39 @@ class TorsionArm(Spec):
 
     type: Literal["torsion_arm"] = "torsion_arm"
     pivot: PlanePoint = Field(description="arm's hull pivot, (x, z) in the track plane, m")
-    stiffness: Annotated[RotStiffness, Field(ge=0)]
-    damping: Annotated[RotDamping, Field(ge=0)] = 0.0
-    preload: Torque = Field(0.0, description="torque at the design angle pushing the wheel down, N m")
+    stiffness: RotStiff
+    damping: RotDamp = 0.0
+    preload: bounded(Torque, -MAX_FORCE, MAX_FORCE) = Field(
+        0.0, description="torque at the design angle pushing the wheel down, N m")
     mass: PositiveMass = Field(description="arm mass, kg")
     inertia: Inertia3 = (0.0, 0.0, 0.0)
-    travel: tuple[float, float] = Field(
-        (-0.6, 0.6), description="arm angle limits (rad, + lifts the wheel) where the bump stops act")
+    travel: tuple[ArmAngle, ArmAngle] = Field(
+        (-0.6, 0.6), description="arm angle limits (rad, + lifts the wheel) where the bump stops act; "
+                                 "bounds: lower < 0 < upper, within a half turn")
+
+    @field_validator("travel")
+    @classmethod
+    def _travel(cls, v):
+        return _ordered(v, "travel")
 
 
 class LinearSpring(Spec):
     """Road wheel on a vertical slide with spring and damper (seed 000 model II)."""
 
     type: Literal["linear"] = "linear"
-    stiffness: Annotated[Stiffness, Field(ge=0)]
-    damping: Annotated[Damping, Field(ge=0)] = 0.0
-    preload: Force = Field(0.0, description="force at the design position pushing the wheel down, N")
-    mass: Annotated[float, Field(ge=0)] = Field(0.0, description="unsprung mass beside the wheel, kg")
-    travel: tuple[Length, Length] = Field(
-        (-0.15, 0.15), description="wheel travel limits (m, + up) where the bump stops act")
+    stiffness: Stiff
+    damping: Damp = 0.0
+    preload: bounded(Force, -MAX_FORCE, MAX_FORCE) = Field(
+        0.0, description="force at the design position pushing the wheel down, N")
+    mass: NonNegativeMass = Field(0.0, description="unsprung mass beside the wheel, kg")
+    travel: tuple[SlideTravel, SlideTravel] = Field(
+        (-0.15, 0.15), description="wheel travel limits (m, + up) where the bump stops act; "
+                                   "bounds: lower < 0 < upper")
+
+    @field_validator("travel")
+    @classmethod
+    def _travel(cls, v):
+        return _ordered(v, "travel")
 
 
 class Rigid(Spec):
@@ -79,16 +127,16 @@ class RoadWheel(Spec):
 
 class SpringTensioner(Spec):
     type: Literal["spring"] = "spring"
-    stiffness: Annotated[Stiffness, Field(ge=0)]
-    preload: Annotated[Force, Field(ge=0)]
-    damping: Annotated[Damping, Field(ge=0)] = 0.0
+    stiffness: Stiff
+    preload: bounded(Force, 0, MAX_FORCE)
+    damping: Damp = 0.0
     free_length: NonNegativeLength | None = None
 
 
 class ConstantForceTensioner(Spec):
     type: Literal["constant_force"] = "constant_force"
-    force: Annotated[Force, Field(ge=0)]
-    damping: Annotated[Damping, Field(ge=0)] = 0.0
+    force: bounded(Force, 0, MAX_FORCE)
+    damping: Damp = 0.0
 
 
 class HydraulicTensioner(Spec):
@@ -97,11 +145,11 @@ class HydraulicTensioner(Spec):
     about the set position, and a damping orifice. A tension controller drives ``set_point``."""
 
     type: Literal["hydraulic"] = "hydraulic"
-    set_point: Union[Annotated[Force, Field(ge=0)], list[tuple[float, float]]] = Field(
-        description="force the adjuster pushes with, N; or [[t, F], ...] in s and N")
-    stiffness: Annotated[Stiffness, Field(ge=0)] = Field(
-        0.0, description="oil-column stiffness about the design position, N/m")
-    damping: Annotated[Damping, Field(ge=0)] = 0.0
+    set_point: Union[bounded(Force, 0, MAX_FORCE), list[tuple[bounded(float, 0, 1e6), bounded(float, 0, MAX_FORCE)]]] = Field(
+        description=f"force the adjuster pushes with, N; or [[t, F], ...] in s and N; bounds: "
+                    f"0 <= F <= {MAX_FORCE:g}, 0 <= t <= 1e6")
+    stiffness: Stiff = Field(0.0, description="oil-column stiffness about the design position, N/m")
+    damping: Damp = 0.0
 
     @field_validator("set_point")
     @classmethod
@@ -125,9 +173,24 @@ class SliderMount(Spec):
     """Idler on a carrier sliding along ``direction`` (in the track plane), pushed by the tensioner."""
 
     type: Literal["slider"] = "slider"
-    direction: tuple[float, float] = Field((-1.0, 0.0), description="(x, z) direction the tensioner pushes")
-    carrier_mass: Annotated[float, Field(ge=0)] = 0.0
-    travel: tuple[Length, Length] = (-0.1, 0.1)
+    direction: tuple[bounded(float, -1e3, 1e3), bounded(float, -1e3, 1e3)] = Field(
+        (-1.0, 0.0), description="(x, z) direction the tensioner pushes (any length but zero)")
+    carrier_mass: NonNegativeMass = 0.0
+    travel: tuple[SlideTravel, SlideTravel] = Field(
+        (-0.1, 0.1), description="carrier travel along direction, m; bounds: lower < 0 < upper (the "
+                                 "design position inside it)")
+
+    @field_validator("direction")
+    @classmethod
+    def _direction(cls, v):
+        if not (v[0] * v[0] + v[1] * v[1]) > 1e-12:
+            raise ValueError(f"direction must not be zero; got {tuple(v)}")
+        return v
+
+    @field_validator("travel")
+    @classmethod
+    def _travel(cls, v):
+        return _ordered(v, "travel")
 
 
 class ArmMount(Spec):
@@ -135,9 +198,15 @@ class ArmMount(Spec):
 
     type: Literal["arm"] = "arm"
     pivot: PlanePoint
-    mass: Annotated[float, Field(ge=0)] = 0.0
+    mass: NonNegativeMass = 0.0
     inertia: Inertia3 = (0.0, 0.0, 0.0)
-    travel: tuple[float, float] = (-0.3, 0.3)
+    travel: tuple[ArmAngle, ArmAngle] = Field(
+        (-0.3, 0.3), description="arm angle limits, rad; bounds: lower < 0 < upper, within a half turn")
+
+    @field_validator("travel")
+    @classmethod
+    def _travel(cls, v):
+        return _ordered(v, "travel")
 
 
 IdlerMount = Annotated[Union[SliderMount, ArmMount], Field(discriminator="type")]
@@ -156,32 +225,33 @@ class Idler(Spec):
 class SupportRoller(Spec):
     position: PlanePoint
     radius: PositiveLength
-    mass: Annotated[float, Field(ge=0)] = 0.0
+    mass: NonNegativeMass = 0.0
 
 
 class MasslessContact(Spec):
     """Parameters of the massless track-terrain force law (RobSim, eqs. 1-3)."""
 
-    stiffness: Annotated[Pressure, Field(gt=0)] = Field(
+    stiffness: bounded(Pressure, gt=0, hi=1e12) = Field(
         description="kappa in F = kappa*S (S the penetration area), Pa, for the whole track")
-    damping: Annotated[float, Field(ge=0)] = Field(
+    damping: bounded(float, 0, 1e4) = Field(
         0.5, description="Hunt-Crossley damping, s/m: F = kappa*S*(1 + damping*penetration rate)")
     planes: Annotated[int, Field(ge=1, le=8)] = Field(
         2, description="track planes per track (1: centre; 2: inner and outer edge, RobSim Fig. 11)")
-    friction: Annotated[float, Field(ge=0)] = Field(0.8, description="track-ground friction coefficient")
-    stiction_displacement: Annotated[Length, Field(gt=0)] = Field(
+    friction: Friction = Field(0.8, description="track-ground friction coefficient")
+    stiction_displacement: bounded(Length, gt=0, hi=1.0) = Field(
         0.01, description="tangential displacement at which the friction anchor slides, m")
-    rolling_resistance: Annotated[float, Field(ge=0)] = Field(
+    rolling_resistance: bounded(float, 0, 1) = Field(
         0.03, description="internal track resistance as a fraction of the load carried (sprocket torque)")
-    pretension: Annotated[float, Field(ge=0)] | None = Field(
+    pretension: bounded(float, 0, MAX_FORCE) | None = Field(
         None, description="static track tension, N, whose pull T (d_out - d_in) on each wheel the belt "
                           "wraps loads the running gear (RobSim's track has none: left out, none)")
-    sample_spacing: Annotated[Length, Field(gt=0)] | None = Field(
+    sample_spacing: bounded(Length, 1e-4, 1.0) | None = Field(
         None, description="terrain sampling along a track plane, m; default half the shoe pitch, "
-                          "at most half the smallest wheel radius")
+                          "at most half the smallest wheel radius; bounds: >= 1e-4 and <= 1 m")
 
 
-Triple = tuple[Annotated[float, Field(ge=0)], Annotated[float, Field(ge=0)], Annotated[float, Field(ge=0)]]
+_Coef = bounded(float, 0, MAX_STIFFNESS)
+Triple = tuple[_Coef, _Coef, _Coef]
 
 
 class SegmentedTrack(Spec):
@@ -199,22 +269,22 @@ class SegmentedTrack(Spec):
     rotational_stiffness: Triple | None = Field(
         None, description="about (x, y, z) N m/rad; y is the pin axis (a rubber band's bending stiffness)")
     rotational_damping: Triple | None = Field(None, description="about (x, y, z) N m s/rad")
-    zero_torque_angle: float = Field(
+    zero_torque_angle: ArmAngle = Field(
         0.0, description="relative rotation about the pin axis at which the bushing carries no torque, rad")
-    pin_friction: Annotated[Torque, Field(ge=0)] = Field(0.0, description="Coulomb torque of a pin, N m")
-    contact_stiffness: Annotated[Stiffness, Field(gt=0)] | None = Field(
+    pin_friction: bounded(Torque, 0, MAX_FORCE) = Field(0.0, description="Coulomb torque of a pin, N m")
+    contact_stiffness: bounded(Stiffness, gt=0, hi=MAX_STIFFNESS) | None = Field(
         None, description="shoe against road wheels, idler, rollers and sprocket teeth, N/m")
-    contact_damping: Annotated[Damping, Field(ge=0)] | None = Field(
+    contact_damping: Damp | None = Field(
         None, description="largest damping of those contacts, N s/m (Madsen et al. 2010, eq. 5.1)")
-    ground_stiffness: Annotated[Stiffness, Field(gt=0)] | None = Field(
+    ground_stiffness: bounded(Stiffness, gt=0, hi=MAX_STIFFNESS) | None = Field(
         None, description="shoe against rigid ground, N/m for the whole shoe")
-    ground_damping: Annotated[Damping, Field(ge=0)] | None = None
-    full_damping_depth: Annotated[Length, Field(gt=0)] = Field(
+    ground_damping: Damp | None = None
+    full_damping_depth: bounded(Length, gt=0, hi=1.0) = Field(
         2e-4, description="penetration at which the contact damping is fully on, m (eq. 5.1 d_max); "
                           "well inside the derived contacts' static 0.5 mm, so that a loaded contact "
                           "is fully damped")
-    friction: Annotated[float, Field(ge=0)] = Field(0.8, description="shoe-ground friction coefficient")
-    stiction_displacement: Annotated[Length, Field(gt=0)] = Field(
+    friction: Friction = Field(0.8, description="shoe-ground friction coefficient")
+    stiction_displacement: bounded(Length, gt=0, hi=1.0) = Field(
         0.001, description="tangential displacement at which a shoe's ground contact slides under "
                            "its average share of the weight, m (a rubber pad's shear; each lift-off "
                            "lets the pad spring back, so the track creeps by about this much a cycle)")
@@ -236,7 +306,7 @@ class Track(Spec):
     width: PositiveLength
     thickness: PositiveLength = Field(description="shoe height, m")
     pitch: PositiveLength
-    shoes: Annotated[int, Field(ge=3)]
+    shoes: Annotated[int, Field(ge=3, le=MAX_SHOES)]
     shoe_mass: PositiveMass
     shoe_inertia: Inertia3 = (0.0, 0.0, 0.0)
     massless: MasslessContact
@@ -265,6 +335,41 @@ class TrackAssembly(Spec):
         return wheels
 
 
+def _check_geometry(side: str, a: TrackAssembly) -> None:
+    """Sense checks of one side's running gear in its track plane (grouser issue 17); raises At
+    naming the field under tracks.<side>. Kept out of TrackAssembly so geometry code can still
+    build odd assemblies on their own (tests of spec/derived.py)."""
+    from .derived import belt_geometry, track_speed_radius
+
+    sp = a.sprocket
+    r_eff = track_speed_radius(a)
+    if not sp.radius / TRACK_RADIUS_FACTOR <= r_eff <= sp.radius * TRACK_RADIUS_FACTOR:
+        raise At(f"{side}.track.pitch",
+                 f"track.pitch x sprocket.teeth / (2 pi) = {r_eff:.4g} m, the radius the chain runs at, "
+                 f"must be within a factor {TRACK_RADIUS_FACTOR} of sprocket.radius ({sp.radius:.4g} m): "
+                 f"check track.pitch ({a.track.pitch:g} m) and sprocket.teeth ({sp.teeth})")
+    named = [("sprocket", sp.position, sp.radius), ("idler", a.idler.position, a.idler.radius)]
+    named += [(f"roadwheels[{i}]", w.position, w.radius) for i, w in enumerate(a.roadwheels)]
+    for i, (na, pa, ra) in enumerate(named):
+        for nb, pb, rb in named[i + 1:]:
+            gap = math.hypot(pa[0] - pb[0], pa[1] - pb[1]) - ra - rb
+            # Chrono's M113 data put the right idler 8.75 mm (3.4 % of its radius) into the rear
+            # road wheel's circle: parts may overlap a little in side view (they sit at different
+            # y across the guide teeth), so only an overlap over WHEEL_OVERLAP is refused.
+            if gap < -WHEEL_OVERLAP * min(ra, rb):
+                raise At(f"{side}.{nb}.position", f"{na} and {nb} overlap by {-gap:.3g} m in the track "
+                                                  f"plane (centre distance less than the sum of their radii)")
+    try:
+        belt = belt_geometry(a)
+    except (ValueError, RuntimeError) as exc:
+        raise At(side, f"the track cannot wrap the wheels: {exc}") from None
+    stretch = belt["length"] / (a.track.shoes * a.track.pitch)
+    if not 1.0 / MAX_STRETCH <= stretch <= MAX_STRETCH:
+        raise At(f"{side}.track.shoes",
+                 f"the belt round the wheels is {belt['length']:.4g} m, but track.shoes x track.pitch = "
+                 f"{a.track.shoes * a.track.pitch:.4g} m: they must agree within a factor {MAX_STRETCH}")
+
+
 class Tracks(Spec):
     left: TrackAssembly
     right: TrackAssembly
@@ -287,6 +392,8 @@ class Tracks(Spec):
         if not self.left.y > self.right.y:
             raise ValueError(f"tracks.left.y ({self.left.y}) must be greater than tracks.right.y "
                              f"({self.right.y}): y points to the left (ISO 8855)")
+        _check_geometry("left", self.left)
+        _check_geometry("right", self.right)
         return self
 
 
