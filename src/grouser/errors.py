@@ -29,6 +29,12 @@ class SpecError(GrouserError, ValueError):
         return "\n".join(lines)
 
 
+class ResultFileError(SpecError):
+    """A result file that cannot be read back: damaged, not a grouser result, or one that asks for
+    more than grouser reads (an oversized dataset, a link out of the file). ``path`` is the file
+    (and the object inside it: ``out/result.h5:/channels/chassis.vel.x``)."""
+
+
 class SimulationError(GrouserError, RuntimeError):
     """A run that diverged or was stopped; ``result`` holds what was computed up to ``time``."""
 

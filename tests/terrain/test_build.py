@@ -5,6 +5,7 @@ from importlib import resources
 
 import numpy as np
 import pytest
+from pydantic import ValidationError
 from PIL import Image
 
 from grouser.errors import SpecError
@@ -128,8 +129,8 @@ def test_generated_terrains_build_and_check_their_fields():
     with pytest.raises(SpecError) as info:
         build_terrain(ts.ISO8608(length=1.0, resolution=0.5))
     assert info.value.path == "terrain.resolution"
-    with pytest.raises(SpecError) as info:
-        build_terrain(ts.Plane(slope="95 deg"))
-    assert info.value.path == "terrain.slope"
+    # A slope of 90 deg or more is refused by the schema itself (spec/terrain.py Tilt).
+    with pytest.raises(ValidationError, match="slope"):
+        ts.Plane(slope="95 deg")
     with pytest.raises(SpecError):
         build_terrain({"type": "plane"})

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import SpecError
+from ..errors import ResultFileError, SpecError
 from .channels import label
 from .result import Result
 
@@ -107,31 +107,146 @@ def save_hdf5(result: Result, path) -> Path:
     return Path(path)
 
 
+#: Most bytes load_result reads from one file (all datasets' declared sizes together): a file of
+#: a few kB can declare a chunked dataset of 1e11 values.
+MAX_RESULT_BYTES = 2 * 2 ** 30
+#: Longest JSON attribute read (scenario, meta, ...), characters.
+_MAX_ATTR_CHARS = 64 * 2 ** 20
+_JSON_TYPES = {"scenario": dict, "meta": dict, "stats": dict, "bodies": dict, "warnings": list}
+
+
 def load_result(path) -> Result:
-    """Read a Result written by Result.save / write_run_dir; ``path`` may be a run directory."""
+    """Read a Result written by Result.save / write_run_dir; ``path`` may be a run directory.
+
+    The file is checked before its data are read: the grouser format, every object a dataset or
+    group stored in the file itself (external and soft links are refused, never followed), the
+    shapes (channels (nt,), poses (nt, 7), the soil map (nx, ny)), numeric dtypes, a unit on every
+    channel, JSON metadata of the right types, finite non-decreasing time, and the declared size
+    of all datasets within MAX_RESULT_BYTES. Anything else raises ResultFileError naming the file
+    and the object; a damaged file never ends in another exception."""
     import h5py
 
     path = Path(path)
     if path.is_dir():
         path = path / "result.h5"
     if not path.is_file():
-        raise SpecError("result", str(path), "no such file; give a result.h5 or a run directory")
+        raise ResultFileError("result", str(path), "no such file; give a result.h5 or a run directory")
     try:
         f = h5py.File(path, "r")
-    except OSError as exc:
-        raise SpecError("result", str(path), f"not an HDF5 file ({exc})") from None
-    with f:
-        fmt = f.attrs.get("format")
-        if fmt != FORMAT:
-            raise SpecError("result", str(path), f"not a grouser result (format {fmt!r}, expected {FORMAT!r})")
-        extra = {key: json.loads(f.attrs[key]) for key in _JSON_ATTRS}
-        chans = f["channels"]
-        data = {name: chans[name][()] for name in chans}
-        units = {name: str(chans[name].attrs["unit"]) for name in chans}
-        poses = {name: ds[()] for name, ds in f["poses"].items()}
-        ground = {"x": f["ground/x"][()], "z": f["ground/z"][()]} if "ground" in f else None
-        soil = {k: f[f"soil/{k}"][()] for k in ("x", "y", "z_u", "z_s")} if "soil" in f else None
-        return Result(f["time"][()], data, units, poses, ground=ground, soil=soil, **extra)
+    except Exception as exc:  # h5py raises OSError, but a damaged superblock can give others
+        raise ResultFileError("result", str(path), f"not an HDF5 file ({exc})") from None
+    try:
+        with f:
+            return _read_checked(f, str(path), h5py)
+    except ResultFileError:
+        raise
+    except Exception as exc:  # a damaged object header, chunk or attribute deep inside h5py
+        raise ResultFileError("result", str(path), f"damaged file ({type(exc).__name__}: {exc})") from None
+
+
+def _check_declared(datasets, file: str) -> None:
+    declared = sum(float(ds.size) * ds.dtype.itemsize for ds in datasets)
+    if declared > MAX_RESULT_BYTES:
+        raise ResultFileError("result", file, f"its datasets declare {declared / 2 ** 30:.3g} GiB (up to "
+                                              f"{datasets[-1].name}), over the {MAX_RESULT_BYTES / 2 ** 30:.3g} "
+                                              f"GiB load_result reads")
+
+
+def _read_checked(f, file: str, h5py) -> Result:
+    def bad(obj: str, why: str):
+        raise ResultFileError(f"{file}:{obj}", None, why)
+
+    fmt = f.attrs.get("format")
+    if isinstance(fmt, bytes):
+        fmt = fmt.decode("utf-8", "replace")
+    if fmt != FORMAT:
+        raise ResultFileError("result", file, f"not a grouser result (format {fmt!r}, expected {FORMAT!r})")
+    extra = {}
+    for key in _JSON_ATTRS:
+        if key not in f.attrs:
+            bad(f"/@{key}", "missing attribute (every grouser result has it)")
+        text = f.attrs[key]
+        if isinstance(text, bytes):
+            text = text.decode("utf-8", "replace")
+        if not isinstance(text, str) or len(text) > _MAX_ATTR_CHARS:
+            bad(f"/@{key}", f"a JSON text of at most {_MAX_ATTR_CHARS} characters")
+        try:
+            value = json.loads(text)
+        except (ValueError, RecursionError) as exc:
+            bad(f"/@{key}", f"malformed JSON ({exc})")
+        if not isinstance(value, _JSON_TYPES[key]):
+            bad(f"/@{key}", f"a JSON {_JSON_TYPES[key].__name__}, got {type(value).__name__}")
+        extra[key] = value
+
+    datasets = []
+
+    def member(group, name: str, kind: str, required=True):
+        # Look at the link before the object: an external link would open another file (a
+        # system file, or one that is not there) and a soft link may loop.
+        where = f"{group.name.rstrip('/')}/{name}"
+        link = group.get(name, getlink=True)
+        if link is None:
+            if required:
+                bad(where, f"missing {kind}")
+            return None
+        if not isinstance(link, h5py.HardLink):
+            bad(where, f"a {type(link).__name__}; a grouser result holds its data itself (links are not followed)")
+        obj = group[name]
+        want = h5py.Dataset if kind == "dataset" else h5py.Group
+        if not isinstance(obj, want):
+            bad(where, f"expected a {kind}, got {type(obj).__name__}")
+        if kind == "dataset":
+            if obj.dtype.kind not in "fiu":
+                bad(where, f"numeric data expected, got dtype {obj.dtype}")
+            datasets.append(obj)
+            _check_declared(datasets, file)
+        return obj
+
+    def shaped(ds, shape):
+        if ds.shape != shape:
+            bad(ds.name, f"shape {ds.shape}, expected {shape}")
+        return ds
+
+    time_ds = member(f, "time", "dataset")
+    if time_ds.ndim != 1:
+        bad("/time", f"shape {time_ds.shape}, expected (samples,)")
+    nt = time_ds.shape[0]
+    chans = member(f, "channels", "group")
+    poses_g = member(f, "poses", "group")
+    chan_ds = {name: shaped(member(chans, name, "dataset"), (nt,)) for name in chans.keys()}
+    units = {}
+    for name, ds in chan_ds.items():
+        unit = ds.attrs.get("unit")
+        if isinstance(unit, bytes):
+            unit = unit.decode("utf-8", "replace")
+        if not isinstance(unit, str):
+            bad(ds.name, "missing its unit attribute")
+        units[name] = unit
+    pose_ds = {name: shaped(member(poses_g, name, "dataset"), (nt, 7)) for name in poses_g.keys()}
+    ground = soil = None
+    if member(f, "ground", "group", required=False) is not None:
+        gx, gz = member(f["ground"], "x", "dataset"), member(f["ground"], "z", "dataset")
+        if gx.ndim != 1 or gz.shape != gx.shape:
+            bad("/ground", f"x and z of one shape (n,), got {gx.shape} and {gz.shape}")
+        ground = {"x": gx, "z": gz}
+    if member(f, "soil", "group", required=False) is not None:
+        sx, sy = (member(f["soil"], k, "dataset") for k in ("x", "y"))
+        if sx.ndim != 1 or sy.ndim != 1:
+            bad("/soil", f"x and y of shape (n,), got {sx.shape} and {sy.shape}")
+        soil = {"x": sx, "y": sy}
+        for k in ("z_u", "z_s"):
+            soil[k] = shaped(member(f["soil"], k, "dataset"), (sx.shape[0], sy.shape[0]))
+    time = np.asarray(time_ds[()], dtype=np.float64)
+    if not np.isfinite(time).all() or (np.diff(time) < 0).any():
+        bad("/time", "finite, non-decreasing sample times")
+    data = {name: ds[()] for name, ds in chan_ds.items()}
+    poses = {name: ds[()] for name, ds in pose_ds.items()}
+    ground = {k: v[()] for k, v in ground.items()} if ground else None
+    soil = {k: v[()] for k, v in soil.items()} if soil else None
+    try:
+        return Result(time, data, units, poses, ground=ground, soil=soil, **extra)
+    except (ValueError, TypeError) as exc:
+        raise ResultFileError("result", file, f"inconsistent contents ({exc})") from None
 
 
 def save_csv(result: Result, path) -> Path:

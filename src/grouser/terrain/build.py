@@ -24,9 +24,16 @@ import numpy as np
 
 from ..errors import SpecError
 from ..spec import terrain as ts
+from ..spec.budget import MAX_PIXELS
 from . import generators as gen
 from .mesh import mesh_model
 from .model import GRID, PLANE, PROFILE, TerrainModel, make_model
+
+
+#: Largest terrain file read, bytes (profile CSVs, meshes): a 1e6-row profile is ~20 MB.
+MAX_TERRAIN_FILE = 256 * 2 ** 20
+#: Most triangles of a terrain mesh: a 1 km x 1 km map at 0.5 m is 8e6.
+MAX_FACES = 10_000_000
 
 
 def build_terrain(spec, path: str = "terrain") -> TerrainModel:
@@ -47,6 +54,9 @@ def profile_model(x, z, friction=None, path: str = "terrain.points") -> TerrainM
         raise SpecError(path, f"{x.size} points", "at least two (x, z) points")
     if not (np.isfinite(x).all() and np.isfinite(z).all()):
         raise SpecError(path, "non-finite value", "finite x and z")
+    if not (np.abs(x).max() <= ts.MAX_WORLD and np.abs(z).max() <= ts.MAX_HEIGHT):
+        raise SpecError(path, f"x up to {np.abs(x).max():.3g} m, z up to {np.abs(z).max():.3g} m",
+                        f"|x| <= {ts.MAX_WORLD:g} m and |z| <= {ts.MAX_HEIGHT:g} m")
     bad = np.flatnonzero(np.diff(x) < 0)
     if bad.size:
         i = int(bad[0]) + 1
@@ -66,6 +76,8 @@ def _checked_grid(heights, path: str) -> np.ndarray:
         raise SpecError(path, f"shape {z.shape}", "a grid of at least 2 x 2 heights")
     if not np.isfinite(z).all():
         raise SpecError(path, "non-finite height", "finite heights")
+    if not np.abs(z).max() <= ts.MAX_HEIGHT:
+        raise SpecError(path, f"heights up to {np.abs(z).max():.3g} m", f"|z| <= {ts.MAX_HEIGHT:g} m")
     return z
 
 
@@ -101,6 +113,13 @@ def read_heightmap_png(file: str, path: str = "terrain.file") -> np.ndarray:
     p = _existing(file, path)
     try:
         with Image.open(p) as img:
+            # The header gives the size: refuse before decoding (a 30000 x 30000 PNG of a few kB
+            # decodes to 900 MB; Pillow's own bomb check stops only at twice its default limit).
+            w, h = img.size
+            if w * h > MAX_PIXELS:
+                raise SpecError(path, f"{file}: {w} x {h} pixels",
+                                f"a heightmap of at most {MAX_PIXELS} pixels (grouser.spec.budget.MAX_PIXELS); "
+                                f"downsample the image")
             img.load()
             if img.mode in ("I;16", "I;16B", "I;16L", "I"):
                 white = 65535.0     # 16-bit grayscale PNGs open as I;16 or I
@@ -110,8 +129,12 @@ def read_heightmap_png(file: str, path: str = "terrain.file") -> np.ndarray:
             else:
                 white = 255.0
                 gray = np.asarray(img.convert("L"), dtype=float)
-    except (UnidentifiedImageError, OSError) as exc:
-        raise SpecError(path, file, f"a readable PNG image ({exc})") from None
+    except SpecError:
+        raise
+    except (UnidentifiedImageError, OSError, SyntaxError, ValueError, EOFError, Image.DecompressionBombError,
+            MemoryError) as exc:
+        # Pillow raises SyntaxError and ValueError for some damaged files, not only OSError.
+        raise SpecError(path, file, f"a readable PNG image ({type(exc).__name__}: {exc})") from None
     return np.clip(gray / white, 0.0, 1.0)[::-1]
 
 
@@ -123,10 +146,17 @@ def _existing(file: str, path: str) -> Path:
 
 
 def _read_text(file: str, path: str) -> str:
-    try:
-        return _existing(file, path).read_text()
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SpecError(path, file, f"a readable text file ({exc})") from None
+    from ..spec.io import read_text
+
+    return read_text(_existing(file, path), path, MAX_TERRAIN_FILE)
+
+
+def _checked_size(file: str, path: str) -> Path:
+    p = _existing(file, path)
+    size = p.stat().st_size
+    if size > MAX_TERRAIN_FILE:
+        raise SpecError(path, f"{file}: {size} bytes", f"a terrain file of at most {MAX_TERRAIN_FILE} bytes")
+    return p
 
 
 def _plane(s: ts.Plane, path: str) -> TerrainModel:
@@ -166,18 +196,27 @@ def _mesh(s: ts.Mesh, path: str) -> TerrainModel:
     import trimesh
 
     where = f"{path}.file"
-    p = _existing(s.file, where)
+    p = _checked_size(s.file, where)
+    if p.suffix.lower() not in (".obj", ".stl"):
+        raise SpecError(where, s.file, "an OBJ or STL mesh (.obj, .stl)")
     try:
         m = trimesh.load(str(p), force="mesh")
+        faces = np.asarray(getattr(m, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
     except Exception as exc:  # trimesh raises many types for unreadable files
-        raise SpecError(where, s.file, f"a readable OBJ or STL mesh ({exc})") from None
-    faces = np.asarray(getattr(m, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
+        raise SpecError(where, s.file, f"a readable OBJ or STL mesh ({type(exc).__name__}: {exc})") from None
     if len(faces) == 0:
         raise SpecError(where, s.file, "a mesh with at least one triangle")
+    if len(faces) > MAX_FACES:
+        raise SpecError(where, f"{s.file}: {len(faces)} triangles", f"a mesh of at most {MAX_FACES} triangles")
+    if not np.isfinite(np.asarray(m.vertices, dtype=float)).all():
+        raise SpecError(where, s.file, "finite vertex coordinates")
     closed = bool(m.is_watertight)
     if closed:
         m.fix_normals()  # outward, so ceilings face down
     vertices = np.asarray(m.vertices, dtype=float) * s.scale + np.asarray(s.offset)
+    if not np.abs(vertices).max() <= ts.MAX_WORLD:
+        raise SpecError(where, f"vertices up to {np.abs(vertices).max():.3g} m",
+                        f"|coordinates| <= {ts.MAX_WORLD:g} m after scale and offset")
     return mesh_model(vertices, np.asarray(m.faces), s.friction, s.margin, auto_flip=not closed,
                       path=where)
 
