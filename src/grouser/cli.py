@@ -44,6 +44,8 @@ def _command(name: str | None = None):
                 _fail(str(exc), 2)
             except FileNotFoundError as exc:
                 _fail(f"{exc.filename or exc}: no such file", 2)
+            except OSError as exc:  # a full disk, a folder that went read-only mid-run
+                _fail(f"{exc.filename or ''}: {exc.strerror or exc}".lstrip(": "), 2)
             except SimulationError as exc:
                 _fail(_describe(exc), 1)
         return app.command(name)(wrapper)
@@ -97,8 +99,10 @@ class RunProgress:
 def _simulate_to(scenario, out_dir: Path):
     """Simulate with a progress bar and write the run directory (the partial one on failure)."""
     import grouser
-    from .results.io import write_run_dir
+    from .results.rundir import check_out_dir, write_run_dir
 
+    # -o problems are found before minutes of computing, not after.
+    out_dir = check_out_dir(out_dir)
     with RunProgress() as progress:
         try:
             result = grouser.simulate(scenario, progress=progress)
