@@ -88,8 +88,9 @@ def _expanded_size(root) -> int:
 def bounded_load(text: str, what: str = "yaml", source: str = ""):
     """yaml.safe_load with the limits above; raises SpecError(what, source, ...) when one is hit
     or the text is not valid YAML."""
-    loader = BoundedLoader(text)
+    loader = None
     try:
+        loader = BoundedLoader(text)   # the reader checks the characters here already
         node = loader.get_single_node()
         if node is None:
             return None
@@ -108,7 +109,8 @@ def bounded_load(text: str, what: str = "yaml", source: str = ""):
     except RecursionError:
         raise SpecError(what, source, f"nested too deep (at most {MAX_DEPTH} levels)") from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
 
 
 def read_text(path: Path, what: str, max_bytes: int = MAX_FILE_BYTES) -> str:
