@@ -9,8 +9,6 @@ value and the temporaries the builders make (a complex FFT row per road path, fo
 """
 from __future__ import annotations
 
-from ..errors import SpecError
-
 #: What one run may allocate for the arrays the spec sizes, bytes.
 MEMORY_BUDGET = 2 * 2 ** 30
 #: Most integration steps of one run: at 10 µs a step (the segmented M113) that is ~3 h of wall time.
@@ -24,8 +22,12 @@ def gib(nbytes: float) -> str:
 
 
 def check_bytes(path: str, value, nbytes: float, what: str, fix: str = "") -> None:
-    """SpecError(path, value) when ``nbytes`` (the estimate for ``what``) is over the budget."""
+    """Raise when ``nbytes`` (the estimate for ``what``) is over the budget: called from a model's
+    validator, ``path`` is the field relative to that model (spec.base.At), so the SpecError the
+    loader makes names it."""
+    from .base import At
+
     if not nbytes <= MEMORY_BUDGET:
-        raise SpecError(path, value, f"{what} would take about {gib(nbytes)}, over the "
-                                     f"{gib(MEMORY_BUDGET)} budget (grouser.spec.budget.MEMORY_BUDGET)"
-                        + (f"; {fix}" if fix else ""))
+        raise At(path, f"got {value!r}: {what} would take about {gib(nbytes)}, over the "
+                       f"{gib(MEMORY_BUDGET)} budget (grouser.spec.budget.MEMORY_BUDGET)"
+                 + (f"; {fix}" if fix else ""))

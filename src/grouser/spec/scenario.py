@@ -6,7 +6,7 @@ from typing import Annotated, Literal
 from pydantic import Field, field_validator, model_validator
 
 from . import budget
-from .base import MAX_WORLD, Spec, bounded
+from .base import MAX_WORLD, At, Spec, bounded
 from .driver import Driver, NoDriver
 from .terrain import Plane, Terrain
 from .units import Angle, Length, Speed, Time
@@ -67,8 +67,8 @@ class Scenario(Spec):
         # Steps and recorded samples, estimated before the run allocates its record.
         steps = self.duration / self.step
         if steps > budget.MAX_STEPS:
-            raise ValueError(f"duration / step = {steps:.3g} steps, over {budget.MAX_STEPS:.3g}; "
-                             f"shorten duration or raise step")
+            raise At("step", f"duration / step = {steps:.3g} steps, over {budget.MAX_STEPS:.3g} "
+                             f"(grouser.spec.budget.MAX_STEPS); shorten duration or raise step")
         samples = self.duration / self.output_step + 2
         bodies = 1 + sum(len(a.roadwheels) + 2 + len(a.support_rollers)
                          + (a.track.shoes if self.track_model == "segmented" else 0)

@@ -131,8 +131,10 @@ def read_heightmap_png(file: str, path: str = "terrain.file") -> np.ndarray:
                 gray = np.asarray(img.convert("L"), dtype=float)
     except SpecError:
         raise
-    except (UnidentifiedImageError, OSError, SyntaxError, ValueError, EOFError, Image.DecompressionBombError,
-            MemoryError) as exc:
+    except Image.DecompressionBombError as exc:   # Pillow's own check, at open, past 2x its limit
+        raise SpecError(path, file, f"a heightmap of at most {MAX_PIXELS} pixels "
+                                    f"(grouser.spec.budget.MAX_PIXELS): {exc}") from None
+    except (UnidentifiedImageError, OSError, SyntaxError, ValueError, EOFError, MemoryError) as exc:
         # Pillow raises SyntaxError and ValueError for some damaged files, not only OSError.
         raise SpecError(path, file, f"a readable PNG image ({type(exc).__name__}: {exc})") from None
     return np.clip(gray / white, 0.0, 1.0)[::-1]
