@@ -122,3 +122,20 @@ def test_out_dir_problems_are_spec_errors(tmp_path, monkeypatch):
     with pytest.raises(SpecError, match="current folder"):
         check_out_dir(".")
     assert check_out_dir("new/run") == tmp_path / "new" / "run"
+
+
+def test_cli_refuses_a_bad_out_dir_before_running(tmp_path):
+    from typer.testing import CliRunner
+
+    from grouser.cli import app
+
+    f = tmp_path / "afile"
+    f.write_text("x")
+    t0 = time.perf_counter()
+    r = CliRunner().invoke(app, ["run", "m113_flat", "-o", str(f), "--t-end", "1000"])
+    assert r.exit_code == 2 and "-o" in r.output and "not a folder" in r.output
+    assert "Traceback" not in r.output
+    # Refused before a 1000 s run is computed (which takes minutes).
+    assert time.perf_counter() - t0 < 60
+    r = CliRunner().invoke(app, ["run", "m113_flat", "-o", "/dev/null/run"])
+    assert r.exit_code == 2 and "/dev/null" in r.output

@@ -81,6 +81,10 @@ def clean_leftovers(directory) -> list[Path]:
             m = _STAGE.match(p.name)
             if not m or not p.is_dir() or _alive(int(m.group(1))):
                 continue
+            if p.is_symlink():
+                p.unlink()
+                done.append(p)
+                continue
             target = parent / m.group(4) if m.group(2) and m.group(4) else None
             if target is not None and not target.exists():
                 os.rename(p, target)      # set aside, never replaced: put it back
@@ -144,7 +148,8 @@ def write_run_dir(result, directory, writer=None) -> dict[str, Path]:
         if d.is_dir():
             _carry_extras(d, stage)
             if _exchange(stage, d):
-                shutil.rmtree(stage, ignore_errors=True)
+                # stage now holds the old folder (or the old symlink, when DIR was one).
+                stage.unlink() if stage.is_symlink() else shutil.rmtree(stage, ignore_errors=True)
             else:
                 aside = d.parent / f"{PREFIX}{os.getpid()}-old-{uuid.uuid4().hex[:8]}-{d.name}"
                 os.rename(d, aside)
