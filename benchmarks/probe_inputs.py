@@ -99,7 +99,7 @@ def corpus(d: Path) -> list[dict]:
 
     # --- numbers: NaN, infinity, absurd sizes through --set and the CLI
     for v in (".nan", ".inf", "-.inf"):
-        sset("numbers", f"duration {v}", "duration", v)
+        sset("numbers", f"duration {v}", "duration", v, t_end=False)
         sset("numbers", f"hull.mass {v}", "vehicle.hull.mass", v)
         sset("numbers", f"initial.yaw {v}", "initial.yaw", v)
         sset("numbers", f"wheel x {v}", f"{RW1}.position", f"[{v}, -0.215]")
@@ -143,7 +143,7 @@ def corpus(d: Path) -> list[dict]:
     sset("units", "dict for scalar", "duration", "{a: 1}")
     sset("units", "teeth float", f"{LW}.sprocket.teeth", "10.5")
     sset("units", "track model", "track_model", "hover")
-    sset("units", "terrain type", "terrain.type", "lava")
+    sset("units", "terrain type", "terrain.type", "lava", field="terrain")  # the union is named (DESIGN)
     sset("units", "legal units", "vehicle.hull.mass", "'8 t'", field=None)
     add("units", "bad --set path", M113 + ["--set", "vehicle..hull=1"], "overrides")
     add("units", "--set no =", M113 + ["--set", "vehicle"], "--set")
@@ -297,6 +297,7 @@ def main(argv=None):
     ap.add_argument("--timeout", type=float, default=60.0, help="seconds before a case is a hang")
     ap.add_argument("--memory", type=float, default=4.0, help="GiB of address space per case")
     ap.add_argument("--only", help="run only this group")
+    ap.add_argument("--names", help="run only the cases of these names (comma-separated)")
     ap.add_argument("--json", help="write every case's outcome here")
     args = ap.parse_args(argv)
     limit = int(args.memory * 2 ** 30)
@@ -309,7 +310,9 @@ def main(argv=None):
 
     with tempfile.TemporaryDirectory(prefix="grouser-probe-") as tmp:
         d = Path(tmp)
-        cases = [c for c in corpus(d) if not args.only or c["group"] == args.only]
+        names = set(args.names.split(",")) if args.names else None
+        cases = [c for c in corpus(d) if (not args.only or c["group"] == args.only)
+                 and (names is None or c["name"] in names)]
         rows = []
         for i, c in enumerate(cases):
             cmd = ["run", *c["args"]]
