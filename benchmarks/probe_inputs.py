@@ -136,15 +136,15 @@ def corpus(d: Path) -> list[dict]:
     # --- units and types
     sset("units", "speed in kg", "driver.left", "5 kg")
     sset("units", "length in s", f"{RW1}.radius", "3 s")
-    sset("units", "unknown unit", "duration", "3 parsecs per fortnight")
+    sset("units", "unknown unit", "duration", "3 parsecs per fortnight", t_end=False)
     sset("units", "string number", "vehicle.hull.mass", "heavy")
     sset("units", "bool", "vehicle.hull.mass", "true")
     sset("units", "list for scalar", "vehicle.hull.mass", "[1, 2]")
-    sset("units", "dict for scalar", "duration", "{a: 1}")
+    sset("units", "dict for scalar", "duration", "{a: 1}", t_end=False)
     sset("units", "teeth float", f"{LW}.sprocket.teeth", "10.5")
     sset("units", "track model", "track_model", "hover")
     sset("units", "terrain type", "terrain.type", "lava", field="terrain")  # the union is named (DESIGN)
-    sset("units", "legal units", "vehicle.hull.mass", "'8 t'", field=None)
+    add("units", "legal units", M113 + ["--set", "vehicle.hull.mass='8 t'"], None)
     add("units", "bad --set path", M113 + ["--set", "vehicle..hull=1"], "overrides")
     add("units", "--set no =", M113 + ["--set", "vehicle"], "--set")
     add("units", "--t-end in kg", M113 + ["--t-end", "5 kg"], "duration", t_end=False)
@@ -164,7 +164,7 @@ def corpus(d: Path) -> list[dict]:
     sset("sizes", "soil cell 1e-5", "terrain.soil_grid.cell", "1e-5", base=sand)
     sset("sizes", "soil extent huge", "terrain.soil_grid", "{extent: [[-1e6, 1e6], [-1e6, 1e6]]}", base=sand)
     sset("sizes", "bump length 1e-300", "terrain", "{type: bump, length: 1e-300}", field="terrain.length")
-    sset("sizes", "output 1e9 samples", "output_step", "1e-6", base=M113 + ["--set", "step=1e-6"])
+    sset("sizes", "output 1e9 samples", "output_step", "1e-6", base=M113 + ["--set", "step=1e-6"], t_end=False)
     sset("sizes", "shoes 1e9", f"{LW}.track.shoes", "1000000000")
     sset("sizes", "planes 100", f"{LW}.track.massless.planes", "100")
 
@@ -223,7 +223,8 @@ def corpus(d: Path) -> list[dict]:
     ro = d / "readonly"
     ro.mkdir(exist_ok=True)
     ro.chmod(0o500)
-    add("output", "-o read-only parent", M113 + ["-o", str(ro / "run")], "-o")
+    # root writes anywhere: there the run is legal.
+    add("output", "-o read-only parent", M113 + ["-o", str(ro / "run")], None if os.geteuid() == 0 else "-o")
     add("output", "-o fresh dir", M113 + ["-o", str(d / "fresh" / "run")], None)
     return cases
 
