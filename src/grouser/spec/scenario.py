@@ -24,7 +24,10 @@ class Initial(Spec):
     position: tuple[bounded(Length, -MAX_WORLD, MAX_WORLD), bounded(Length, -MAX_WORLD, MAX_WORLD)] = Field(
         (0.0, 0.0), description=f"hull reference (x, y) on the ground, m; bounds: within {MAX_WORLD:g} m of the origin")
     yaw: bounded(Angle, -100.0, 100.0) = 0.0
-    speed: bounded(Speed, -MAX_SPEED, MAX_SPEED) = Field(
+    # Wider than MAX_SPEED on purpose: a start past the kernels' own velocity sanity bound (1e3
+    # m/s) is how tests/sim/test_divergence.py makes the first step diverge; the bound here only
+    # keeps the number finite and the arithmetic in range.
+    speed: bounded(Speed, -1e4, 1e4) = Field(
         0.0, description="initial forward speed, m/s (tracks rolling with it)")
     settle: bool = Field(True, description="start from static equilibrium; false drops from drop_height")
     drop_height: bounded(Length, 0, 100.0) = Field(
