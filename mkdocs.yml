@@ -77,6 +77,7 @@ nav:
       - Python API: reference/api.md
   - Models and equations: models.md
   - Validation: validation.md
+  - Input checks: input-checks.md
   - Performance: performance.md
   - Architecture: architecture.md
 

@@ -74,7 +74,7 @@ def _press(g, x, y, z):
 def test_the_harvest_keeps_the_cells_a_moving_window_leaves():
     from types import SimpleNamespace
 
-    from grouser.build import layout as L
+    from grouser.model import layout as L
     from grouser.compiler.soil import SinkageHarvest, soil_map
     from grouser.soil.grid import moving_grid
 

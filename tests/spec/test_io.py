@@ -133,7 +133,7 @@ def test_file_overrides_then_argument_overrides_then_settings(tmp_path):
     assert s.vehicle.tracks.left.roadwheels[1].radius == 0.305
     assert s.terrain.friction == 0.5
     assert s.duration == 2.0
-    assert s.step == 0.002
+    assert s.step == "auto"                 # the default: compiler/steplimit.py resolve_step
 
 
 def test_overrides_must_be_a_mapping():

@@ -75,7 +75,7 @@ def test_a_top_level_field_named_like_a_union_tag_keeps_its_path():
     with pytest.raises(grouser.SpecError) as info:
         grouser.load_scenario({"vehicle": "m113", "step": "1 kg"})
     assert info.value.path == "step"
-    assert str(info.value) == "step: got '1 kg'; '1 kg' has units of kg, expected s"
+    assert str(info.value) == "step: got '1 kg'; '1 kg' has units of kg, expected s (allowed: 'auto')"
     with pytest.raises(grouser.SpecError) as info:
         grouser.load_scenario({"vehicle": "m113", "initial": {"speed": "3 kg"}})
     assert info.value.path == "initial.speed"

@@ -14,7 +14,9 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from ..errors import SpecError
 from ..model import layout as L
+from ..spec import budget
 from ..model.arrays import Inputs, Model, Workspace, make_workspace
 from .gear import SIDES, running_gear
 from .inputs import driver_inputs
@@ -67,6 +69,9 @@ def compile_scenario(scenario, track) -> Built:
     ctx["soil"] = soil_stiffness(scenario, sides, gear.weight)                  #    and the soil's stiffness
     limit = step_limit(gear, track, ctx)                                        # 3. step limit
     dt, step_note = resolve_step(scenario.step, scenario.output_step, limit, track.soften(ctx))
+    if scenario.duration / dt > budget.MAX_STEPS:
+        raise SpecError("step", scenario.step, f"{step_note}: duration / step = {scenario.duration / dt:.3g} "
+                        f"steps, over {budget.MAX_STEPS:.3g} (grouser.spec.budget.MAX_STEPS); shorten duration")
     spacing, max_samples = sampling(gear, track, ctx)                           # 4. terrain sampling
     soil = build_soil(scenario, sides, _outline_circles(gear), planar, spacing)  #    and the soil grid
     soil_nodes = node_count(soil, spacing) if soil is not None and not track.HAS_SHOES else 0
