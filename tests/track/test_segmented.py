@@ -166,7 +166,8 @@ def test_farm40_slips_more_on_a_slope_than_on_the_flat():
     # slip is positive on the level and larger on the slope, as seed 003 reports (measured 24.0
     # and 29.6 %: its geometry is not farm40's, so only the signs and the order compare).
     a = sc.vehicle.tracks.left
-    i9 = 1.0 - r["chassis.vel.x"] / (r["left.sprocket.speed"] * (a.sprocket.radius + a.track.thickness))
+    # v along the ground (chassis.vel.ground), as the slip channel takes it.
+    i9 = 1.0 - r["chassis.vel.ground"] / (r["left.sprocket.speed"] * (a.sprocket.radius + a.track.thickness))
     assert 0.0 < i9[flat].mean() < i9[slope].mean()
 
 

@@ -26,10 +26,12 @@ def _slip(res) -> np.ndarray:
 def _slip_eq9(res, a) -> np.ndarray:
     """The paper's slip, 1 - v / (omega (r_sprocket + s_track)) (eqs. 9-10): against the track's
     outer face on the sprocket, not its pitch line, which grouser's slip uses (so it reads
-    1 - (r N p / 2 pi) / (r + s), 25 % for farm40, with nothing slipping)."""
+    1 - (r N p / 2 pi) / (r + s), 25 % for farm40, with nothing slipping). v is the speed along
+    the ground (chassis.vel.ground), as grouser's slip takes it: the horizontal speed would add
+    1 - cos(20 deg) = 6 points on the slope with nothing slipping."""
     omega = 0.5 * (res["left.sprocket.speed"] + res["right.sprocket.speed"])
     with np.errstate(divide="ignore", invalid="ignore"):
-        out = 1.0 - res["chassis.vel.x"] / (omega * (a.sprocket.radius + a.track.thickness))
+        out = 1.0 - res["chassis.vel.ground"] / (omega * (a.sprocket.radius + a.track.thickness))
     return np.where(np.abs(omega) > 0.1, out, 0.0)
 
 
@@ -41,9 +43,9 @@ def slip_page(ctx):
     flat = ctx.run("flat", ctx.scenario("farm40_slope", terrain={"type": "plane"}, duration=duration))
     slope = ctx.run("flat_then_slope", ctx.scenario("farm40_slope", duration=duration))
     pairs = [(k, r) for k, r in (("flat", flat), ("flat then 20 deg", slope)) if r is not None]
-    ctx.figure("speed", timeseries(pairs, ["chassis.vel.x", "left.track.speed"], "speed [m/s]",
+    ctx.figure("speed", timeseries(pairs, ["chassis.vel.ground", "left.track.speed"], "speed [m/s]",
                                    "longitudinal speed (Fig. 7a)"),
-               "Fig. 7a: the vehicle's forward speed and the track speed ω N p / 2π.")
+               "Fig. 7a: the vehicle's speed along the ground and the track speed ω N p / 2π.")
     ctx.figure("slip", timeseries(pairs, ["left.slip"], "slip [-]", "slip coefficient, left track (Fig. 7b)"),
                "Fig. 7b: slip i = 1 - v/v_t of the left track.")
     from ..spec.io import load_vehicle

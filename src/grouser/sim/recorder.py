@@ -4,6 +4,13 @@
 two side by side. Positions are world frame; chassis velocities and accelerations are in the
 heading frame (x forward along the hull's heading, horizontal; y left; z up), which is what ride
 and mobility engineers read. Accelerations are kinematic (gravity not included).
+
+Slip and the speed over the ground are taken along the terrain's surface, not the horizontal
+(issue 15): ``chassis.vel.ground`` is the centre of mass's velocity along the heading projected
+on the ground's tangent plane under it (the rigid terrain's, also under soft soil), so on a
+slope theta it reads v, not v cos(theta), and slip i = 1 - v_ground / v_t (the farming vehicle
+paper's eq. 10 with v measured along the ground) is 0 for a track that rolls without slipping,
+up or down any slope.
 """
 from __future__ import annotations
 
@@ -18,7 +25,8 @@ from ..model.layout import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_NSPAN,
                             WS_SIDE_NORMAL, WS_SIDE_TEETH, WS_SIDE_TORQUE, WS_SIDE_VT, WS_SHOE_BUSH, WS_SHOE_GROUND, WS_SHOE_R)
 from ..model.layout import (LAYOUT_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_WHEEL_SINK, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION,
                             WS_SHOE_SINK)
-from .drive import forward_speed, profile_value
+from ..terrain.query import terrain_height_normal
+from .drive import profile_value
 
 SLIP_MIN_SPEED = 0.1   # m/s of track speed below which slip is reported as 0 (0/0 at rest)
 
@@ -29,7 +37,7 @@ CHASSIS = [
     ("chassis.acc.x", "m/s^2"), ("chassis.acc.y", "m/s^2"), ("chassis.acc.z", "m/s^2"),
     ("chassis.roll", "rad"), ("chassis.pitch", "rad"), ("chassis.yaw", "rad"),
     ("chassis.angvel.x", "rad/s"), ("chassis.angvel.y", "rad/s"), ("chassis.angvel.z", "rad/s"),
-    ("chassis.speed", "m/s"),
+    ("chassis.speed", "m/s"), ("chassis.vel.ground", "m/s"),
 ]
 SIDE = [("sprocket.speed", "rad/s"), ("sprocket.torque", "N m"), ("track.speed", "m/s"),
         ("slip", "1"), ("load", "N")]
@@ -85,7 +93,22 @@ def _point_accel(A, V, px, py, pz):
 
 
 @njit
-def record(model, ws, x, row, poses):
+def ground_heading(terrain, R, px, py, pz):
+    """Unit vector along the hull's heading in the ground's tangent plane under the world point
+    (px, py, pz), and the ground's unit upward normal: (ex, ey, ez, nx, ny, nz). Where there is
+    no ground (a mesh's hole) the ground is taken level."""
+    _, nx, ny, nz = terrain_height_normal(terrain, px, py, pz)
+    hx, hy, hz = R[0, 0], R[1, 0], R[2, 0]
+    d = hx * nx + hy * ny + hz * nz
+    ex, ey, ez = hx - d * nx, hy - d * ny, hz - d * nz
+    e = math.sqrt(ex * ex + ey * ey + ez * ez)
+    if e < 1e-9:
+        return 1.0, 0.0, 0.0, nx, ny, nz
+    return ex / e, ey / e, ez / e, nx, ny, nz
+
+
+@njit
+def record(model, terrain, ws, x, row, poses):
     lay = model.layout
     R = ws.m3[WS_M3_HULL]
     V = x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6]
@@ -116,17 +139,24 @@ def record(model, ws, x, row, poses):
     row[13] = V[1]
     row[14] = V[2]
     row[15] = math.sqrt(vx * vx + vy * vy)
-    i = 16
+    # Along the ground: the heading projected on the tangent plane under the centre of mass; the
+    # turn rate is the hull's about the ground's normal, so a side's speed over the ground is the
+    # centre's less that rate times the side's lateral offset.
+    ex, ey, ez, nx, ny, nz = ground_heading(terrain, R, row[0], row[1], row[2])
+    v_fwd = vx * ex + vy * ey + vz * ez
+    row[16] = v_fwd
+    i = 17
     od = lay[LAYOUT_DRIVE]
-    v_fwd = forward_speed(R, V, c)
-    _, _, yaw_rate = _world(R, V[0], V[1], V[2])
+    owx, owy, owz = _world(R, V[0], V[1], V[2])
+    yaw_rate = owx * nx + owy * ny + owz * nz
     for s in range(2):
         vt = ws.side[s, WS_SIDE_VT]
         row[i] = x[od + 2 + s]
         row[i + 1] = ws.side[s, WS_SIDE_TORQUE]
         row[i + 2] = vt
         v_side = v_fwd - yaw_rate * model.side[s, SIDE_Y]
-        # Slip i = 1 - v / v_t (farming-vehicle paper, eq. 10), read only once the track moves.
+        # Slip i = 1 - v / v_t (farming-vehicle paper, eq. 10), v along the ground (module
+        # docstring), read only once the track moves.
         row[i + 3] = 1.0 - v_side / vt if abs(vt) > SLIP_MIN_SPEED else 0.0
         row[i + 4] = ws.side[s, WS_SIDE_NORMAL]
         i += 5

@@ -197,7 +197,7 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
                                   x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6], x[lay[LAYOUT_QD]:lay[LAYOUT_QD] + nl], mask)
         drive_torques(model, inputs, ws, x, dt, settle)
         if (ws.counter[0] % rec_every) == 0 and rec_index < out.shape[0]:
-            record(model, ws, x, out[rec_index], poses[rec_index])
+            record(model, terrain, ws, x, out[rec_index], poses[rec_index])
             rec_index += 1
         bad_shoe = integrate(model, ws, x, dt, mask)
         ws.counter[0] += 1
