@@ -405,6 +405,9 @@ def compile_scenario(scenario, track) -> Built:
                                design[6]))
             chain_names.append((SIDES[si], t.shoes, [name for name, _ in seg.free_spans(a)]))
             first += t.shoes
+    from ..chassis.drawbar import drawbar_row
+    drawbar, drawbar_table = drawbar_row(scenario.drawbar, np.asarray(cH, float), len(tables))
+    tables.extend(drawbar_table)
     model = Model(hull_mass=float(mH), hull_com=np.asarray(cH, float), hull_I=hull_I,
                   gravity=np.array([0.0, 0.0, -g]),
                   dof=np.array([dof_mask, settle_mask, settle_damping], float),
@@ -412,6 +415,7 @@ def compile_scenario(scenario, track) -> Built:
                   wheel=wheel_arr, side=side_arr, plane_offset=offsets, layout=layout,
                   sample_spacing=float(spacing), chain=chain,
                   tables=np.array(tables, float).reshape(-1, 2) if tables else np.zeros((1, 2)),
+                  drawbar=drawbar,
                   **({} if soil is None else dict(soil=soil.params, soil_grid=soil.grid, soil_follow=soil.follow)))
     inputs = driver_inputs(scenario)
     x = np.zeros(state_size)

@@ -37,6 +37,8 @@ class Model(NamedTuple):
     soil: np.ndarray = np.zeros(SOIL_NCOL)          # (SOIL_NCOL,)
     soil_grid: np.ndarray = np.ones(SOILGRID_NCOL)       # (SOILGRID_NCOL,)
     soil_follow: np.ndarray = np.zeros(3)        # (3,) hull frame, m
+    # The drawbar load (chassis/drawbar.py's row; zeros: none).
+    drawbar: np.ndarray = np.zeros(6)            # (NDRAWBAR,)
 
 
 class Inputs(NamedTuple):
@@ -73,6 +75,7 @@ class Workspace(NamedTuple):
     soil_window: np.ndarray = np.zeros(SOILWIN_NCOL, np.int64)   # (SOILWIN_NCOL,) int
     soil_cells: np.ndarray = np.zeros((1, SOILCELL_NCOL))          # (ncell, SOILCELL_NCOL)
     soil_nodes: np.ndarray = np.zeros((WS_NODE_NROW, 1))          # (WS_NODE_NROW, max_nodes)
+    drawbar: np.ndarray = np.zeros(2)                     # (KDRAWBAR,) chassis/drawbar.py
 
 
 def make_workspace(nlink: int, nwheel: int, max_samples: int, nshoe: int = 0, soil_window=None,
@@ -84,7 +87,7 @@ def make_workspace(nlink: int, nwheel: int, max_samples: int, nshoe: int = 0, so
                      counter=z(1, np.int64), shoe=z((nshoe, WS_SHOE_NCOL)),
                      soil_window=z(SOILWIN_NCOL, np.int64) if soil_window is None else soil_window,
                      soil_cells=z((1, SOILCELL_NCOL)) if soil_cells is None else soil_cells,
-                     soil_nodes=z((WS_NODE_NROW, max(1, soil_nodes))))
+                     soil_nodes=z((WS_NODE_NROW, max(1, soil_nodes))), drawbar=z(2))
 
 
 def no_chain() -> np.ndarray:

@@ -25,7 +25,7 @@ from ..model.layout import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_NSPAN,
                             WS_SIDE_NORMAL, WS_SIDE_TEETH, WS_SIDE_TORQUE, WS_SIDE_VT, WS_SHOE_BUSH, WS_SHOE_GROUND, WS_SHOE_R)
 from ..model.layout import (LAYOUT_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_WHEEL_SINK, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION,
                             WS_SHOE_SINK)
-from ..terrain.query import terrain_height_normal
+from ..chassis.drawbar import WB_FORCE, WB_POWER, ground_heading
 from .drive import profile_value
 
 SLIP_MIN_SPEED = 0.1   # m/s of track speed below which slip is reported as 0 (0/0 at rest)
@@ -43,6 +43,8 @@ SIDE = [("sprocket.speed", "rad/s"), ("sprocket.torque", "N m"), ("track.speed",
         ("slip", "1"), ("load", "N")]
 # Soft soil, per side: mean sinkage over the loaded contact, the soil's forward shear force, its
 # normal forces' backward part, and their difference (what the track can pull).
+# The drawbar load (chassis/drawbar.py; 0 without one): its pull and the power it takes.
+DRAWBAR = [("drawbar.force", "N"), ("drawbar.power", "W")]
 SOIL_SIDE = [("sinkage", "m"), ("tractive_effort", "N"), ("motion_resistance", "N"),
              ("drawbar_pull", "N")]
 
@@ -55,6 +57,7 @@ def channel_layout(wheel_names, link_names, chain=None, soil=None):
     out = list(CHASSIS)
     for side in SIDES:
         out += [(f"{side}.{n}", u) for n, u in SIDE]
+    out += DRAWBAR
     for w in wheel_names:
         out += [(f"{w}.pos.z", "m"), (f"{w}.load", "N")]
     for coord, unit, acc in link_names:
@@ -90,21 +93,6 @@ def _point_accel(A, V, px, py, pz):
     vy = V[4] + V[2] * px - V[0] * pz
     vz = V[5] + V[0] * py - V[1] * px
     return (ax + V[1] * vz - V[2] * vy, ay + V[2] * vx - V[0] * vz, az + V[0] * vy - V[1] * vx)
-
-
-@njit
-def ground_heading(terrain, R, px, py, pz):
-    """Unit vector along the hull's heading in the ground's tangent plane under the world point
-    (px, py, pz), and the ground's unit upward normal: (ex, ey, ez, nx, ny, nz). Where there is
-    no ground (a mesh's hole) the ground is taken level."""
-    _, nx, ny, nz = terrain_height_normal(terrain, px, py, pz)
-    hx, hy, hz = R[0, 0], R[1, 0], R[2, 0]
-    d = hx * nx + hy * ny + hz * nz
-    ex, ey, ez = hx - d * nx, hy - d * ny, hz - d * nz
-    e = math.sqrt(ex * ex + ey * ey + ez * ez)
-    if e < 1e-9:
-        return 1.0, 0.0, 0.0, nx, ny, nz
-    return ex / e, ey / e, ez / e, nx, ny, nz
 
 
 @njit
@@ -160,6 +148,9 @@ def record(model, terrain, ws, x, row, poses):
         row[i + 3] = 1.0 - v_side / vt if abs(vt) > SLIP_MIN_SPEED else 0.0
         row[i + 4] = ws.side[s, WS_SIDE_NORMAL]
         i += 5
+    row[i] = ws.drawbar[WB_FORCE]
+    row[i + 1] = ws.drawbar[WB_POWER]
+    i += 2
     ww = ws.wheel
     for k in range(model.wheel.shape[0]):
         wx, wy, wz = _world(R, ww[k, WS_WHEEL_C], ww[k, WS_WHEEL_C + 1], ww[k, WS_WHEEL_C + 2])

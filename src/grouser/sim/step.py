@@ -1,8 +1,8 @@
 """The step pipeline, one named stage per line, and the loop over many steps in one kernel.
 
     kinematics -> drive -> [soil window] -> track forces (terrain queries inside; on soft soil
-    the massless track's massless_soil) -> running-gear forces -> chassis dynamics -> integrate
-    -> record
+    the massless track's massless_soil) -> running-gear forces -> drawbar load -> chassis
+    dynamics -> integrate -> record
 
 Semi-implicit (symplectic) Euler: velocities first, then positions with the new velocities, so an
 undamped system keeps its energy bounded rather than gaining it. Nothing here allocates.
@@ -13,6 +13,7 @@ from .._jit import njit
 from ..model.layout import (DOF_DAMP, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F,
                             WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, LINK_SIGN, LINK_TABLE, LINK_TABLE_N,
                             WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WHEEL_C0, WHEEL_LINK, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING)
+from ..chassis.drawbar import drawbar_force
 from ..chassis.dynamics import articulated_accelerations, update_link_inertias
 from ..chassis.rotation import quat_integrate, quat_to_matrix
 from ..chassis.spatial import add_point_force
@@ -193,6 +194,7 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
         else:
             massless_forces(model, terrain, ws, x, dt)
         running_gear_forces(model, ws, x, settle)
+        drawbar_force(model, terrain, ws, x, settle)
         articulated_accelerations(model.hull_I, model.link, ws.link_I, ws.link, ws.m6, ws.v6, ws.i6,
                                   x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6], x[lay[LAYOUT_QD]:lay[LAYOUT_QD] + nl], mask)
         drive_torques(model, inputs, ws, x, dt, settle)

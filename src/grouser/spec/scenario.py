@@ -3,12 +3,13 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field, field_validator
+from pydantic import Field, field_validator, model_validator
 
 from .base import Spec
 from .driver import Driver, NoDriver
 from .terrain import Plane, Terrain
-from .units import Angle, Length, Speed, Time
+from .base import Vector3
+from .units import Angle, Force, Length, Speed, Time
 from .vehicle import Vehicle
 
 TRACK_MODELS = ("wheeled", "massless", "segmented")
@@ -20,6 +21,41 @@ class Initial(Spec):
     speed: Speed = Field(0.0, description="initial forward speed, m/s (tracks rolling with it)")
     settle: bool = Field(True, description="start from static equilibrium; false drops from drop_height")
     drop_height: Annotated[Length, Field(ge=0)] = Field(0.0, description="clearance under the wheels at t=0 when settle is false, m")
+
+
+class Drawbar(Spec):
+    """A drawbar load (issue 15): the hull pulled back at a hitch point, along the ground (the
+    heading projected on the terrain's tangent plane under the centre of mass), with a force that
+    is constant (``force``), ramped from 0 to ``force`` over ``ramp``, or a (time, force) table.
+    It acts from the start of the run (not while settling); time is the run's."""
+
+    force: Force | None = Field(None, description="drawbar pull, N (rearward); the ramp's end value with ramp")
+    ramp: Annotated[Time, Field(ge=0)] = Field(0.0, description="time to ramp the force up from 0, s")
+    table: list[tuple[Time, Force]] | None = Field(
+        None, description="(time s, force N) rows, increasing time, linear between, held beyond the ends")
+    hitch: Vector3 | None = Field(None, description="hitch point, hull frame, m; default the hull's centre of mass")
+
+    @model_validator(mode="after")
+    def _one_law(self):
+        if (self.force is None) == (self.table is None):
+            raise ValueError("give either force (with an optional ramp) or table, not both or neither")
+        if self.table is not None:
+            if not self.table:
+                raise ValueError("table needs at least one (time, force) row")
+            times = [t for t, _ in self.table]
+            if any(b <= a for a, b in zip(times, times[1:])):
+                raise ValueError("table times must increase")
+        if self.table is not None and self.ramp:
+            raise ValueError("ramp goes with force, not with table")
+        return self
+
+    def profile(self) -> list[tuple[float, float]]:
+        """The force law as (time, force) rows, linear between, held beyond the ends."""
+        if self.table is not None:
+            return [(float(t), float(f)) for t, f in self.table]
+        if self.ramp > 0.0:
+            return [(0.0, 0.0), (float(self.ramp), float(self.force))]
+        return [(0.0, float(self.force))]
 
 
 class Scenario(Spec):
@@ -35,6 +71,7 @@ class Scenario(Spec):
     initial: Initial = Initial()
     planar: bool = Field(False, description="restrict to the x-z plane (seed 000 half-vehicle)")
     gravity: float = 9.81
+    drawbar: Drawbar | None = Field(None, description="a drawbar load pulling the hull back (mobility tests)")
 
     @field_validator("step")
     @classmethod

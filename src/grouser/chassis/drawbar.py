@@ -1,0 +1,95 @@
+"""A drawbar load on the hull (issue 15): the classic terramechanics test pulls the vehicle back
+at its hitch with a known force and reads the slip it runs at (Wong, Theory of Ground Vehicles,
+4th ed., 2008, section 2.5: drawbar pull = tractive effort - motion resistance).
+
+The force acts at the hitch (hull frame) along the ground, backwards: the hull's heading
+projected on the rigid terrain's tangent plane under the centre of mass (``ground_heading``, the
+direction the slip channel measures speed along, sim/recorder.py). Its size is a (time, force)
+table in Model.tables (sim/drive.py profile_value: constant, a ramp, or any table). It is off
+while settling, so the static equilibrium is the unloaded vehicle's. Channels: ``drawbar.force``
+(the pull, N, positive rearward) and ``drawbar.power`` (the power the vehicle delivers to the load,
+force times the hitch's speed along the line of pull, W).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .._jit import njit
+from ..model.layout import LAYOUT_TIME, LAYOUT_V, WS_M3_HULL, WS_V6_FHULL
+from ..sim.drive import profile_value
+from ..terrain.query import terrain_height_normal
+from .spatial import add_point_force
+
+# Model.drawbar (NDRAWBAR,): the drawbar's row (zeros: no drawbar).
+DB_ON = 0             # 1 with a drawbar
+DB_HITCH = 1          # 3: hitch point, hull frame
+DB_TABLE = 4          # first row of its force table in Model.tables
+DB_TABLE_N = 5        # rows of that table
+NDRAWBAR = 6
+# Workspace.drawbar (KDRAWBAR,): what the step computed, for the recorder.
+WB_FORCE = 0
+WB_POWER = 1
+KDRAWBAR = 2
+
+
+def drawbar_row(drawbar, hull_com, first_table_row: int) -> tuple[np.ndarray, list]:
+    """(Model.drawbar row, table rows to append to Model.tables) of a spec.scenario.Drawbar or None."""
+    row = np.zeros(NDRAWBAR)
+    if drawbar is None:
+        return row, []
+    table = drawbar.profile()
+    row[DB_ON] = 1.0
+    row[DB_HITCH:DB_HITCH + 3] = hull_com if drawbar.hitch is None else drawbar.hitch
+    row[DB_TABLE] = first_table_row
+    row[DB_TABLE_N] = len(table)
+    return row, table
+
+
+@njit
+def ground_heading(terrain, R, px, py, pz):
+    """Unit vector along the hull's heading in the ground's tangent plane under the world point
+    (px, py, pz), and the ground's unit upward normal: (ex, ey, ez, nx, ny, nz). Where there is
+    no ground (a mesh's hole) the ground is taken level."""
+    _, nx, ny, nz = terrain_height_normal(terrain, px, py, pz)
+    hx, hy, hz = R[0, 0], R[1, 0], R[2, 0]
+    d = hx * nx + hy * ny + hz * nz
+    ex, ey, ez = hx - d * nx, hy - d * ny, hz - d * nz
+    e = math.sqrt(ex * ex + ey * ey + ez * ez)
+    if e < 1e-9:
+        return 1.0, 0.0, 0.0, nx, ny, nz
+    return ex / e, ey / e, ez / e, nx, ny, nz
+
+
+@njit
+def drawbar_force(model, terrain, ws, x, settle):
+    """Add the drawbar's force at the hitch to the hull's spatial force (ws.v6[WS_V6_FHULL]) and
+    store its size and power in ws.drawbar."""
+    d = model.drawbar
+    out = ws.drawbar
+    out[WB_FORCE] = 0.0
+    out[WB_POWER] = 0.0
+    if d[DB_ON] == 0.0 or settle:
+        return
+    lay = model.layout
+    first, n = int(d[DB_TABLE]), int(d[DB_TABLE_N])
+    f = profile_value(model.tables[first:first + n, 0], model.tables[first:first + n, 1], n, x[lay[LAYOUT_TIME]])
+    R = ws.m3[WS_M3_HULL]
+    c = model.hull_com
+    px = x[0] + R[0, 0] * c[0] + R[0, 1] * c[1] + R[0, 2] * c[2]
+    py = x[1] + R[1, 0] * c[0] + R[1, 1] * c[1] + R[1, 2] * c[2]
+    pz = x[2] + R[2, 0] * c[0] + R[2, 1] * c[1] + R[2, 2] * c[2]
+    ex, ey, ez, _, _, _ = ground_heading(terrain, R, px, py, pz)
+    # The line of pull in hull coordinates: R^T e.
+    bx = R[0, 0] * ex + R[1, 0] * ey + R[2, 0] * ez
+    by = R[0, 1] * ex + R[1, 1] * ey + R[2, 1] * ez
+    bz = R[0, 2] * ex + R[1, 2] * ey + R[2, 2] * ez
+    hx, hy, hz = d[DB_HITCH], d[DB_HITCH + 1], d[DB_HITCH + 2]
+    add_point_force(ws.v6[WS_V6_FHULL], hx, hy, hz, -f * bx, -f * by, -f * bz)
+    V = x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6]
+    vx = V[3] + V[1] * hz - V[2] * hy
+    vy = V[4] + V[2] * hx - V[0] * hz
+    vz = V[5] + V[0] * hy - V[1] * hx
+    out[WB_FORCE] = f
+    out[WB_POWER] = f * (vx * bx + vy * by + vz * bz)
