@@ -23,7 +23,10 @@ Per track plane (track/massless.py's planes: the track's width split in ``planes
    a node out of contact has j = 0, so j grows from the front of each contact patch. In steady
    slip i = 1 - v/v_t this is j(x) = i x, x the distance behind the front of the contact
    (Wong's j = i x, soil/closed_form.tractive_effort). The shear stress
-   tau = (c + p tan phi)(1 - exp(-|j|/K)) opposes j and is horizontal in the hull frame (ATV:
+   tau = (c + p tan phi)(1 - exp(-|j|/K)), p the stress normal to the run (the node's normal
+   force over the run's area, so on a slope theta the strength scales with cos theta as in
+   Wong's uniform-load form, not cos^2 as the vertical pressure would), opposes j and is
+   horizontal in the hull frame (ATV:
    Janosi-Hanamoto for the horizontal forces, Madsen et al. 2010, section 8.1.7); it acts on the
    hull at the node (as massless.py's friction) and reacts at the sprocket as torque. It is
    scaled by the friction scale (off while settling), and damped through j's rate at the node,
@@ -276,8 +279,14 @@ def massless_soil_forces(model, terrain, ws, x, dt):
                 jm = math.sqrt(j_long * j_long + j_lat * j_lat)
                 if jm <= 0.0 or mu_scale == 0.0:
                     continue
-                # Janosi-Hanamoto (eq. 4.3) over the node's area, opposing the displacement.
-                tau_a = mu_scale * (c_soil * nd[WS_NODE_A, k] + fv * tan_phi) * -math.expm1(-jm / k_shear)
+                # Janosi-Hanamoto (eq. 4.3) over the node's area, opposing the displacement, with
+                # Mohr-Coulomb's strength on the stress normal to the run: the normal force fn over
+                # the run's own area (the horizontal cell area over the normal's vertical part).
+                # (The vertical force over the horizontal area, fv tan(phi), scaled the strength
+                # with cos^2 of a slope, not cos: the massless M113 could not climb 25 deg of dry
+                # sand, where Wong's uniform-load form climbs 28 deg.)
+                a_run = nd[WS_NODE_A, k] / max(nwz, MIN_NORMAL_Z)
+                tau_a = mu_scale * (c_soil * a_run + fn * tan_phi) * -math.expm1(-jm / k_shear)
                 f_long = -tau_a * j_long / jm
                 f_lat = -tau_a * j_lat / jm
                 add_point_force(f_hull, u, yp, w, f_long, f_lat, 0.0)
