@@ -159,12 +159,15 @@ def test_farm40_slips_more_on_a_slope_than_on_the_flat():
     # the shoes' creep (each lift-off lets a shoe's friction spring, 1 mm at its share of the
     # weight, spring back; measured -0.8 % in all). Seed 003's ~10 % is against eq. 9's
     # omega (r + s_track), which for this geometry reads 25 % with nothing slipping, so only
-    # its rise from flat to 20 deg, ~10 points, compares: at least half (measured 7.5).
+    # its rise from flat to 20 deg, ~10 points, compares. Measured along the ground (issue 15)
+    # it is 1.6 points (-0.9 % to +0.7 %): the shoes' creep under the slope's pull. Against the
+    # horizontal speed it read 7.6, of which 1 - cos(20 deg) = 6.0 was that bias.
     assert abs(s_flat) < 0.02
-    assert s_slope > s_flat + 0.05
+    assert s_slope > s_flat + 0.008
     # In the paper's own terms, eq. 10 against eq. 9's v_t = omega (r_sprocket + s_track), the
-    # slip is positive on the level and larger on the slope, as seed 003 reports (measured 24.0
-    # and 29.6 %: its geometry is not farm40's, so only the signs and the order compare).
+    # slip is positive on the level and larger on the slope, as seed 003 reports (measured 23.9
+    # and 25.1 % along the ground, 29.6 % against the horizontal speed: its geometry is not
+    # farm40's, so only the signs and the order compare).
     a = sc.vehicle.tracks.left
     # v along the ground (chassis.vel.ground), as the slip channel takes it.
     i9 = 1.0 - r["chassis.vel.ground"] / (r["left.sprocket.speed"] * (a.sprocket.radius + a.track.thickness))
