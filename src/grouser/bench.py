@@ -71,7 +71,25 @@ CASES: dict[str, dict] = {
         "terrain": {"type": "stairs", "start": 1.0, "steps": 4},
         "driver": {"type": "speed", "target": "0.5 m/s", "ramp": "1 s"},
         "duration": 10.0, "step": 0.001, "output_step": 0.01},
+    # Issue 15 (not run by default; name them): the segmented M113 on dry sand at the rigid-ground
+    # bench step (0.1 ms, m113_iso_d_segmented's), level and on a 15 deg slope, and a drawbar-pull
+    # sweep as one run: the massless M113 on dry sand with its drawbar stepped through 0.1 to 0.5 of
+    # its weight (111 kN), 3 s a load (chassis/drawbar.py; the mobility test runs each point alone).
+    "m113_sand_segmented_level": {
+        "vehicle": "m113", "track_model": "segmented", "terrain": {"type": "plane", "soil": "dry_sand"},
+        "driver": SAND_RUN, "duration": 3.0, "step": 0.0001, "output_step": 0.01},
+    "m113_sand_segmented_15deg": {
+        "vehicle": "m113", "track_model": "segmented",
+        "terrain": {"type": "plane", "slope": "15 deg", "soil": "dry_sand"},
+        "driver": SAND_RUN, "duration": 3.0, "step": 0.0001, "output_step": 0.01},
+    "m113_sand_drawbar_sweep": {
+        "vehicle": "m113", "track_model": "massless", "terrain": {"type": "plane", "soil": "dry_sand"},
+        "driver": SAND_RUN, "duration": 16.0, "step": 0.005, "output_step": 0.02,
+        "drawbar": {"table": [[1.0, 0.0], [1.5, 11e3], [4.0, 11e3], [4.5, 22e3], [7.0, 22e3], [7.5, 33e3],
+                              [10.0, 33e3], [10.5, 44e3], [13.0, 44e3], [13.5, 55e3]]}},
 }
+#: Cases that ``grouser bench`` with no names leaves out (long, or for one issue's question).
+NOT_DEFAULT = ("m113_sand_segmented_level", "m113_sand_segmented_15deg", "m113_sand_drawbar_sweep")
 
 
 def _scenario(name: str, **settings):
@@ -125,8 +143,8 @@ def cold_start(name: str) -> float:
 
 
 def run_bench(cases: list[str] | None = None, repeats: int = 5, cold: bool = False) -> list[dict]:
-    """Run the named cases (all when None); with ``cold`` add each case's ``cold_start`` (s)."""
-    names = list(cases) if cases else list(CASES)
+    """Run the named cases (all but NOT_DEFAULT when None); with ``cold`` add each case's ``cold_start`` (s)."""
+    names = list(cases) if cases else [n for n in CASES if n not in NOT_DEFAULT]
     for n in names:
         _scenario(n)  # validate every name before spending time
     rows = []

@@ -1,5 +1,5 @@
 """The ``grouser`` command (DESIGN.md "Public contract"): run, list, show, channels, plot, animate,
-bench, demo, sweep and report.
+bench, demo, sweep, mobility and report.
 
 Bad input (a SpecError, a missing file) prints its message in red and exits 2; a run that diverges
 (SimulationError) saves what it computed, says why and exits 1. Neither shows a traceback.
@@ -331,6 +331,37 @@ def sweep(study: Annotated[str, typer.Argument(help="study YAML file or library 
         console.print(f"wrote {plot_envelopes(res, ch, out.with_name(f'{out.stem}.{ch}.png'))}")
     if len(res.failed) == len(res) and len(res):
         raise typer.Exit(1)
+
+
+@_command()
+def mobility(vehicle: Annotated[str, typer.Argument(help="library vehicle or vehicle YAML file")],
+             test: Annotated[str, typer.Option("--test", help="drawbar_pull | gradeability | motion_resistance | side_slope | step | gap")],
+             soil: Annotated[Optional[str], typer.Option("--soil", help="library soil or soil file (all tests but step and gap)")] = None,
+             out: Annotated[Optional[Path], typer.Option("-o", "--out", help="output directory [default: out/mobility/<vehicle>]")] = None,
+             track_model: Annotated[str, typer.Option("--track-model", help="massless | segmented")] = "massless",
+             workers: Annotated[Optional[int], typer.Option("--workers", min=1, help="processes for the points of a sweep")] = None,
+             dt: Annotated[Optional[str], typer.Option("--dt", help="step, e.g. '5 ms' [default: the model's stable step, at most 5 ms]")] = None):
+    """A standard mobility test of VEHICLE: a CSV table, a plot and Wong's closed form beside the
+    simulation where one exists (grouser.mobility)."""
+    from .mobility import TESTS, run_test, write
+    from .spec.units import to_si
+
+    if test not in TESTS:
+        raise SpecError("--test", test, f"one of {', '.join(TESTS)}")
+    step = None
+    if dt is not None:
+        try:
+            step = to_si(dt, "s")
+        except Exception:
+            raise SpecError("--dt", dt, "a time such as '5 ms' or 0.005") from None
+    res = run_test(vehicle, test, soil=soil, track_model=track_model, workers=workers, step=step)
+    out = out or Path("out") / "mobility" / Path(vehicle).stem
+    paths = write(res, out)
+    for k, v in res.summary.items():
+        if not isinstance(v, (list, dict)):
+            console.print(f"{k}: {v:.4g}" if isinstance(v, float) else f"{k}: {v}")
+    for p in paths.values():
+        console.print(f"wrote {p}")
 
 
 def _print_study(res, out: Path) -> None:

@@ -13,7 +13,9 @@ F_DB = 20e3                 # N: about 0.18 of the M113's weight, a slip of a fe
 
 
 @pytest.mark.parametrize("bad", [{}, {"force": 1e3, "table": [[0, 1e3]]}, {"table": [[1, 0], [0, 1]]},
-                                 {"table": [[0, 1e3]], "ramp": 1.0}, {"force": 1e3, "ramp": -1.0}])
+                                 {"table": [[0, 1e3]], "ramp": 1.0}, {"force": 1e3, "ramp": -1.0},
+                                 {"force": 1e3, "speed": 1.0}, {"force": 1e3, "damping": 1e5},
+                                 {"speed": 1.0, "damping": 0.0}])
 def test_drawbar_spec_refuses_what_is_not_one_force_law(bad):
     with pytest.raises(SpecError):
         scenario(drawbar=bad)

@@ -406,7 +406,8 @@ def compile_scenario(scenario, track) -> Built:
             chain_names.append((SIDES[si], t.shoes, [name for name, _ in seg.free_spans(a)]))
             first += t.shoes
     from ..chassis.drawbar import drawbar_row
-    drawbar, drawbar_table = drawbar_row(scenario.drawbar, np.asarray(cH, float), len(tables))
+    drawbar, drawbar_table = drawbar_row(scenario.drawbar, np.asarray(cH, float), len(tables),
+                                            float(total_mass))
     tables.extend(drawbar_table)
     model = Model(hull_mass=float(mH), hull_com=np.asarray(cH, float), hull_I=hull_I,
                   gravity=np.array([0.0, 0.0, -g]),

@@ -38,7 +38,7 @@ class Model(NamedTuple):
     soil_grid: np.ndarray = np.ones(SOILGRID_NCOL)       # (SOILGRID_NCOL,)
     soil_follow: np.ndarray = np.zeros(3)        # (3,) hull frame, m
     # The drawbar load (chassis/drawbar.py's row; zeros: none).
-    drawbar: np.ndarray = np.zeros(6)            # (NDRAWBAR,)
+    drawbar: np.ndarray = np.zeros(9)            # (NDRAWBAR,)
 
 
 class Inputs(NamedTuple):

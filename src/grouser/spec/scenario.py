@@ -26,27 +26,34 @@ class Initial(Spec):
 class Drawbar(Spec):
     """A drawbar load (issue 15): the hull pulled back at a hitch point, along the ground (the
     heading projected on the terrain's tangent plane under the centre of mass), with a force that
-    is constant (``force``), ramped from 0 to ``force`` over ``ramp``, or a (time, force) table.
-    It acts from the start of the run (not while settling); time is the run's."""
+    is constant (``force``), ramped from 0 to ``force`` over ``ramp``, or a (time, force) table;
+    or ``speed``: towed back to that speed along the ground through a stiff viscous coupling
+    (``damping``, default the vehicle's mass / 0.02 s), the slip-controlled test. It acts from
+    the start of the run (not while settling); time is the run's."""
 
     force: Force | None = Field(None, description="drawbar pull, N (rearward); the ramp's end value with ramp")
-    ramp: Annotated[Time, Field(ge=0)] = Field(0.0, description="time to ramp the force up from 0, s")
+    ramp: Annotated[Time, Field(ge=0)] = Field(0.0, description="time to ramp the force or the tow speed up from 0, s")
     table: list[tuple[Time, Force]] | None = Field(
         None, description="(time s, force N) rows, increasing time, linear between, held beyond the ends")
+    speed: Speed | None = Field(None, description="tow: the speed the vehicle is held to along the ground, m/s")
+    damping: Annotated[float, Field(gt=0)] | None = Field(
+        None, description="tow: the coupling's damping, N s/m; default the vehicle's mass / 0.02 s")
     hitch: Vector3 | None = Field(None, description="hitch point, hull frame, m; default the hull's centre of mass")
 
     @model_validator(mode="after")
     def _one_law(self):
-        if (self.force is None) == (self.table is None):
-            raise ValueError("give either force (with an optional ramp) or table, not both or neither")
+        if sum(v is not None for v in (self.force, self.table, self.speed)) != 1:
+            raise ValueError("give one of force (with an optional ramp), table or speed (a tow)")
+        if self.damping is not None and self.speed is None:
+            raise ValueError("damping goes with speed (a tow)")
         if self.table is not None:
             if not self.table:
                 raise ValueError("table needs at least one (time, force) row")
             times = [t for t, _ in self.table]
             if any(b <= a for a, b in zip(times, times[1:])):
                 raise ValueError("table times must increase")
-        if self.table is not None and self.ramp:
-            raise ValueError("ramp goes with force, not with table")
+        if self.ramp and self.table is not None:
+            raise ValueError("ramp goes with force or speed, not with table")
         return self
 
     def profile(self) -> list[tuple[float, float]]:
