@@ -14,7 +14,7 @@ from grouser.errors import SpecError
 from grouser.sim.run import _place, build
 from grouser.sim.step import kinematics, soil_window
 from grouser.soil import closed_form as cf
-from grouser.track.massless.soil import massless_soil_forces
+from grouser.track.massless.soil import MIN_NORMAL_Z, massless_soil_forces
 
 from ._soil import SAND, parked_fixture, soil_scenario, track_closed_form
 
@@ -135,7 +135,9 @@ def _frozen(slip, steps=800, nodes=False):
     length = (loaded[-1] - loaded[0]) * m.sample_spacing
     fv = m.side[0, L.SIDE_NPLANE] * nd[L.WS_NODE_F, :n].sum()
     if nodes:
-        return ws.side[0, L.WS_SIDE_TRACTION], nd[L.WS_NODE_F, :n].copy(), nd[L.WS_NODE_A, :n].copy(), m, sc
+        # The run's normal, for the stress normal to it (the hull is level: hull z is world z).
+        nz = np.maximum(nd[L.WS_NODE_NZ, :n], MIN_NORMAL_Z)
+        return ws.side[0, L.WS_SIDE_TRACTION], nd[L.WS_NODE_F, :n] / nz, nd[L.WS_NODE_A, :n] / nz, m, sc
     return ws.side[0, L.WS_SIDE_TRACTION], ws.side[0, L.WS_SIDE_RESIST], fv, length, sc
 
 
@@ -151,7 +153,9 @@ def test_tractive_effort_follows_janosi_hanamoto_for_a_track(slip):
     assert te == pytest.approx(float(want), rel=0.08)
     # Exactly (to the semi-Lagrangian advection's 1e-3): node k of the contact, k spacings
     # behind its first node, carries j = i (k + 1) h of slip (the first node's material has come
-    # one spacing from the last unloaded one) and the shear of its own load and area.
+    # one spacing from the last unloaded one) and the shear of its own load and area, both
+    # normal to the run (on the end wheels' arcs the run's area and normal force exceed the
+    # cell's horizontal area and vertical force by 1 / n_z).
     te, force, area, m, sc = _frozen(slip, nodes=True)
     k = np.flatnonzero(force > 0.0)
     j = slip * (k - k[0] + 1) * m.sample_spacing
