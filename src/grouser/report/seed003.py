@@ -68,9 +68,13 @@ def slip_page(ctx):
                 "section 3.1, Fig. 7b", Value(s9_slope * 100, "%"), within_abs(s9_slope * 100, 20.0, 5.0, "points"),
                 paper=Value(20.0, "%"), note=f"against the track's own speed: {on_slope * 100:.3g} %.")
     rise = (on_slope - s_flat) * 100
+    # Along the ground (issue 15) the massless track's slip rises by ~0.06 points on the slope
+    # (it read 6 against the horizontal speed, all of it 1 - cos(20 deg)): a rise of a quarter
+    # of the paper's is asked for, not any rise at all.
     ctx.compare("increase of slip from level ground to the slope", "the slip increases from 10 % to 20 %",
-                "section 3.1", Value(rise, "points"), rule="agree if the slip rises on the slope",
-                verdict="agree" if rise > 0 else "differs", paper=Value(10.0, "points"))
+                "section 3.1", Value(rise, "points"), rule="agree if the slip rises by at least 2.5 points",
+                verdict="agree" if rise >= 2.5 else "differs", paper=Value(10.0, "points"),
+                note="slip along the ground; against the horizontal speed 1 - cos(20 deg) = 6 points more.")
     ctx.note("The paper's contact is ADAMS's standard contact with 'a low friction coefficient' (value not "
              "given) on rubber links; ours is the massless track's regularized Coulomb friction with "
              "farm40's friction coefficient, so the size of the slip is not expected to match. Eq. 9's "
