@@ -17,8 +17,9 @@ def test_drawbar_pull_against_slip_follows_wong(vehicle, soil):
     # Each point towed back to (1 - i) of the track speed, hitched at the ground (no load
     # transfer, as the uniform load assumes), held to steady state; the slip it runs at and its
     # pull against the closed form at that slip, within 0.05 of the weight (the bound)
-    # from 2 to 30 % slip. Measured: at most 0.03 (M113, dry sand, where the model's motion
-    # resistance is 3.5 % of W against the formula's 0.9 %), 0.01 on LETE sand.
+    # from 2 to 30 % slip. Measured on the M113: at most 0.020 on dry sand (the model's motion
+    # resistance 1.13 % of W against the formula's 0.87 %, its pull a little higher at a few
+    # per cent of slip), 0.01 on LETE sand.
     res = run_test(vehicle, "drawbar_pull", soil=soil)
     slip = np.array(res.columns["slip"])
     err = np.abs(np.array(res.columns["dp_over_w"]) - np.array(res.columns["dp_over_w_closed_form"]))
