@@ -66,6 +66,7 @@ nav:
       - Fatigue and sensitivity: how-to/fatigue-sensitivity.md
       - Script a run in Python: how-to/python.md
       - Real time and hardware in the loop: how-to/real-time.md
+      - Mobility tests and slip: how-to/mobility.md
   - Reference:
       - Scenario file: reference/scenario.md
       - Vehicle file: reference/vehicle.md

@@ -53,7 +53,7 @@ def channels(scenario) -> list[str]:
 
 def load_result(path):
     """Read a Result saved with Result.save (HDF5)."""
-    from .results.io import load_result as _load
+    from .results.result import load_result as _load
 
     return _load(path)
 

@@ -11,8 +11,7 @@ import math
 import resource
 import time
 
-import pytest
-from hypothesis import assume, given, note
+from hypothesis import given, note
 from hypothesis import strategies as st
 
 from grouser.errors import SpecError

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from grouser.errors import ResultFileError, SpecError
-from grouser.results.io import load_result
+from grouser.results.result import load_result
 from grouser.results.synthetic import synthetic_result
 
 

@@ -8,7 +8,8 @@ import pytest
 import grouser
 from grouser.errors import SpecError
 from grouser.results import Result, write_run_dir
-from grouser.results.io import FORMAT, atomic_path, load_result, save_csv
+from grouser.results.io import FORMAT, atomic_path, save_csv
+from grouser.results.result import load_result
 from grouser.results.synthetic import synthetic_result
 
 

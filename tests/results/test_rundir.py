@@ -10,7 +10,7 @@ import time
 import pytest
 
 from grouser.errors import SpecError
-from grouser.results.io import load_result
+from grouser.results.result import load_result
 from grouser.results.rundir import PREFIX, check_out_dir, clean_leftovers, write_run_dir
 from grouser.results.synthetic import synthetic_result
 

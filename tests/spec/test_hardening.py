@@ -7,7 +7,6 @@ import math
 import annotated_types as at
 import pytest
 
-import grouser
 from grouser.errors import SpecError
 from grouser.spec import budget
 from grouser.spec.base import Spec

@@ -77,7 +77,7 @@ def compile_scenario(scenario, track) -> Built:
     soil_nodes = node_count(soil, spacing) if soil is not None and not track.HAS_SHOES else 0
     st = state_layout(gear, ctx.get("nshoe", 0), ctx.get("ground_points", 0), soil, soil_nodes)  # 5.
     bundle = track.bundle(gear, ctx, SETTLE_TIME_CONSTANT)                      # 6. the track's arrays
-    model = pack(gear, track, limit, st, soil, spacing, bundle, scenario.gravity)  # 7. pack
+    model = pack(gear, track, limit, st, soil, spacing, bundle, scenario)      # 7. pack
     x = np.zeros(st.size)
     x[3] = 1.0                                                                  # unit quaternion
     wheel = gear.wheel

@@ -114,16 +114,23 @@ def dof_rows(gear, track):
     return np.array([run, settle, damping], float)
 
 
-def pack(gear, track, limit, st, soil, spacing, bundle, g) -> Model:
-    """Stage 6: the Model. ``bundle`` holds the track model's own arrays (track/<model>/)."""
+def pack(gear, track, limit, st, soil, spacing, bundle, scenario) -> Model:
+    """Stage 7: the Model. ``bundle`` holds the track model's own arrays (track/<model>/)."""
+    from ..chassis.drawbar import drawbar_row
+
     link, tables = link_rows(gear, limit)
+    # The drawbar load's row, its table after the links' (chassis/drawbar.py).
+    drawbar, drawbar_table = drawbar_row(scenario.drawbar, np.asarray(gear.hull_com, float), len(tables),
+                                         float(gear.total_mass))
+    if drawbar_table:
+        tables = np.vstack([tables, np.array(drawbar_table, float).reshape(-1, 2)])
     wheel = wheel_rows(gear)
     for k, pull in bundle.get("wheel_pull", {}).items():
         wheel[k, L.WHEEL_PULL:L.WHEEL_PULL + 2] = pull
     return Model(hull_mass=float(gear.hull_mass), hull_com=np.asarray(gear.hull_com, float), hull_I=gear.hull_I,
-                 gravity=np.array([0.0, 0.0, -g]), dof=dof_rows(gear, track), link=link,
+                 gravity=np.array([0.0, 0.0, -scenario.gravity]), dof=dof_rows(gear, track), link=link,
                  link_inertia0=np.array(gear.link["I0"], float).reshape(gear.nlink, 3, 3),
                  wheel=wheel, side=side_rows(gear, soil), plane_offset=gear.offsets,
                  layout=layout_row(gear, track, st, soil), sample_spacing=float(spacing),
-                 chain=bundle["chain"], tables=tables,
+                 chain=bundle["chain"], tables=tables, drawbar=drawbar,
                  **({} if soil is None else dict(soil=soil.params, soil_grid=soil.grid, soil_follow=soil.follow)))

@@ -27,7 +27,6 @@ import numpy as np
 
 from ..errors import ResultFileError, SpecError
 from .channels import label
-from .result import Result
 
 FORMAT = "grouser-result-1"
 _JSON_ATTRS = ("scenario", "meta", "stats", "bodies", "warnings")
@@ -51,7 +50,7 @@ def atomic_path(path):
         tmp.unlink(missing_ok=True)
 
 
-def save(result: Result, path) -> Path:
+def save(result, path) -> Path:
     """Write ``result`` as HDF5 (``.h5``, ``.hdf5``) or CSV (``.csv``), chosen by the suffix."""
     path = Path(path)
     writers = {".h5": save_hdf5, ".hdf5": save_hdf5, ".csv": save_csv}
@@ -76,7 +75,7 @@ def _json(obj) -> str:
     return json.dumps(obj, default=default)
 
 
-def save_hdf5(result: Result, path) -> Path:
+def save_hdf5(result, path) -> Path:
     import h5py
 
     n = len(result)
@@ -115,8 +114,9 @@ _MAX_ATTR_CHARS = 64 * 2 ** 20
 _JSON_TYPES = {"scenario": dict, "meta": dict, "stats": dict, "bodies": dict, "warnings": list}
 
 
-def load_result(path) -> Result:
-    """Read a Result written by Result.save / write_run_dir; ``path`` may be a run directory.
+def read_result(path, make):
+    """Read a result file written by Result.save / write_run_dir into ``make(time, data, units,
+    poses, ...)`` (results.result.load_result passes Result); ``path`` may be a run directory.
 
     The file is checked before its data are read: the grouser format, every object a dataset or
     group stored in the file itself (external and soft links are refused, never followed), the
@@ -137,7 +137,7 @@ def load_result(path) -> Result:
         raise ResultFileError("result", str(path), f"not an HDF5 file ({exc})") from None
     try:
         with f:
-            return _read_checked(f, str(path), h5py)
+            return _read_checked(f, str(path), h5py, make)
     except ResultFileError:
         raise
     except Exception as exc:  # a damaged object header, chunk or attribute deep inside h5py
@@ -152,7 +152,7 @@ def _check_declared(datasets, file: str) -> None:
                                               f"GiB load_result reads")
 
 
-def _read_checked(f, file: str, h5py) -> Result:
+def _read_checked(f, file: str, h5py, make):
     def bad(obj: str, why: str):
         raise ResultFileError(f"{file}:{obj}", None, why)
 
@@ -244,12 +244,12 @@ def _read_checked(f, file: str, h5py) -> Result:
     ground = {k: v[()] for k, v in ground.items()} if ground else None
     soil = {k: v[()] for k, v in soil.items()} if soil else None
     try:
-        return Result(time, data, units, poses, ground=ground, soil=soil, **extra)
+        return make(time, data, units, poses, ground=ground, soil=soil, **extra)
     except (ValueError, TypeError) as exc:
         raise ResultFileError("result", file, f"inconsistent contents ({exc})") from None
 
 
-def save_csv(result: Result, path) -> Path:
+def save_csv(result, path) -> Path:
     """Channels as CSV: ``time [s]`` first, then one ``name [unit]`` column per channel. Values
     are written with Python's shortest round-trip repr, so they read back to the same floats."""
     header = ",".join([label("time", "s")] + [label(n, result.units[n]) for n in result.channels])
@@ -262,7 +262,7 @@ def save_csv(result: Result, path) -> Path:
     return Path(path)
 
 
-def summary(result: Result) -> dict:
+def summary(result) -> dict:
     """What summary.json holds: stats, warnings, meta and per-channel min/max/mean/rms."""
     return {
         "format": "grouser-summary-1",
@@ -275,7 +275,7 @@ def summary(result: Result) -> dict:
     }
 
 
-def save_summary(result: Result, path) -> Path:
+def save_summary(result, path) -> Path:
     with atomic_path(path) as tmp:
         # Standard JSON has no NaN/inf: a diverged run's stats say null instead.
         tmp.write_text(json.dumps(_finite(json.loads(_json(summary(result)))), indent=2,
@@ -293,7 +293,7 @@ def _finite(obj):
     return obj
 
 
-def write_run_dir(result: Result, directory) -> dict[str, Path]:
+def write_run_dir(result, directory) -> dict[str, Path]:
     """Write DIR/result.h5, DIR/channels.csv and DIR/summary.json; returns their paths by kind."""
     d = Path(directory)
     d.mkdir(parents=True, exist_ok=True)

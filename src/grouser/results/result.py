@@ -189,3 +189,12 @@ def _column(name, values, shape) -> np.ndarray:
     if arr.shape != tuple(shape):
         raise ValueError(f"{name}: expected shape {tuple(shape)}, got {arr.shape}")
     return arr
+
+
+def load_result(path) -> Result:
+    """Read a Result written by Result.save / write_run_dir; ``path`` may be a run directory.
+    The file is checked before its data are read (results/io.py read_result); a damaged one
+    raises ResultFileError naming the file and the object."""
+    from .io import read_result
+
+    return read_result(path, Result)

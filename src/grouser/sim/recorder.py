@@ -4,6 +4,13 @@
 two side by side. Positions are world frame; chassis velocities and accelerations are in the
 heading frame (x forward along the hull's heading, horizontal; y left; z up), which is what ride
 and mobility engineers read. Accelerations are kinematic (gravity not included).
+
+Slip and the speed over the ground are taken along the terrain's surface, not the horizontal
+(issue 15): ``chassis.vel.ground`` is the centre of mass's velocity along the heading projected
+on the ground's tangent plane under it (the rigid terrain's, also under soft soil), so on a
+slope theta it reads v, not v cos(theta), and slip i = 1 - v_ground / v_t (the farming vehicle
+paper's eq. 10 with v measured along the ground) is 0 for a track that rolls without slipping,
+up or down any slope.
 """
 from __future__ import annotations
 
@@ -16,7 +23,7 @@ from ..model.segmented import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_NSP
 from ..model.layout import (KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_WHEEL_SINK, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION)
 from ..model.segmented import WS_SHOE_SINK
 from ..chassis.suspension import link_wheel, tensioner_force
-from .drive import forward_speed
+from ..chassis.drawbar import WB_FORCE, WB_POWER, ground_heading
 
 SLIP_MIN_SPEED = 0.1   # m/s of track speed below which slip is reported as 0 (0/0 at rest)
 
@@ -27,12 +34,14 @@ CHASSIS = [
     ("chassis.acc.x", "m/s^2"), ("chassis.acc.y", "m/s^2"), ("chassis.acc.z", "m/s^2"),
     ("chassis.roll", "rad"), ("chassis.pitch", "rad"), ("chassis.yaw", "rad"),
     ("chassis.angvel.x", "rad/s"), ("chassis.angvel.y", "rad/s"), ("chassis.angvel.z", "rad/s"),
-    ("chassis.speed", "m/s"),
+    ("chassis.speed", "m/s"), ("chassis.vel.ground", "m/s"),
 ]
 SIDE = [("sprocket.speed", "rad/s"), ("sprocket.torque", "N m"), ("track.speed", "m/s"),
         ("slip", "1"), ("load", "N")]
 # Soft soil, per side: mean sinkage over the loaded contact, the soil's forward shear force, its
 # normal forces' backward part, and their difference (what the track can pull).
+# The drawbar load (chassis/drawbar.py; 0 without one): its pull and the power it takes.
+DRAWBAR = [("drawbar.force", "N"), ("drawbar.power", "W")]
 SOIL_SIDE = [("sinkage", "m"), ("tractive_effort", "N"), ("motion_resistance", "N"),
              ("drawbar_pull", "N")]
 
@@ -45,6 +54,7 @@ def channel_layout(wheel_names, link_names, chain=None, soil=None):
     out = list(CHASSIS)
     for side in SIDES:
         out += [(f"{side}.{n}", u) for n, u in SIDE]
+    out += DRAWBAR
     for w in wheel_names:
         out += [(f"{w}.pos.z", "m"), (f"{w}.load", "N")]
     for coord, unit, acc in link_names:
@@ -83,11 +93,11 @@ def _point_accel(A, V, px, py, pz):
 
 
 @njit(inline="always")
-def record(model, ws, x, row, poses, kind):
+def record(model, terrain, ws, x, row, poses, kind):
     """One row of every channel (channel_layout's order) and the bodies' poses. ``kind`` is the
     step's compile-time track kind (model/layout.py KIND_*): the chain's and the soil's channels
     are compiled only into the kinds that have them."""
-    i = _record_common(model, ws, x, row, poses)
+    i = _record_common(model, terrain, ws, x, row, poses)
     if kind == KIND_SEGMENTED or kind == KIND_SEGMENTED_SOIL:
         _record_chain(model, ws, x, row, i, poses, 1 + model.wheel.shape[0])
     if kind == KIND_SOIL or kind == KIND_SEGMENTED_SOIL:
@@ -95,8 +105,8 @@ def record(model, ws, x, row, poses, kind):
 
 
 @njit
-def _record_common(model, ws, x, row, poses):
-    """The channels of every model: chassis, sides, wheels, links; returns the next column."""
+def _record_common(model, terrain, ws, x, row, poses):
+    """The channels of every model: chassis, sides, drawbar, wheels, links; returns the next column."""
     lay = model.layout
     R = ws.m3[WS_M3_HULL]
     V = x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6]
@@ -127,20 +137,30 @@ def _record_common(model, ws, x, row, poses):
     row[13] = V[1]
     row[14] = V[2]
     row[15] = math.sqrt(vx * vx + vy * vy)
-    i = 16
+    # Along the ground: the heading projected on the tangent plane under the centre of mass; the
+    # turn rate is the hull's about the ground's normal, so a side's speed over the ground is the
+    # centre's less that rate times the side's lateral offset.
+    ex, ey, ez, nx, ny, nz = ground_heading(terrain, R, row[0], row[1], row[2])
+    v_fwd = vx * ex + vy * ey + vz * ez
+    row[16] = v_fwd
+    i = 17
     od = lay[LAYOUT_DRIVE]
-    v_fwd = forward_speed(R, V, c)
-    _, _, yaw_rate = _world(R, V[0], V[1], V[2])
+    owx, owy, owz = _world(R, V[0], V[1], V[2])
+    yaw_rate = owx * nx + owy * ny + owz * nz
     for s in range(2):
         vt = ws.side[s, WS_SIDE_VT]
         row[i] = x[od + 2 + s]
         row[i + 1] = ws.side[s, WS_SIDE_TORQUE]
         row[i + 2] = vt
         v_side = v_fwd - yaw_rate * model.side[s, SIDE_Y]
-        # Slip i = 1 - v / v_t (farming-vehicle paper, eq. 10), read only once the track moves.
+        # Slip i = 1 - v / v_t (farming-vehicle paper, eq. 10), v along the ground (module
+        # docstring), read only once the track moves.
         row[i + 3] = 1.0 - v_side / vt if abs(vt) > SLIP_MIN_SPEED else 0.0
         row[i + 4] = ws.side[s, WS_SIDE_NORMAL]
         i += 5
+    row[i] = ws.drawbar[WB_FORCE]
+    row[i + 1] = ws.drawbar[WB_POWER]
+    i += 2
     ww = ws.wheel
     for k in range(model.wheel.shape[0]):
         wx, wy, wz = _world(R, ww[k, WS_WHEEL_C], ww[k, WS_WHEEL_C + 1], ww[k, WS_WHEEL_C + 2])

@@ -10,7 +10,6 @@ A quantity field (``grouser.spec.units.quantity``) takes a bare SI number or a s
 from __future__ import annotations
 
 import json
-from typing import Any
 
 from pydantic.json_schema import GenerateJsonSchema
 

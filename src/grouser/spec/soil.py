@@ -149,7 +149,7 @@ def load_soil(ref: str | Path | dict, root: str = "") -> Soil:
     ``root`` prefixes the error paths (``terrain.soil`` when a scenario holds the soil).
     A library soil must name its ``source``.
     """
-    from . import io
+    from . import files as io
 
     if isinstance(ref, dict):
         data, library = copy.deepcopy(ref), False

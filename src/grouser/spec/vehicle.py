@@ -13,7 +13,7 @@ from typing import Annotated, Literal, Union
 
 from pydantic import Field, field_validator, model_validator
 
-from .base import (MAX_MASS, At, MAX_PART_SIZE, Friction, Inertia3, NonNegativeLength, NonNegativeMass, PlanePoint,
+from .base import (At, MAX_PART_SIZE, Friction, Inertia3, NonNegativeLength, NonNegativeMass, PlanePoint,
                    PositiveLength, PositiveMass, Spec, Vector3, bounded)
 from .units import (Damping, Force, Length, Pressure, RotDamping, RotStiffness,
                     Stiffness, Torque)
