@@ -117,7 +117,8 @@ def run_realtime_case(name: str) -> dict:
 def step_overhead(calls: int = 20000) -> list[dict]:
     """Python's cost per Simulation call over the kernel's own: N calls of advance(1) against
     one kernel call of N steps (the same steps, from the same state), and what peek() and a
-    whole step(1) (advance, peek, the dict of every channel) cost. Median of 5, in us."""
+    whole step(1) (advance, peek, the dict of every channel) cost. Median of 5, in us of the
+    thread's CPU time."""
     from .sim.simulation import Simulation
     from .spec.io import load_scenario
 
@@ -128,7 +129,9 @@ def step_overhead(calls: int = 20000) -> list[dict]:
         sim.advance(10)
         sim.peek()
         state = sim.save_state()
-        clock = time.perf_counter
+        # The stepping thread's CPU time: on a shared machine the wall clock counts what the
+        # other processes took as well.
+        clock = time.thread_time
         res = {"batch": [], "advance": [], "peek": [], "step": []}
         for _ in range(5):
             sim.restore_state(state)

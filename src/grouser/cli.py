@@ -436,7 +436,10 @@ def realtime(scenario: Annotated[str, typer.Argument(help="scenario YAML file or
     spec = grouser.load_scenario(scenario, overrides=overrides or None, track_model=track_model,
                                  duration=duration_s, step=dt)
     console.print(f"building {spec.name} ({spec.track_model}, step {spec.step:g} s) ...", style="dim")
-    sim = grouser.Simulation(spec)
+    try:
+        sim = grouser.Simulation(spec)
+    except KeyboardInterrupt:
+        _fail("interrupted while building and settling: nothing ran, nothing written", 130)
     link = None
     if udp is not None:
         from .hil.udp import UdpLink, check_port, parse_address

@@ -97,10 +97,8 @@ class Simulation:
         self._planar = bool(scenario.planar)
         self._inputs = self._input_table()
         self._key = _scenario_key(scenario)
-        from .step import run_steps_entry
-
-        self._kernel = run_steps_entry
         self._args = (b.model, b.terrain, b.inputs, b.workspace, b.state, self._dt)
+        self._kernel = _compiled(self._args, self._out, self._poses)
 
     # -- what it offers -------------------------------------------------------------------
 
@@ -202,8 +200,22 @@ class Simulation:
 
     def peek(self) -> np.ndarray:
         """The output channels at ``self.time`` as one row (a view reused by the next call),
-        in the order of ``outputs``."""
-        _run._record_final(self._b, self._row, self._pose_row, 0, self._dt, self._keep)
+        in the order of ``outputs``: one step run from a copy of the state and thrown away,
+        as sim/run.py ``_record_final`` does (here through the compiled entry point; the
+        test that step equals simulate holds the two to the same samples)."""
+        ws = self._b.workspace
+        x = self._b.state
+        saved, cells, window = self._keep
+        counter = ws.counter[0]
+        ws.counter[0] = 0
+        saved[:] = x
+        cells[:] = ws.soil_cells
+        window[:] = ws.soil_window
+        self._kernel(*self._args, 1, 1, 0, self._row, self._pose_row, False)
+        x[:] = saved
+        ws.soil_cells[:] = cells
+        ws.soil_window[:] = window
+        ws.counter[0] = counter
         return self._row[0]
 
     def set_inputs(self, inputs: dict) -> None:
@@ -288,6 +300,23 @@ class Simulation:
         return _run._result(self._b, self.scenario, self._layout, self._out[:rec], self._poses[:rec],
                             self._rec_every * self._dt, self._steps, self._dt, self._run_wall,
                             _time.perf_counter() - self._wall0, self._settle_time, float("nan"))
+
+
+def _compiled(args, out, poses):
+    """The compiled run_steps_entry for these arguments' types, called without numba's
+    dispatch: typing the Model, Workspace and terrain tuples on every call costs ~12 us, the
+    compiled entry point alone ~6 us (measured on the M113; bench.py step_overhead). The types
+    never change over a Simulation's life (its arrays are filled in place, a grown buffer has
+    the same type); the dispatcher itself where numba does not offer the entry point."""
+    from .step import run_steps_entry as k
+
+    try:
+        sig = tuple(k.typeof_pyval(a) for a in (*args, 0, 1, 0, out, poses, False))
+        if sig not in k.overloads:
+            k.compile(sig)
+        return k.overloads[sig].entry_point
+    except Exception:      # another numba's internals: the dispatcher is always right
+        return k
 
 
 def _allowed(sim, name) -> str:
