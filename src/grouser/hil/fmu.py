@@ -17,10 +17,12 @@ it uses the interpreter that loads it; a non-Python host must have libpython3 lo
 does not link libpython, it takes the interpreter's symbols from the process. Start values of the
 inputs are 0, except a set-point's: the adjuster's own (a constant ``set_point``).
 
-A limit of pythonfmu 0.7.0: one process can make one instance; making a second after the first
-was freed crashes the process (PythonFMU issue 228; fixed in its PR 213, not in a release yet).
-For several runs, instantiate once and ``reset()`` between them (fmpy ``simulate_fmu(...,
-fmu_instance=fmu)``, as tests/hil/test_fmu.py does).
+Limits of pythonfmu 0.7.0 in a Python host: one process can make one instance; making a second
+after the first was freed crashes the process (PythonFMU issue 228; fixed in its PR 213, not in a
+release yet). For several runs, instantiate once and ``reset()`` between them (fmpy
+``simulate_fmu(..., fmu_instance=fmu)``). And a process that has loaded the FMU was seen to crash
+later in a garbage collection; tests/hil/test_fmu.py therefore runs fmpy in a child process that
+leaves by ``os._exit``.
 
     import fmpy, numpy as np
     u = np.array([(0.0, 1500.0, 1500.0)], dtype=[("time", "f8"), ("left.sprocket.torque", "f8"),
