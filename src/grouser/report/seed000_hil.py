@@ -27,7 +27,7 @@ def hil_page(ctx):
     duration = ctx.pick(35.0, 1.5)
     (ctx.dir / "scenario.json").write_text(json.dumps(scenario_data(duration), indent=2))
     ctx.attach("scenario.json", "the scenario (the hydraulic adjuster replaces hsv50's spring one)", embed=True)
-    ctx.log(f"seed000_hil: {2 * duration:.0f} s of wall time (one run paced to the clock)")
+    ctx.log(f"seed000_hil: {duration:.3g} s paced to the wall clock, plus the unpaced run and settling")
     res = run_loop(duration)
     target = res["target"]
     fig = Figure(figsize=(9, 3.2), layout="constrained")
