@@ -284,3 +284,14 @@ def test_run_labels_total_setup_and_stepping_times(tmp_path, monkeypatch):
     assert "wall time, total 3 s (1.5x slower than real time)" in out
     assert "set-up 2.5 s (build, place on the ground, settle;" in out and "compiles the kernels" in out
     assert "stepping real-time factor 0.25 (stepping wall time / simulated time: 4x faster" in out
+
+
+def test_track_model_switch_takes_an_auto_step_for_the_chosen_model(scenario):
+    """One flag switches the fidelity: the scenario's 1 ms step is the massless model's choice
+    and over the chain's stable step (~0.53 ms on the M113), so --track-model segmented without
+    --dt takes step auto; with --dt the given step is checked and refused, naming the limit."""
+    r = invoke("channels", scenario, "--track-model", "segmented")
+    assert r.exit_code == 0, r.output
+    assert "left.tensioner.force" in r.stdout.split()
+    r = invoke("channels", scenario, "--track-model", "segmented", "--dt", "1 ms")
+    assert r.exit_code == 2 and "at most" in r.output and "step" in r.output

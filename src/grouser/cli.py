@@ -142,7 +142,8 @@ def _print_summary(result, paths: dict) -> None:
         if key in result.meta:
             table.add_row(key.replace("_", " "), str(result.meta[key]))
     if isinstance(result.meta.get("step"), (int, float)):
-        table.add_row("step", f"{1e3 * result.meta['step']:.4g} ms")
+        note = result.meta.get("step_note")
+        table.add_row("step", f"{1e3 * result.meta['step']:.4g} ms" + (f" ({escape(note)})" if note else ""))
     for title, value in _timing_rows(s):
         table.add_row(title, value)
     for kind, path in paths.items():
@@ -190,9 +191,10 @@ def _speed(rtf: float) -> str:
 def run(scenario: Annotated[str, typer.Argument(help="scenario YAML file or library name")],
         out: Annotated[Optional[Path], typer.Option("-o", "--out", help="output directory [default: out/<scenario>]")] = None,
         set_: Annotated[Optional[list[str]], typer.Option("--set", help="override key=value, e.g. vehicle.hull.mass=9000 (repeatable)")] = None,
-        track_model: Annotated[Optional[str], typer.Option("--track-model", help="wheeled | massless | segmented")] = None,
+        track_model: Annotated[Optional[str], typer.Option(
+            "--track-model", help="wheeled | massless | segmented; the step becomes auto unless --dt is given")] = None,
         t_end: Annotated[Optional[str], typer.Option("--t-end", help="duration, e.g. 5 or '5 s'")] = None,
-        dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '1 ms'")] = None,
+        dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '1 ms', or auto")] = None,
         format_: Annotated[str, typer.Option("--format", help="csv | parquet: parquet also writes DIR/channels.parquet")] = "csv"):
     """Run SCENARIO; write DIR/result.h5, DIR/channels.csv (time first) and DIR/summary.json
     (and DIR/channels.parquet with --format parquet)."""
@@ -201,7 +203,7 @@ def run(scenario: Annotated[str, typer.Argument(help="scenario YAML file or libr
 
     overrides = dict(parse_assignment(s) for s in set_ or [])
     spec = grouser.load_scenario(scenario, overrides=overrides or None, track_model=track_model,
-                                 duration=t_end, step=dt)
+                                 duration=t_end, step=_step(dt, track_model))
     if format_ not in ("csv", "parquet"):
         raise SpecError("--format", format_, "csv | parquet")
     _simulate_to(spec, out or Path("out") / Path(scenario).stem, parquet=format_ == "parquet")
@@ -357,12 +359,21 @@ def schema(kind: Annotated[str, typer.Argument(help="scenario | vehicle | soil |
 
 @_command()
 def channels(scenario: Annotated[str, typer.Argument(help="scenario YAML file or library name")],
-             track_model: Annotated[Optional[str], typer.Option("--track-model")] = None):
+             track_model: Annotated[Optional[str], typer.Option(
+                 "--track-model", help="wheeled | massless | segmented; the step becomes auto unless --dt is given")] = None,
+             dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '1 ms', or auto")] = None):
     """List the channels a run of SCENARIO records, one name a line."""
     import grouser
 
-    for n in grouser.channels(grouser.load_scenario(scenario, track_model=track_model)):
+    spec = grouser.load_scenario(scenario, track_model=track_model, step=_step(dt, track_model))
+    for n in grouser.channels(spec):
         typer.echo(n)
+
+
+def _step(dt: str | None, track_model: str | None) -> str | None:
+    """The step a command line asks for: --dt, else auto when --track-model switches the model
+    (a scenario's own step was chosen for its own model), else the scenario's."""
+    return dt if dt is not None else ("auto" if track_model is not None else None)
 
 
 @_command()
