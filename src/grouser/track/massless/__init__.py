@@ -104,8 +104,11 @@ def settle_mask(run, planar):
 def bundle(gear, ctx, settle_time_constant) -> dict:
     """The massless track's own arrays: the pre-tension's pull on each wheel it wraps."""
     pulls = {}
+    n_rw = sum(len(a.roadwheels) for a in gear.sides)
     for si, a in enumerate(gear.sides):
-        p = pretension_pulls(a)
+        tension, static = pretension(a, gear.weight, len(gear.sides), n_rw, gear.hull_com[0],
+                                     gear.weight / gear.total_mass)
+        p = pretension_pulls(a, tension, static)
         for k in range(gear.nwheel):
             short = gear.wheel["name"][k].split(".", 1)[1]
             if gear.wheel["side"][k] == si and short in p:
@@ -119,16 +122,36 @@ def soil_bodies(gear, bundle) -> list:
     return [w["name"][k] for k in range(gear.nwheel) if w["role"][k] == ROLE_ROADWHEEL]
 
 
-def pretension_pulls(a) -> dict:
-    """{wheel name: (x, z)} pull of the track's static pre-tension T (track.massless.pretension)
-    on each wheel of the design belt, T (d_i - d_{i-1}) (spec/derived.py loop_geometry): a
-    self-equilibrated set on the running gear that lifts the end road wheels at the ramps and
-    pulls the sprocket and idler in. Support rollers, lumped in the hull here, pass theirs to the
-    sprocket and the idler by the lever rule (the same force and moment on the hull)."""
-    T = a.track.massless.pretension
+def pretension(a, weight, nsides, n_roadwheels, cg_x, g=9.81):
+    """The static tension T, N, of side ``a``'s track and the assembly whose geometry it pulls
+    on: track.massless.pretension on the design belt where a scenario sets it; else the tension
+    the segmented chain settles at parked, from the same tensioner, chain and running gear
+    (track/segmented/build.py static_geometry: the idler where the chain's stretch, with its top
+    run's sag, balances the tensioner, the road wheels where their suspensions carry the side's
+    share of the ``weight`` about the cg at ``cg_x`` and the belt's lift), on that static
+    geometry. A closed form: no simulation."""
+    if a.track.massless.pretension is not None:
+        return a.track.massless.pretension, a
+    from ..segmented import build      # lazy: the segmented package imports this one
+    kb = build.defaults(a, weight, nsides, n_roadwheels)["kb"][0]
+    tension, _, static = build.static_geometry(a, kb, weight / nsides, cg_x, g)
+    return tension, static
+
+
+def pretension_pulls(a, tension=None, static=None) -> dict:
+    """{wheel name: (x, z)} pull of the track's static tension T on each wheel of the belt,
+    T (d_i - d_{i-1}) (spec/derived.py loop_geometry): a self-equilibrated set on the running gear
+    that lifts the end road wheels at the ramps and pulls the sprocket and idler in. ``tension``
+    defaults to track.massless.pretension (None or 0: no pull); the directions are those of the
+    belt round ``static`` (pretension's static geometry; default the design belt of ``a``).
+    Support rollers, lumped in the hull here, pass theirs to the sprocket and the idler by the
+    lever rule (the same force and moment on the hull); so does the idler's pull for the moment
+    of its offset from the design position, where the hull carries it here."""
+    T = a.track.massless.pretension if tension is None else tension
     if not T:
         return {}
-    g = belt_geometry(a)
+    b = a if static is None else static
+    g = belt_geometry(b)
     names, dirs = g["names"], g["directions"]
     out = {n: [T * (dirs[i][0] - dirs[i - 1][0]), T * (dirs[i][1] - dirs[i - 1][1])]
            for i, n in enumerate(names)}
@@ -140,4 +163,10 @@ def pretension_pulls(a) -> dict:
         out["sprocket"][0] += fx
         out["sprocket"][1] += (1.0 - w) * fz
         out["idler"][1] += w * fz
+    # Moment about +y of the idler's pull at its static centre less at its design one (z fx -
+    # x fz), carried by a vertical couple f at the idler and -f at the sprocket.
+    (dx, dz), (fx, fz) = (circles["idler"].x - xi, circles["idler"].z - a.idler.position[1]), out["idler"]
+    f = (dz * fx - dx * fz) / (xs - xi)
+    out["idler"][1] += f
+    out["sprocket"][1] -= f
     return {n: tuple(v) for n, v in out.items()}

@@ -320,6 +320,214 @@ def tensioned_lift(a):
     return min(max(l1, -hi), -lo)
 
 
+def tensioner_push(a, lift):
+    """The tension adjuster's force along its push at the idler, N, at compression ``lift`` (m on
+    a slide, rad on an arm), as chassis/suspension.py link_force gives it on idler_link's row at
+    rest: a spring's preload + k times the compression at the idler, a constant force, or a
+    hydraulic cylinder's set-point at t = 0 + its oil column's stiffness. The travel's stops are
+    left out (static_tension keeps the idler inside the travel)."""
+    ten, mount = a.idler.tensioner, a.idler.mount
+    lever = 1.0 if mount.type == "slider" else math.hypot(a.idler.position[0] - mount.pivot[0],
+                                                           a.idler.position[1] - mount.pivot[1])
+    if ten.type == "spring":
+        f0, k = ten.preload, ten.stiffness
+    elif ten.type == "constant_force":
+        f0, k = ten.force, 0.0
+    else:
+        sp = ten.set_point
+        f0, k = (float(sp) if not isinstance(sp, list) else float(np.interp(0.0, *zip(*sp)))), ten.stiffness
+    return f0 + k * lever * lift
+
+
+def _upper_hull(x, z):
+    """The least concave majorant of the points (x, z), x increasing, at the points' x (points
+    at z = -inf, under no circle, constrain nothing)."""
+    keep = []
+    for i in np.flatnonzero(np.isfinite(z)):
+        while len(keep) >= 2:
+            j, k = keep[-2], keep[-1]
+            # Drop k if it lies on or below the chord from j to i.
+            if (x[k] - x[j]) * (z[i] - z[j]) - (z[k] - z[j]) * (x[i] - x[j]) >= 0.0:
+                keep.pop()
+            else:
+                break
+        keep.append(i)
+    return np.interp(x, x[keep], z[keep])
+
+
+def top_run_sag(a, lift, tension, g=9.81, samples=801):
+    """How much longer the chain's top run is, m, sagging under its own weight at tension
+    ``tension`` onto the circles below it (support rollers, road wheels' tops, the sprocket and
+    idler), than the straight spans of _wrap_loop with the idler at ``lift``.
+
+    A shallow chain of weight w per metre at horizontal tension H minimises the integral of
+    H z'^2 / 2 + w z over the top run (from the sprocket's top to the idler's), z above the
+    circles' tops g(x): then H z'' = w - (contact force), so u = z - w x^2 / (2 H) is linear where
+    the chain hangs free and concave where it rests, the least concave majorant of
+    g - w x^2 / (2 H) (an upper hull). With no road wheels reaching up and rollers close
+    together this is a parabola's w^2 S^3 / (24 H^2) per span; on the M113, which has no return
+    rollers, the top run lies on road wheels 3 and 4."""
+    loop = _wrap_loop(a, lift)
+    names = belt_geometry(a)["names"]
+    (sx, sz, sr), (ix, iz, ir) = loop[names.index("sprocket")], loop[names.index("idler")]
+    x = np.linspace(min(sx, ix), max(sx, ix), samples)
+    top = np.full(samples, -np.inf)
+    for cx, cz, r in loop:
+        inside = np.abs(x - cx) <= r
+        top[inside] = np.maximum(top[inside], cz + np.sqrt(np.maximum(r * r - (x[inside] - cx) ** 2, 0.0)))
+    top[0] = (sz + sr) if sx < ix else (iz + ir)
+    top[-1] = (iz + ir) if sx < ix else (sz + sr)
+    bow = a.track.shoe_mass * g / a.track.pitch / (2.0 * tension) * (x - x[0]) ** 2
+    length = lambda z: float(np.hypot(np.diff(x), np.diff(z)).sum())
+    return length(_upper_hull(x, top - bow) + bow) - length(_upper_hull(x, top))
+
+
+def static_tension(a, kb, g=9.81, loop_of=None):
+    """The chain's static tension T, N, and the idler's compression (tensioned_lift's units) where
+    the chain's stretch balances the tensioner, parked: the state a segmented run settles in, in
+    closed form, so the massless model can take its pre-tension from it without a simulation.
+
+    The chain is unstretched with the idler at tensioned_lift q0 (every link at its chord round
+    the wrap of _wrap_loop, of length L(q0)). The tensioner pushes the idler to q; the belt pulls
+    it back along the push by T (-dL/dq) (virtual work: T (d_out - d_in) projected on the push),
+    so T(q) = tensioner_push(q) / (-dL/dq) (per radian over the lever on an arm). The chain of N
+    bushings (``kb`` N/m along it, in series) is then L(q0) (1 + T / (kb c0)) long, c0 its chord,
+    and must fill the loop L(q) plus its top run's sag at T (top_run_sag). One equation in q,
+    monotone, solved by bisection inside the travel; on a stop, the tension that fills the loop
+    there. Leaves out the friction along the chain (the spans' tensions differ a little from T)
+    and the arms' deflection (the road wheels at their design positions) unless ``loop_of`` gives
+    the assembly whose wheels the chain wraps (static_geometry's): the chain's rest length is
+    always the design wrap's."""
+    lo, hi = a.idler.mount.travel
+    q_lo, q_hi = -hi, -lo                          # compression limits of the link
+    q0 = tensioned_lift(a)
+    c0 = a.track.pitch if q_lo < q0 < q_hi else chain_pins(a, lift=q0)[1]
+    l0 = loop_geometry(_wrap_loop(a, q0))["length"]
+    b = a if loop_of is None else loop_of
+    length = lambda q: loop_geometry(_wrap_loop(b, q))["length"]
+    h = 1e-6 * (hi - lo)
+    mount = a.idler.mount
+    lever = 1.0 if mount.type == "slider" else math.hypot(a.idler.position[0] - mount.pivot[0],
+                                                           a.idler.position[1] - mount.pivot[1])
+
+    def gap(q, t):
+        """Loop with its sag less the stretched chain, m: > 0 where the chain is too short."""
+        return length(q) + top_run_sag(b, q, t, g) - l0 * (1.0 + t / (kb * c0))
+
+    def tension_at(q):
+        return tensioner_push(a, q) * lever / -((length(q + h) - length(q - h)) / (2 * h))
+
+    def on_stop(q):
+        t0, t1 = 1e-6 * kb * c0, 1e3 * kb * c0      # gap falls with t: more stretch, less sag
+        for _ in range(100):
+            t = math.sqrt(t0 * t1)
+            t0, t1 = (t, t1) if gap(q, t) > 0.0 else (t0, t)
+        return math.sqrt(t0 * t1), q
+
+    # Where the adjuster pushes out at all (a spring may pull the idler in near its stop).
+    q_min = q_lo
+    if tensioner_push(a, q_lo) <= 0.0:
+        if tensioner_push(a, q_hi) <= 0.0:
+            return 0.0, q_hi
+        a_, b_ = q_lo, q_hi
+        for _ in range(60):
+            m = 0.5 * (a_ + b_)
+            a_, b_ = (m, b_) if tensioner_push(a, m) <= 0.0 else (a_, m)
+        q_min = b_
+    if q_min == q_lo and gap(q_lo, tension_at(q_lo)) < 0.0:
+        return on_stop(q_lo)                       # pushed out onto its stop
+    if gap(q_hi, tension_at(q_hi)) > 0.0:
+        return on_stop(q_hi)                       # pushed in onto its stop
+    a_, b_ = q_min, q_hi
+    for _ in range(50):
+        m = 0.5 * (a_ + b_)
+        a_, b_ = (m, b_) if gap(m, tension_at(m)) > 0.0 else (a_, m)
+    q = 0.5 * (a_ + b_)
+    return tension_at(q), q
+
+
+def wheel_static_position(w, load):
+    """Road wheel ``w``'s centre (x, z) with its suspension carrying ``load`` N upwards at the
+    wheel, parked: a torsion arm turned until preload + k lift = load times the arm's horizontal
+    lever, a slide lifted by (load - preload) / k, each inside its travel; a rigid wheel stays."""
+    sus = w.suspension
+    x0, z0 = w.position
+    if sus.type == "rigid":
+        return x0, z0
+    if sus.type == "linear":
+        lift = min(max((load - sus.preload) / sus.stiffness, sus.travel[0]), sus.travel[1]) if sus.stiffness else 0.0
+        return x0, z0 + lift
+    px, pz = sus.pivot
+    rx, rz = x0 - px, z0 - pz
+    sense = 1.0 if rx > 0.0 else -1.0              # the sense of turning about the pivot that lifts the wheel
+
+    def at(q):
+        c, s_ = math.cos(sense * q), math.sin(sense * q)
+        return px + rx * c - rz * s_, pz + rx * s_ + rz * c
+
+    lift = 0.0
+    for _ in range(30):                            # the lever shortens as the arm turns
+        x, _ = at(lift)
+        lift = (load * abs(x - px) - sus.preload) / sus.stiffness if sus.stiffness else 0.0
+        lift = min(max(lift, sus.travel[0]), sus.travel[1])
+    return at(lift)
+
+
+def _wheel_rate(w):
+    """(rate N/m, force at the design position N) of road wheel ``w``'s suspension, vertical at
+    the wheel: an arm's torsion over its horizontal lever squared, a slide's spring; rigid: None."""
+    sus = w.suspension
+    if sus.type == "rigid":
+        return None
+    if sus.type == "linear":
+        return sus.stiffness, sus.preload
+    lx = abs(w.position[0] - sus.pivot[0])
+    return sus.stiffness / lx ** 2, sus.preload / lx
+
+
+def _ground_loads(a, weight, cg_x, pulls):
+    """Each road wheel's ground load, N, parked: the hull heaving and pitching on the wheels'
+    linearised rates (_wheel_rate) until the loads carry ``weight`` with no moment about the cg
+    at ``cg_x``; the belt's lift ``pulls`` (N, up) on a wheel unloads its ground by as much. Rigid
+    wheels (statically indeterminate): an equal share each."""
+    rates = [_wheel_rate(w) for w in a.roadwheels]
+    n = len(rates)
+    if any(r is None for r in rates):
+        return [weight / n] * n
+    d = np.array([w.position[0] - cg_x for w in a.roadwheels])
+    k = np.array([r[0] for r in rates])
+    s0 = np.array([r[1] for r in rates]) - np.asarray(pulls)
+    # Ground load G = s0 + k (h + theta d): sum G = weight, sum G d = 0.
+    A = np.array([[k.sum(), (k * d).sum()], [(k * d).sum(), (k * d * d).sum()]])
+    h, th = np.linalg.solve(A, [weight - s0.sum(), -(s0 * d).sum()])
+    return list(s0 + k * (h + th * d))
+
+
+def static_geometry(a, kb, weight, cg_x, g=9.81, iterations=4):
+    """The parked side: (T, q, b), the chain's static tension, the idler's compression and the
+    assembly ``b`` with its road wheels and idler where they settle. The road wheels carry the
+    side's ``weight`` N (cg at ``cg_x``, _ground_loads) and the belt's lift T (d_out - d_in) on
+    them on their suspensions (wheel_static_position); the chain's tension follows from the
+    tensioner round that loop (static_tension); a few rounds of the two converge."""
+    wheels_at = a
+    tension, q = 0.0, tensioned_lift(a)
+    for _ in range(iterations):
+        g_ = belt_geometry(wheels_at)
+        names, dirs = g_["names"], g_["directions"]
+        pulls = []
+        for k in range(len(a.roadwheels)):
+            name = f"roadwheel{k + 1}"
+            i = names.index(name) if name in names else None
+            pulls.append(0.0 if i is None else tension * (dirs[i][1] - dirs[i - 1][1]))
+        loads = _ground_loads(a, weight, cg_x, pulls)
+        wheels = [w.model_copy(update={"position": wheel_static_position(w, f + p)})
+                  for w, f, p in zip(a.roadwheels, loads, pulls)]
+        wheels_at = a.model_copy(update={"roadwheels": wheels})
+        tension, q = static_tension(a, kb, g, loop_of=wheels_at)
+    b = wheels_at.model_copy(update={"idler": a.idler.model_copy(update={"position": idler_at(a, q)})})
+    return tension, q, b
+
+
 def chain_pins(a, offset=0.0, samples=20000, lift=0.0):
     """Pin positions (x, z) of the chain wrapped on the belt (Madsen et al. 2010: ATV's automatic
     wrapping), every link the same chord, the chain closing on itself: walk the belt from
@@ -330,10 +538,12 @@ def chain_pins(a, offset=0.0, samples=20000, lift=0.0):
     n = a.track.shoes
     s = np.linspace(0.0, length, samples + 1)
     pts = np.array(belt_points(loop, list(s)))
+    # Contiguous columns: np.interp would copy a strided column on every call.
+    px_, pz_ = np.ascontiguousarray(pts[:, 0]), np.ascontiguousarray(pts[:, 1])
 
     def at(si):
         si = si % length
-        return np.interp(si, s, pts[:, 0]), np.interp(si, s, pts[:, 1])
+        return np.interp(si, s, px_), np.interp(si, s, pz_)
 
     def walk(c):
         si = [offset]
