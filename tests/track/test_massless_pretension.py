@@ -1,12 +1,15 @@
-"""The massless track's static pre-tension (track.massless.pretension, build/compile.py
-``pretension_pulls``): the belt's tension T pulls each wheel it wraps by T (d_out - d_in), a
-self-equilibrated set on the running gear. Parked, it moves load between the road wheels and
-leaves their sum alone."""
+"""The massless track's static pre-tension (track.massless.pretension, track/massless
+``pretension``, ``pretension_pulls``): the belt's tension T pulls each wheel it wraps by
+T (d_out - d_in), a self-equilibrated set on the running gear. Parked, it moves load between the
+road wheels and leaves their sum alone. Left out, T is the tension the segmented chain settles at
+with the same tensioner (track/segmented/build.py static_tension, static_geometry)."""
 import numpy as np
 import pytest
 
 import grouser
-from grouser.track.massless import pretension_pulls
+from grouser.track.massless import pretension, pretension_pulls
+from grouser.track.segmented import build as seg
+from grouser.spec.derived import loop_geometry, mass_properties
 from grouser.spec.io import load_vehicle
 
 T = 20e3
@@ -25,13 +28,56 @@ def test_pulls_are_self_equilibrated_and_each_is_at_most_twice_the_tension(name)
     assert pulls["sprocket"][0] * pulls["idler"][0] < 0
 
 
-def test_left_out_there_is_no_pull():
-    assert pretension_pulls(load_vehicle("m113").tracks.left) == {}
+def test_set_to_zero_there_is_no_pull():
+    a = load_vehicle("m113", overrides={"tracks.left.track.massless.pretension": 0.0}).tracks.left
+    assert pretension_pulls(a) == {}
+
+
+@pytest.mark.parametrize("name", ["m113", "hsv50", "farm40", "crawler46", "robot"])
+def test_left_out_the_tension_balances_the_tensioner_and_the_chain(name):
+    # The two conditions static_tension solves, checked on its answer: the tensioner's push
+    # equals the belt's pull on the idler, T (-dL/dq) (over the arm's lever), and the chain's N
+    # bushings stretched by T / kb fill the loop and its top run's sag.
+    v = load_vehicle(name)
+    a = v.tracks.left
+    w = mass_properties(v).total_mass * 9.81
+    kb = seg.defaults(a, w, 2, 2 * len(a.roadwheels))["kb"][0]
+    T, q, b = seg.static_geometry(a, kb, w / 2, mass_properties(v).cg[0])
+    assert T > 0
+    lo, hi = a.idler.mount.travel
+    assert -hi < q < -lo                                   # inside the travel: no stop
+    wheels = b.model_copy(update={"idler": a.idler})       # the loop's wheels, idler at design
+    length = lambda lift: loop_geometry(seg._wrap_loop(wheels, lift))["length"]
+    h = 1e-6
+    lever = 1.0 if a.idler.mount.type == "slider" else np.hypot(*np.subtract(a.idler.position, a.idler.mount.pivot))
+    pull = T * -(length(q + h) - length(q - h)) / (2 * h) / lever
+    assert pull == pytest.approx(seg.tensioner_push(a, q), rel=1e-3)
+    q0 = seg.tensioned_lift(a)
+    rest = loop_geometry(seg._wrap_loop(a, q0))["length"]
+    assert length(q) + seg.top_run_sag(wheels, q, T) == pytest.approx(rest * (1 + T / (kb * a.track.pitch)), abs=1e-6)
+    # And the massless model takes this T, pulling on the static geometry.
+    Tm, static = pretension(a, w, 2, 2 * len(a.roadwheels), mass_properties(v).cg[0])
+    assert Tm == pytest.approx(T, rel=1e-9)
+
+
+def test_a_constant_force_sets_the_tension_by_the_idlers_wrap():
+    # farm40's 5100 N pushes along the slide against the belt's pull on the idler, T (d_out -
+    # d_in) . push: the tension is the force over the idler's wrap factor, whatever the chain.
+    v = load_vehicle("farm40")
+    a = v.tracks.left
+    w = mass_properties(v).total_mass * 9.81
+    T, q, b = seg.static_geometry(a, 1e7, w / 2, mass_properties(v).cg[0])
+    gb = seg.belt_geometry(b)
+    i = gb["names"].index("idler")
+    d_in, d_out = gb["directions"][i - 1], gb["directions"][i]
+    push = np.array(a.idler.mount.direction) / np.hypot(*a.idler.mount.direction)
+    factor = -float(np.dot(np.subtract(d_out, d_in), push))
+    assert T * factor == pytest.approx(5100.0, rel=0.01)
 
 
 def test_parked_the_tension_moves_load_off_the_end_wheels_and_keeps_the_sum():
     def loads(pre):
-        ov = {f"vehicle.tracks.{s}.track.massless.pretension": pre for s in ("left", "right")} if pre else {}
+        ov = {f"vehicle.tracks.{s}.track.massless.pretension": pre for s in ("left", "right")}
         r = grouser.simulate(grouser.load_scenario(
             {"vehicle": "m113", "track_model": "massless", "terrain": {"type": "plane"},
              "driver": {"type": "none"}, "duration": 0.3, "step": 0.002}, overrides=ov))

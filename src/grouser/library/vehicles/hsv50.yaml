@@ -15,12 +15,14 @@
 #     rates gives +0.02 rad at wheel 1 to -0.03 rad at wheel 6 (+ lifts the wheel); the track
 #     tension pulling up on wheels 1 and 6 (ramps at 31 and 30 deg) adds ~0.25 rad there. All
 #     inside the travel -0.35..+0.70 rad;
-#   * tension adjuster: spring preload 9.3e4 N along the idler arm's tangent; the belt wraps the
-#     idler by 142 deg, its pull is 1.893 T, so the track tension is ~49 kN = 10 % of 50 t x g
-#     at the arm's design angle. The segmented chain stretches as it takes the tension, the arm
-#     swings out 0.07 rad and the 2e6 N/m spring loses most of its preload: it settles at ~20 kN
-#     (a preload of 2.8e5 N would give 49.7 kN, but then road wheel 1's static load sits 8.7 %
-#     off the massless model's, so the value stays until that is understood).
+#   * tension adjuster: spring 2e6 N/m along the idler arm's tangent, preload 2.8e5 N at the arm's
+#     design angle. The chain closes at its pitch with the arm 0.038 rad in; the preload then
+#     stretches its 76 bushings (2.5e7 N/m) until the belt's pull on the idler (1.89 T) balances
+#     the spring: the arm swings out to -0.234 rad (inside its +-0.3 rad travel) and the spring
+#     pushes with ~93 kN, so the parked chain settles at ~49 kN = 10 % of 50 t x g, Kim et al.'s
+#     pre-tension (segmented, planar: 49.1 kN; the closed form of track/segmented/build.py
+#     static_geometry: 49.8 kN). The earlier preload, 9.3e4 N, gave 10 % at the design angle
+#     with the chain's stretch left out and settled at ~20 kN.
 # The real K1 has hydropneumatic units on wheels 1, 2 and 6; seed 000's models use springs and
 # dampers on all arms, and so does this file.
 # Frame ISO 8855 (x forward, y left, z up), origin at the sprocket axle; road wheel 1 is the front one.
@@ -52,8 +54,9 @@ tracks:
       # Idler arm pivot 0.40 m from the idler, normal to the belt's pull on the idler, so the
       # adjuster (acting along the arm's tangent) works straight against the pull (seed 000 Fig. 6).
       mount: {type: arm, pivot: [5.4543, 0.3107], mass: 80.0, inertia: [0.3, 1.1, 1.1], travel: [-0.3, 0.3]}
-      # Representative adjuster (hydraulics neglected, as in seed 000): preload for ~10 % pre-tension.
-      tensioner: {type: spring, stiffness: 2.0e6, preload: 9.3e4, damping: 2.0e4}
+      # Representative adjuster (hydraulics neglected, as in seed 000): preload for ~10 % pre-tension
+      # once the chain has stretched (see the header).
+      tensioner: {type: spring, stiffness: 2.0e6, preload: 2.8e5, damping: 2.0e4}
     roadwheels:
       # Representative: dual road wheels r = 0.33 m, 0.84 m apart, centres 0.42 m below the
       # sprocket axle. Trailing arms: pivot 0.40 m ahead of and 0.20 m above each wheel centre

@@ -105,10 +105,14 @@ def bundle(gear, ctx, settle_time_constant) -> dict:
     """The massless track's own arrays: the pre-tension's pull on each wheel it wraps."""
     pulls = {}
     n_rw = sum(len(a.roadwheels) for a in gear.sides)
+    done = {}
     for si, a in enumerate(gear.sides):
-        tension, static = pretension(a, gear.weight, len(gear.sides), n_rw, gear.hull_com[0],
-                                     gear.weight / gear.total_mass)
-        p = pretension_pulls(a, tension, static)
+        key = a.model_dump_json(exclude={"y"})     # a mirrored side settles as its twin
+        if key not in done:
+            tension, static = pretension(a, gear.weight, len(gear.sides), n_rw, gear.hull_com[0],
+                                         gear.weight / gear.total_mass)
+            done[key] = pretension_pulls(a, tension, static)
+        p = done[key]
         for k in range(gear.nwheel):
             short = gear.wheel["name"][k].split(".", 1)[1]
             if gear.wheel["side"][k] == si and short in p:

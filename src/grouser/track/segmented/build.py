@@ -342,17 +342,17 @@ def tensioner_push(a, lift):
 def _upper_hull(x, z):
     """The least concave majorant of the points (x, z), x increasing, at the points' x (points
     at z = -inf, under no circle, constrain nothing)."""
-    keep = []
-    for i in np.flatnonzero(np.isfinite(z)):
-        while len(keep) >= 2:
-            j, k = keep[-2], keep[-1]
-            # Drop k if it lies on or below the chord from j to i.
-            if (x[k] - x[j]) * (z[i] - z[j]) - (z[k] - z[j]) * (x[i] - x[j]) >= 0.0:
-                keep.pop()
-            else:
-                break
-        keep.append(i)
-    return np.interp(x, x[keep], z[keep])
+    ok = np.isfinite(z)
+    xs, zs = x[ok].tolist(), z[ok].tolist()        # Python floats: a loop over numpy scalars is slow
+    hx, hz = [], []
+    for xi, zi in zip(xs, zs):
+        # Drop the last kept point while it lies on or below the chord to this one.
+        while len(hx) >= 2 and (hx[-1] - hx[-2]) * (zi - hz[-2]) - (hz[-1] - hz[-2]) * (xi - hx[-2]) >= 0.0:
+            hx.pop()
+            hz.pop()
+        hx.append(xi)
+        hz.append(zi)
+    return np.interp(x, hx, hz)
 
 
 def top_run_sag(a, lift, tension, g=9.81, samples=801):
@@ -382,7 +382,7 @@ def top_run_sag(a, lift, tension, g=9.81, samples=801):
     return length(_upper_hull(x, top - bow) + bow) - length(_upper_hull(x, top))
 
 
-def static_tension(a, kb, g=9.81, loop_of=None):
+def static_tension(a, kb, g=9.81, loop_of=None, q0=None):
     """The chain's static tension T, N, and the idler's compression (tensioned_lift's units) where
     the chain's stretch balances the tensioner, parked: the state a segmented run settles in, in
     closed form, so the massless model can take its pre-tension from it without a simulation.
@@ -400,7 +400,7 @@ def static_tension(a, kb, g=9.81, loop_of=None):
     always the design wrap's."""
     lo, hi = a.idler.mount.travel
     q_lo, q_hi = -hi, -lo                          # compression limits of the link
-    q0 = tensioned_lift(a)
+    q0 = tensioned_lift(a) if q0 is None else q0
     c0 = a.track.pitch if q_lo < q0 < q_hi else chain_pins(a, lift=q0)[1]
     l0 = loop_geometry(_wrap_loop(a, q0))["length"]
     b = a if loop_of is None else loop_of
@@ -503,14 +503,15 @@ def _ground_loads(a, weight, cg_x, pulls):
     return list(s0 + k * (h + th * d))
 
 
-def static_geometry(a, kb, weight, cg_x, g=9.81, iterations=4):
+def static_geometry(a, kb, weight, cg_x, g=9.81, iterations=3):
     """The parked side: (T, q, b), the chain's static tension, the idler's compression and the
     assembly ``b`` with its road wheels and idler where they settle. The road wheels carry the
     side's ``weight`` N (cg at ``cg_x``, _ground_loads) and the belt's lift T (d_out - d_in) on
     them on their suspensions (wheel_static_position); the chain's tension follows from the
     tensioner round that loop (static_tension); a few rounds of the two converge."""
     wheels_at = a
-    tension, q = 0.0, tensioned_lift(a)
+    q0 = tensioned_lift(a)
+    tension = 0.0
     for _ in range(iterations):
         g_ = belt_geometry(wheels_at)
         names, dirs = g_["names"], g_["directions"]
@@ -523,7 +524,7 @@ def static_geometry(a, kb, weight, cg_x, g=9.81, iterations=4):
         wheels = [w.model_copy(update={"position": wheel_static_position(w, f + p)})
                   for w, f, p in zip(a.roadwheels, loads, pulls)]
         wheels_at = a.model_copy(update={"roadwheels": wheels})
-        tension, q = static_tension(a, kb, g, loop_of=wheels_at)
+        tension, q = static_tension(a, kb, g, loop_of=wheels_at, q0=q0)
     b = wheels_at.model_copy(update={"idler": a.idler.model_copy(update={"position": idler_at(a, q)})})
     return tension, q, b
 
