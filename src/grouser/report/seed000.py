@@ -119,11 +119,10 @@ def ride_page(ctx):
     weight = 50_000 * 9.81
     ctx.compare("track pre-tension at rest (top run, mean of its spans)",
                 "10 percent of the tracked vehicle weight is usually used as pre-tension", "section 3.2, Figs. 15-16",
-                Value(static / 1e3, "kN"), within(static, 0.1 * weight, 0.25), paper=Value(0.1 * weight / 1e3, "kN"),
-                note="hsv50's tension adjuster preload was chosen for this 10 % at the arm's design angle "
-                     "(library/vehicles/hsv50.yaml), leaving out the chain's stretch: the arm swings out as the "
-                     "chain takes the tension and its spring loses most of the preload, so the chain settles at "
-                     "~4 % of the weight.")
+                Value(static / 1e3, "kN"), within(static, 0.1 * weight, 0.05), paper=Value(0.1 * weight / 1e3, "kN"),
+                note="hsv50's tension adjuster preload (library/vehicles/hsv50.yaml) is set so the parked chain, "
+                     "its bushings stretched and the idler arm swung out, settles at this 10 % (the closed form "
+                     "of docs/tension.md gives 49.8 kN; a planar segmented run 49.1 kN).")
     f = res["left.tensioner.force"]
     start = t <= min(RAMP + 2.0, t[-1])
     drop = float(f[start].min() / f[0] - 1.0)

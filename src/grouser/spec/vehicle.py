@@ -175,7 +175,10 @@ class MasslessContact(Spec):
         0.03, description="internal track resistance as a fraction of the load carried (sprocket torque)")
     pretension: Annotated[float, Field(ge=0)] | None = Field(
         None, description="static track tension, N, whose pull T (d_out - d_in) on each wheel the belt "
-                          "wraps loads the running gear (RobSim's track has none: left out, none)")
+                          "wraps loads the running gear, on the design belt. Left out: the tension the "
+                          "segmented chain settles at parked with the same tensioner, chain and suspensions "
+                          "(closed form, docs/tension.md), pulling on that static geometry; 0: none "
+                          "(RobSim's track)")
     sample_spacing: Annotated[Length, Field(gt=0)] | None = Field(
         None, description="terrain sampling along a track plane, m; default half the shoe pitch, "
                           "at most half the smallest wheel radius")
