@@ -7,6 +7,10 @@ a bushing stretches 1 mm under the design tension (10 % of the vehicle's weight,
 Kim et al. report), a road wheel sinks 2 mm into the shoes (its rubber tyre) under twice its
 static load, the shoes under a road wheel 1 mm into the ground, damping 0.1 of critical on a bushing
 and 0.2 on a contact.
+
+The parked chain's static state in closed form (static_tension, static_geometry: the idler where
+the chain's stretch and top-run sag balance the tensioner, the road wheels on their suspensions),
+which the massless model takes its pre-tension from (docs/tension.md).
 """
 from __future__ import annotations
 
