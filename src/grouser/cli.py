@@ -1,5 +1,5 @@
 """The ``grouser`` command (DESIGN.md "Public contract"): run, list, show, channels, plot, animate,
-bench, demo, sweep and report.
+bench, demo, sweep, report, and the browser console's drive and view.
 
 Bad input (a SpecError, a missing file) prints its message in red and exits 2; a run that diverges
 (SimulationError) saves what it computed, says why and exits 1. Neither shows a traceback.
@@ -385,6 +385,40 @@ def report(out: Annotated[Path, typer.Option("-o", "--out", help="report directo
     console.print(f"wrote {out / 'index.html'}")
     if any(p.error for p in pages):
         raise typer.Exit(1)
+
+
+@_command()
+def drive(scenario: Annotated[str, typer.Argument(help="scenario YAML file or library name")],
+          host: Annotated[str, typer.Option(help="address to serve on (loopback by default)")] = "127.0.0.1",
+          port: Annotated[int, typer.Option(min=1, max=65535, help="port to serve on")] = 8765,
+          no_open: Annotated[bool, typer.Option("--no-open", help="do not open a browser")] = False,
+          out: Annotated[Path, typer.Option("-o", "--out", help="directory the drive's Result is saved in")] = Path("out/drive")):
+    """Drive SCENARIO in real time from a browser: the operator's console (3-D view, cameras, controls)."""
+    import grouser
+    from .console.server import serve
+    from .console.sources import LiveSource
+
+    source = LiveSource(grouser.load_scenario(scenario), record_dir=out)
+    serve(source, host=host, port=port, open_browser=not no_open, print_fn=lambda u: console.print(f"console: {u}"))
+    if source.saved:
+        console.print(f"wrote {source.saved}")
+
+
+@_command()
+def view(result: Annotated[Path, typer.Argument(help="result.h5 or a run directory")],
+         host: Annotated[str, typer.Option(help="address to serve on (loopback by default)")] = "127.0.0.1",
+         port: Annotated[int, typer.Option(min=1, max=65535, help="port to serve on")] = 8765,
+         no_open: Annotated[bool, typer.Option("--no-open", help="do not open a browser")] = False):
+    """Replay a saved result in the console page: play, pause, speed and a timeline to scrub."""
+    from .console.server import serve
+    from .console.sources import ReplaySource
+    from .results.io import load_result
+
+    res = load_result(result)
+    if not res.poses:
+        raise SpecError("result", str(result), "a result with body poses (saved by grouser run or drive)")
+    serve(ReplaySource(res), host=host, port=port, open_browser=not no_open,
+          print_fn=lambda u: console.print(f"console: {u}"))
 
 
 def main() -> None:
