@@ -29,7 +29,7 @@ MAX_CATCH_UP = 0.1    # s of simulated time one tick may run to catch up after a
 HUD_CHANNELS = ("chassis.speed", "chassis.pitch", "chassis.roll", "left.slip", "right.slip")
 
 #: Training scenes the scene picker lists (library/scenarios), in RobSim's order of difficulty.
-TRAINING_SCENES = ("robot_urban_course", "robot_stairs", "robot_curb", "m113_hill", "m113_soft_soil",
+TRAINING_SCENES = ("robot_urban_course", "robot_stairs", "robot_curb", "m113_hill_course", "m113_soft_soil",
                    "m113_flat")
 
 

@@ -102,8 +102,8 @@ def polyline_overlap(ug, wg, i0, i1, cx, cz, R):
     """Overlap of the circle with the ground below the polyline points i0..i1 (u decreasing).
 
     Returns (area, sx, sz, delta): the area, the length-weighted sum of the ground normals
-    inside the circle (the force direction) and the deepest penetration of the circle below a
-    segment's line. Arc integrals of consecutive segments are merged into runs, so a wheel on
+    inside the circle (the force direction) and the deepest penetration of the ground into the
+    circle (R less the centre's distance to the nearest segment). Arc integrals of consecutive segments are merged into runs, so a wheel on
     a dip costs two arcsines, not two a segment.
     """
     area = 0.0
@@ -121,7 +121,17 @@ def polyline_overlap(ug, wg, i0, i1, cx, cz, R):
         area += poly
         sx += length * nx
         sz += length * nz
-        delta = R - ((cx - ug[i]) * nx + (cz - wg[i]) * nz)
+        # Depth of the deepest ground point inside the circle: R less the centre's distance to
+        # the segment itself, not to its line. The line would do on flat ground, but at a stair
+        # nose the tread's and the riser's lines run on under the wheel, and a wheel resting on
+        # the nose would seem sunk by R (1 - cos(pitch)) and more, which the factitious
+        # irregularities beside it then lose (track/massless.py subtracts the wheels' sinkage).
+        ex, ez = ug[i + 1] - ug[i], wg[i + 1] - wg[i]
+        gx, gz = cx - ug[i], cz - wg[i]
+        tt = min(1.0, max(0.0, (gx * ex + gz * ez) / max(ex * ex + ez * ez, 1e-300)))
+        qx, qz = gx - tt * ex, gz - tt * ez
+        dist = math.sqrt(qx * qx + qz * qz)
+        delta = R - dist if gx * nx + gz * nz >= 0.0 else R + dist
         if delta > dmax:
             dmax = delta
         # Pieces in decreasing X (the segments run front to back), merged while contiguous.
