@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv demo test bench clean
+.PHONY: venv demo test bench clean chromium
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -17,7 +17,13 @@ venv: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/grouser demo
 
-test: $(STAMP)
+# The console's browser tests (tests/console) drive Debian's chromium through Playwright: install it
+# when it is missing and we may (root, as CI runs); elsewhere those tests skip and say why.
+chromium:
+	@if [ ! -x /usr/bin/chromium ] && [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+		apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium; fi
+
+test: $(STAMP) chromium
 	$(BIN)/python -m pytest -q -n 2 tests
 
 bench: $(STAMP)

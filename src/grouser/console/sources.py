@@ -65,8 +65,7 @@ def _state(t: float, values: dict) -> dict:
 
 class LiveSource:
     """A scenario driven from the page. ``advance`` steps the simulation by the wall time elapsed
-    (whole engine steps), so simulated time keeps the wall clock's pace; a tick that would need
-    more than MAX_CATCH_UP is an overrun and the lost time is dropped, not made up."""
+    (whole engine steps), so simulated time keeps the wall clock's pace."""
 
     mode = "drive"
 
@@ -94,7 +93,9 @@ class LiveSource:
         self.w_max = _top_speed(sc, self.sim)
         self.inputs = {"throttle": 0.0, "steer": 0.0, "brake": False}
         self.paused = False
+        self.names = self.sim.outputs
         self.values = self.sim.step(0)
+        self.backlog = 0.0
         self.rtf_wall = 0.0
         self.rtf_sim = 0.0
         self.saved = None
@@ -107,8 +108,7 @@ class LiveSource:
         return msg
 
     def frame(self) -> dict:
-        self.sim.peek()
-        row = self.sim._pose_row[0]
+        row = self.sim._pose_row[0]       # the poses of the last peek (advance's, or step(0)'s)
         poses = {n: row[i] for i, n in enumerate(self.pose_names)}
         rtf = self.rtf_wall / self.rtf_sim if self.rtf_sim > 0 else float("nan")
         return self.encoder.frame(self.sim.time, poses, _hud(self.values, {
@@ -130,18 +130,26 @@ class LiveSource:
         return {"left.sprocket.speed": w * (u - s), "right.sprocket.speed": w * (u + s)}
 
     def advance(self, wall_dt: float) -> None:
+        """Step by the wall time since the last tick. An overrun is a tick whose steps took longer
+        to compute than the simulated time they cover (the run fell behind the clock); a backlog
+        beyond MAX_CATCH_UP (the process was stalled) is dropped, not made up."""
         if self.paused:
             return
-        want = wall_dt
-        if want > MAX_CATCH_UP:
+        self.backlog += wall_dt
+        if self.backlog > MAX_CATCH_UP:
             self.overruns += 1
-            want = MAX_CATCH_UP
-        n = int(round(want / self.sim.dt))
+            self.backlog = MAX_CATCH_UP
+        n = int(self.backlog / self.sim.dt)
         if n <= 0:
             return
+        self.backlog -= n * self.sim.dt
         t0 = _time.perf_counter()
-        self.values = self.sim.step(n, **_planar(self.sim, self.sprocket_inputs()))
-        self.rtf_wall += _time.perf_counter() - t0
+        self.sim.advance(n, **_planar(self.sim, self.sprocket_inputs()))
+        self.values = dict(zip(self.names, self.sim.peek().tolist()))
+        spent = _time.perf_counter() - t0
+        if spent > n * self.sim.dt:
+            self.overruns += 1
+        self.rtf_wall += spent
         self.rtf_sim += n * self.sim.dt
 
     def command(self, msg: dict):

@@ -197,9 +197,9 @@ function placeCameras() {
   const [x0, x1, , , z0, z1] = state.scene.hull.box, L = x1 - x0;
   const up = new THREE.Vector3(0, 0, 1).applyQuaternion(qHull);
   // Onboard: fixed to the hull at its front top, looking forward and a little down.
-  cams.onboard.position.copy(state.hull.localToWorld(v.set(x1 - 0.05 * L, 0, z1 + 0.15 * (z1 - z0))));
+  cams.onboard.position.copy(state.hull.localToWorld(v.set(x1 + 0.02 * L, 0, z1 + 0.05 * (z1 - z0))));
   cams.onboard.up.copy(up);
-  cams.onboard.lookAt(state.hull.localToWorld(tgt.set(x1 + 3 * L, 0, z0 - 0.3 * L)));
+  cams.onboard.lookAt(state.hull.localToWorld(tgt.set(x1 + 4 * L, 0, z1 - 0.6 * L)));
   // Chase: behind and above the hull, level with the world.
   const centre = state.hull.localToWorld(new THREE.Vector3((x0 + x1) / 2, 0, (z0 + z1) / 2));
   const back = state.hull.localToWorld(v.set(x0 - 2.2 * L, 0, z1 + 1.1 * L));

@@ -109,6 +109,35 @@ def _pair_lines(ww, radius, first, count):
         ww[k1, WS_WHEEL_PAIR + 6] = span
 
 
+@njit(inline="always")
+def _wrap_direction(ww, first, count, kk, nx, nz):
+    """The ground's force on wheel kk of a side, turned into the arc the belt wraps on it.
+
+    The belt lies between a wheel and the ground: it wraps the wheel from the tangent point of the
+    span ahead (pair kk-1, normal n_f) to that of the span behind (pair kk, normal n_r), and ground
+    anywhere else meets a straight span first, which the factitious irregularities carry along
+    the span's normal. So a stair nose that the area law finds ahead of a road wheel's bottom -
+    whose mean normal would point back down the stairs, hooking the wheel on the nose as if it had
+    no track - presses the wheel along the nearest normal of the wrap: the rail's, on a rigid rail
+    of equal wheels (n_f = n_r). The first wheel's wrap runs on round its front (no bound ahead),
+    the last one's round its back. Angles phi = atan2(n_x, n_z) in the plane, growing front to
+    back along the bottom run. On flat ground the belt lies on the ground, n_f = n_r = the ground's
+    normal, and nothing changes."""
+    phi = math.atan2(nx, nz)
+    lo, hi = -math.pi, math.pi
+    if kk > 0:
+        lo = math.atan2(ww[first + kk - 1, WS_WHEEL_PAIR], ww[first + kk - 1, WS_WHEEL_PAIR + 1])
+    if kk < count - 1:
+        hi = math.atan2(ww[first + kk, WS_WHEEL_PAIR], ww[first + kk, WS_WHEEL_PAIR + 1])
+    if lo > hi:
+        lo, hi = hi, lo
+    if phi < lo:
+        return math.sin(lo), math.cos(lo)
+    if phi > hi:
+        return math.sin(hi), math.cos(hi)
+    return nx, nz
+
+
 @njit
 def _patch(state, aidx, n_force, nx, nz, px, pz, vx, vy, vz, yp, mu, dt, s0, tau, vt, f_hull):
     """Friction at one patch: normal (nx, nz) in the plane, point (px, yp, pz), point velocity v.
@@ -203,6 +232,8 @@ def massless_forces(model, terrain, ws, state, dt):
                     continue
                 smag = math.sqrt(sx * sx + sz * sz)
                 nx, nz = (sx / smag, sz / smag) if smag > 0.0 else (0.0, 1.0)
+                if lay[LAYOUT_FACTITIOUS]:
+                    nx, nz = _wrap_direction(ww, first, count, kk, nx, nz)
                 vx, vy, vz = ww[k, WS_WHEEL_V], ww[k, WS_WHEEL_V + 1], ww[k, WS_WHEEL_V + 2]
                 rate = -(vx * nx + vz * nz)
                 fn = kappa * area * (1.0 + hc * rate)
