@@ -18,6 +18,8 @@ from ._browser import Browser, frames_drawn, need_browser, pixels, state, wait_f
 
 SCENARIO = {"name": "robot_plane", "description": "robot on level ground (console test)", "vehicle": "robot",
             "track_model": "massless", "terrain": {"type": "plane"}, "duration": 60.0, "step": 0.001,
+            # Full throttle is 3 rad/s of sprocket (0.267 m/s of track), as in robot_stairs.
+            "driver": {"type": "sprocket_speed", "left": 3.0, "right": 3.0},
             "output_step": 0.01}
 
 
@@ -64,10 +66,12 @@ def test_left_turn_turns_left(drive):
     _, url, page = drive
     page.keyboard.press("Space")     # brake: come to rest first
     s0 = state(url)
-    _hold(page, "ArrowLeft", 2.0)
+    _hold(page, "ArrowLeft", 1.0)
     s1 = state(url)
-    # No throttle: the tracks counter-rotate, a pivot turn to the left (yaw grows, ISO 8855).
-    assert s1["chassis.yaw"] - s0["chassis.yaw"] > 0.05
+    # No throttle: the tracks counter-rotate at +-0.267 m/s, a pivot turn to the left (yaw grows,
+    # ISO 8855) at up to 2 v / gauge = 1.4 rad/s; /api/state's yaw is unwrapped like a Result's.
+    assert s1["time"] > s0["time"]
+    assert 0.05 < s1["chassis.yaw"] - s0["chassis.yaw"] < 1.5 * (s1["time"] - s0["time"]) + 0.1
     assert math.hypot(s1["chassis.pos.x"] - s0["chassis.pos.x"], s1["chassis.pos.y"] - s0["chassis.pos.y"]) < 0.1
 
 

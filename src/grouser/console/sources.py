@@ -72,6 +72,7 @@ class LiveSource:
     def __init__(self, scenario, record_dir: Path | None = None):
         self.record_dir = Path(record_dir) if record_dir else None
         self.overruns = 0
+        self.saved = None        # the last Result written (save)
         self.load(scenario)
 
     def load(self, scenario):
@@ -94,11 +95,11 @@ class LiveSource:
         self.inputs = {"throttle": 0.0, "steer": 0.0, "brake": False}
         self.paused = False
         self.names = self.sim.outputs
+        self._yaw = None
         self.values = self.sim.step(0)
         self.backlog = 0.0
         self.rtf_wall = 0.0
         self.rtf_sim = 0.0
-        self.saved = None
 
     # -- the server's calls --------------------------------------------------------------------
 
@@ -146,11 +147,22 @@ class LiveSource:
         t0 = _time.perf_counter()
         self.sim.advance(n, **_planar(self.sim, self.sprocket_inputs()))
         self.values = dict(zip(self.names, self.sim.peek().tolist()))
+        self._unwrap_yaw()
         spent = _time.perf_counter() - t0
         if spent > n * self.sim.dt:
             self.overruns += 1
         self.rtf_wall += spent
         self.rtf_sim += n * self.sim.dt
+
+    def _unwrap_yaw(self):
+        """chassis.yaw continuous across +-pi, as a Result has it (sim/run.py unwraps it)."""
+        y = self.values.get("chassis.yaw")
+        if y is None or not math.isfinite(y):
+            return
+        if self._yaw is not None:
+            y = self._yaw + math.remainder(y - self._yaw, 2 * math.pi)
+        self._yaw = y
+        self.values["chassis.yaw"] = y
 
     def command(self, msg: dict):
         kind = msg.get("type")
@@ -166,6 +178,7 @@ class LiveSource:
             self.paused = False
         elif kind == "reset":
             self.sim.restore_state(self.start)
+            self._yaw = None
             self.values = self.sim.step(0)
             self.inputs.update(throttle=0.0, steer=0.0, brake=False)
         elif kind == "scene":

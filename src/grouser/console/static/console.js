@@ -96,6 +96,7 @@ function buildScene(s) {
   orbit.target.set((rx0 + rx1) / 2, (ry0 + ry1) / 2, 0);
   state.size = Math.max(x1 - x0, 0.5);
   $("replay").style.display = s.mode === "view" ? "flex" : "none";
+  $("controls").style.bottom = s.mode === "view" ? "52px" : "8px";   // above the timeline
   $("controls").querySelector("#pad").style.display = s.mode === "view" ? "none" : "grid";
   $("scene").style.display = s.mode === "view" ? "none" : "";
   if (s.mode === "view") { $("timeline").max = s.duration; }
