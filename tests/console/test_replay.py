@@ -41,17 +41,17 @@ def test_page_loads_without_console_errors_and_draws(replay):
 
 def test_replay_follows_the_recorded_path(replay):
     res, url, page = replay
-    page.select_option("#speed", "4")
-    page.click("#reset")            # back to the start, playing
+    page.click("#reset")            # back to the start, playing at 1x
     if state(url)["paused"]:
         page.click("#play")
-    assert wait_for(lambda: state(url)["time"] < 2.0 and not state(url)["paused"], timeout=30.0)
+    assert wait_for(lambda: state(url)["time"] < 3.0 and not state(url)["paused"], timeout=30.0)
+    page.select_option("#speed", "4")
     seen = []
 
     def sample():
         s = state(url)
         seen.append(s)
-        return s["time"] >= 4.0
+        return s["time"] >= DURATION - 1.0
 
     assert wait_for(sample, timeout=90.0, every=0.25), f"replay did not advance: {seen[-1]}"
     times = np.array([s["time"] for s in seen])
