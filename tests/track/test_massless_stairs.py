@@ -76,3 +76,36 @@ def test_wheeled_robot_fails_curbs_its_track_climbs(height):
     # it climbs less than 3/4 of the curb, where the track (above) climbs all of it.
     r, z = _run(track_model="wheeled", terrain={"type": "step", "start": "0.4 m", "height": f"{height} m"})
     assert _gain(r, z) < 0.75 * height
+
+
+@pytest.fixture(scope="module")
+def course():
+    r = grouser.simulate(grouser.load_scenario("robot_urban_course", duration=80.0))
+    return r, r["chassis.pos.z"] - r["chassis.pos.z"][0]
+
+
+def _level_height(r, z, x0, x1):
+    """Hull height where its centre of mass is between x0 and x1 and it is level (|pitch| < 0.3 deg)."""
+    x = r["chassis.pos.x"]
+    sel = (x > x0) & (x < x1) & (np.abs(np.degrees(r["chassis.pitch"])) < 0.3)
+    assert sel.any(), f"never level between x = {x0} and {x1} m"
+    return z[sel]
+
+
+def test_robot_drives_the_whole_urban_course(course):
+    # The training scene's course (library/scenarios/robot_urban_course.obj): up the 0.10 m curb,
+    # 4 stairs up to the 0.68 m landing, down again, over the 0.15 m obstacle, up the ramp onto
+    # the 0.4 m bridge, over its 0.25 m gap, down and across the rubble. Level on each flat part
+    # the hull is higher by that part's height (5 mm: the contact's settling).
+    r, z = course
+    np.testing.assert_allclose(_level_height(r, z, 1.6, 2.0), 0.10, atol=0.005)     # on the curb
+    np.testing.assert_allclose(_level_height(r, z, 4.9, 5.3), 0.68, atol=0.005)     # the landing
+    np.testing.assert_allclose(_level_height(r, z, 11.6, 11.9), 0.40, atol=0.005)   # the bridge
+    np.testing.assert_allclose(_level_height(r, z, 12.9, 13.1), 0.40, atol=0.005)   # past the gap
+    # Past the rubble and level on the ground again by 80 s.
+    assert r["chassis.pos.x"][-1] > 18.5
+    assert abs(z[-1]) < 0.005
+    # Never stuck: at least 0.5 m forward in every 5 s (the no-slip track covers 1.33 m).
+    x = r["chassis.pos.x"]
+    k = int(round(5.0 / (r.time[1] - r.time[0])))
+    assert np.min(x[k:] - x[:-k]) > 0.5
