@@ -16,6 +16,8 @@ PAPER = 'RobSim, "Real-time model for simulation of tracked vehicles"'
 RISE, RUN, STEPS = 0.17, 0.28, 6          # library scenario robot_stairs
 WHEEL_DIAMETER = 0.09                     # library robot: road wheels r = 0.045 m
 CURBS = ("010", "017", "020")             # curb heights, cm: 1.1, 1.9 and 2.2 road wheel diameters
+# The wheeled contrast on the two curbs of about twice the road wheels (RobSim section 3.1): the
+# 0.10 m one, barely above a wheel diameter, a wheeled robot climbs as well as a tracked one.
 
 
 def _gain(res) -> float:
@@ -90,7 +92,9 @@ def obstacle_page(ctx):
     results = {}
     cases = [(f"step{h}_massless", int(h) / 100, "massless", None) for h in CURBS]
     cases += [("step017_massless_1plane", 0.17, "massless", {"vehicle.tracks.left.track.massless.planes": 1})]
-    cases += [(f"step{h}_wheeled", int(h) / 100, "wheeled", None) for h in CURBS[:2]]
+    # The wheeled contrast on the curbs of about twice the road wheels' diameter (section 3.1): the
+    # 0.10 m one, barely above a diameter, a wheeled robot climbs as well as the tracked one.
+    cases += [(f"step{h}_wheeled", int(h) / 100, "wheeled", None) for h in CURBS[1:]]
     for label, h, tm, over in cases:
         data = ctx.scenario("robot_stairs", track_model=tm, duration=duration,
                             description=f"robot against a {h:.2f} m curb (seed 001, RobSim section 3.1)",
@@ -117,7 +121,7 @@ def obstacle_page(ctx):
                 rule="not comparable: on a curb square to the path both planes meet the edge together",
                 verdict="not comparable",
                 note="The planes differ where the ground differs across the track (a curb met at an angle).")
-    for h in CURBS[:2]:
+    for h in CURBS[1:]:
         _wheeled_fails(ctx, _gain(results[f"step{h}_massless"][0]), _gain(results[f"step{h}_wheeled"][0]),
                        int(h) / 100, f"{int(h) / 100:.2f} m curb", "section 3.1, Fig. 3")
     _real_time(ctx, results["step017_massless"][1], "massless track over the 0.17 m curb")
