@@ -67,6 +67,7 @@ nav:
       - Script a run in Python: how-to/python.md
       - Real time and hardware in the loop: how-to/real-time.md
       - Mobility tests and slip: how-to/mobility.md
+      - The operator's console: how-to/console.md
   - Reference:
       - Scenario file: reference/scenario.md
       - Vehicle file: reference/vehicle.md

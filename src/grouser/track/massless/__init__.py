@@ -136,10 +136,18 @@ def pretension(a, weight, nsides, n_roadwheels, cg_x, g=9.81):
     geometry. A closed form: no simulation."""
     if a.track.massless.pretension is not None:
         return a.track.massless.pretension, a
-    from ..segmented import build      # lazy: the segmented package imports this one
-    kb = build.defaults(a, weight, nsides, n_roadwheels)["kb"][0]
-    tension, _, static = build.static_geometry(a, kb, weight / nsides, cg_x, g)
-    return tension, static
+    key = (a.model_dump_json(exclude={"y"}), weight, nsides, n_roadwheels, cg_x, g)
+    if key not in _STATIC:
+        from ..segmented import build      # lazy: the segmented package imports this one
+        kb = build.defaults(a, weight, nsides, n_roadwheels)["kb"][0]
+        tension, _, static = build.static_geometry(a, kb, weight / nsides, cg_x, g)
+        _STATIC[key] = tension, static
+    return _STATIC[key]
+
+
+#: The closed form costs seconds (the chain wrapped three times over); a process that builds one
+#: vehicle again (studies' nominal runs, the tests, Simulation after simulate) reuses it.
+_STATIC: dict = {}
 
 
 def pretension_pulls(a, tension=None, static=None) -> dict:
