@@ -29,6 +29,7 @@ def _undamped(wide_travel=False):
     d = symmetric()
     a = d["tracks"]["left"]                  # the right side mirrors it
     a["track"]["massless"]["damping"] = 0.0
+    a["track"]["massless"]["pretension"] = 0.0   # the belt's pull is no term of the energy balance
     for rw in a["roadwheels"]:
         rw["suspension"]["damping"] = 0.0
         if wide_travel:

@@ -34,7 +34,10 @@ def m113():
 
 @pytest.fixture(scope="module")
 def sym():
-    return run(symmetric(), duration=1.0)
+    # No belt tension (RobSim's track): each bar then balances its wheel's ground load alone.
+    d = symmetric()
+    d["tracks"]["left"]["track"]["massless"]["pretension"] = 0.0
+    return run(d, duration=1.0)
 
 
 # Weight: static equilibrium in heave is exact whatever the contact law, so the only errors are
