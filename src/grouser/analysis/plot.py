@@ -12,7 +12,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..errors import SpecError
-from ..results.channels import expand
+from ..results.channels import common_suffix, expand
 from ..results.io import atomic_path
 from ..results.result import Result
 from .labels import axis_label, display_unit, quantity, relabel
@@ -76,16 +76,7 @@ def panel_label(names: list[str], unit: str, what: str | None = None) -> str:
     """The y label of a panel of ``names`` in ``unit`` (the unit shown): ``what`` if given, else
     the one channel's name, or the names' common dotted suffix, or what the unit measures."""
     if what is None:
-        if len(names) == 1:
-            what = names[0]
-        else:
-            split = [n.split(".") for n in names]
-            common: list[str] = []
-            for parts in zip(*(reversed(p) for p in split)):
-                if len(set(parts)) != 1:
-                    break
-                common.insert(0, parts[0])
-            what = ".".join(common) or quantity(unit)
+        what = names[0] if len(names) == 1 else (common_suffix(names) or quantity(unit))
     return axis_label(what, unit)
 
 

@@ -50,18 +50,23 @@ def label(name: str, unit: str | None = None) -> str:
     return f"{name} [{unit}]" if unit else name
 
 
+def common_suffix(names: list[str]) -> str:
+    """The dotted suffix ``names`` share (``pos.z`` of ``left.roadwheel1.pos.z`` and
+    ``left.roadwheel2.pos.z``), or '' if none."""
+    common: list[str] = []
+    for parts in zip(*(reversed(n.split(".")) for n in names)):
+        if len(set(parts)) != 1:
+            break
+        common.insert(0, parts[0])
+    return ".".join(common)
+
+
 def group_label(names: list[str], unit: str) -> str:
     """Label for an axis shared by ``names``: their common dotted suffix (``pos.z [m]``) or what
     the unit measures (``force [N]``)."""
     if len(names) == 1:
         return label(names[0], unit)
-    split = [n.split(".") for n in names]
-    common: list[str] = []
-    for parts in zip(*(reversed(p) for p in split)):
-        if len(set(parts)) != 1:
-            break
-        common.insert(0, parts[0])
-    text = ".".join(common) or QUANTITY.get(unit, "value")
+    text = common_suffix(names) or QUANTITY.get(unit, "value")
     return f"{text} [{unit}]" if unit else text
 
 
