@@ -41,7 +41,7 @@ def main():
     b = build(sc)
     _place(b, sc)
     _init_shoes(b)
-    _settle(b, sc.step)
+    _settle(b, b.dt)
     m, ws, x0, T = b.model, b.workspace, b.state.copy(), b.terrain
     N = 2000
     out = np.zeros((N, 4000))
@@ -50,18 +50,18 @@ def main():
     for _ in range(5):
         x = x0.copy()
         t0 = time.thread_time()
-        run_steps_entry(m, T, b.inputs, ws, x, sc.step, N, 1 << 30, 0, out, poses, False)
+        run_steps_entry(m, T, b.inputs, ws, x, b.dt, N, 1 << 30, 0, out, poses, False)
         ts.append((time.thread_time() - t0) / N * 1e6)
     print(f"{'whole step':20s} {min(ts):7.2f} us/step")
     for label, fn in STAGES.items():
         f = numba.njit(fn)
         run = _loop(f)
         x = x0.copy()
-        run(m, T, ws, x, sc.step, 10)
+        run(m, T, ws, x, b.dt, 10)
         ts = []
         for _ in range(5):
             t0 = time.thread_time()
-            run(m, T, ws, x, sc.step, N)
+            run(m, T, ws, x, b.dt, N)
             ts.append((time.thread_time() - t0) / N * 1e6)
         print(f"{label:20s} {min(ts):7.2f} us/step")
 

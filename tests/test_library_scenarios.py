@@ -33,4 +33,4 @@ def test_scenario_runs_half_a_second(name):
     s = grouser.load_scenario(name, duration=0.5)
     r = grouser.simulate(s)
     assert r.time[-1] == pytest.approx(0.5)
-    assert r.stats["steps"] == round(0.5 / s.step)
+    assert r.stats["steps"] == round(0.5 / r.meta["step"])

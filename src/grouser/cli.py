@@ -625,7 +625,7 @@ def view(result: Annotated[Path, typer.Argument(help="result.h5 or a run directo
     """Replay a saved result in the console page: play, pause, speed and a timeline to scrub."""
     from .console.server import serve
     from .console.sources import ReplaySource
-    from .results.io import load_result
+    from .results.result import load_result
 
     res = load_result(result)
     if not res.poses:

@@ -177,7 +177,7 @@ def test_polyline_overlap_equals_the_sum_of_its_segments():
         u = np.linspace(0.4, -0.4, 12)
         w = rng.normal(0.0, 0.05, 12) - 0.25 + 0.1 * rng.random()
         cx, R = rng.normal(0.0, 0.05), 0.3
-        area, sx, sz, _ = polyline_overlap(u, w, 0, 11, cx, 0.0, R)
+        area, sx, sz, _, _ = polyline_overlap(u, w, 0, 11, cx, 0.0, R)
         parts = [segment_overlap(u[i], w[i], u[i + 1], w[i + 1], cx, 0.0, R) for i in range(11)]
         assert area == pytest.approx(sum(p[0] for p in parts), rel=1e-12, abs=1e-15)
         assert sx == pytest.approx(sum(p[1] * p[2] for p in parts), abs=1e-12)

@@ -4,7 +4,7 @@ road (seed 000's constant-speed rough-road ride), at the benchmark step and at h
 The scenario and step are the benchmark case's (grouser.bench.CASES["m113_iso_d_massless"],
 issue 2's speed target is measured there). Halving the step must change the ride statistics by
 under 1 %: mean speed after the 2 s ramp, and the rms pitch (about its mean) over the same
-window. Observed at 6 ms: ~2e-5 and ~0.2 %; at 7.5 ms the pitch already moves 2 %, so 1 % does
+window. Observed at 6 ms: ~3e-6 and ~0.4 %; at 7.5 ms the pitch already moves 2 %, so 1 % does
 catch a step too coarse for the suspension's dynamics.
 """
 import numpy as np

@@ -47,8 +47,8 @@ def test_step_equals_simulate_bit_for_bit(make):
     sc = make()
     ref = grouser.simulate(sc)
     sim = grouser.Simulation(sc)
-    nsteps = int(round(sc.duration / sc.step))
-    rec_every = int(round(sc.output_step / sc.step))
+    nsteps = int(round(sc.duration / sim.dt))
+    rec_every = int(round(sc.output_step / sim.dt))
     chunks = [1, 7, rec_every, 13, 2 * rec_every + 1]
     i = 0
     while sim._steps < nsteps:
@@ -60,7 +60,7 @@ def test_step_equals_simulate_bit_for_bit(make):
             k = sim._steps // rec_every
             for name in ("chassis.pos.x", "chassis.acc.z", "left.sprocket.torque", sim.outputs[-1]):
                 assert out[name] == ref[name][k], name
-    assert sim.time == nsteps * sc.step
+    assert sim.time == nsteps * sim.dt
     _assert_same_result(sim.result(), ref)
 
 
@@ -111,7 +111,7 @@ def test_sprocket_torque_step_accelerates_the_hull_by_torque_over_radius_and_mas
     va = sim.step(1)["chassis.vel.x"]
     sim.step(99)
     vb = sim.step(1)["chassis.vel.x"]
-    a = (vb - va) / (100 * sc.step)
+    a = (vb - va) / (100 * sim.dt)
     assert v0 < 0.01
     # 10 %: the hull pitches back on its springs under the pull (squat), which stores part of
     # the work and shifts the loads, and the ground springs stretch; both fade into the mean.

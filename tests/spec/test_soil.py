@@ -143,7 +143,7 @@ def test_missing_field_and_root_prefix():
 
 
 def test_library_soil_without_source_is_refused(monkeypatch, tmp_path):
-    from grouser.spec import io
+    from grouser.spec import files as io
     (tmp_path / "nameless.yaml").write_text(
         "bekker: {k_c: 1, k_phi: 1, n: 1}\nmohr_coulomb: {c: 0, phi: 0}\nshear_modulus: 0.01\n")
     monkeypatch.setattr(io, "library_dir", lambda kind: tmp_path)

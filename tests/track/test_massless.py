@@ -31,7 +31,7 @@ def _loads(terrain, track_model="massless"):
     x = b.state
     x[2] -= SINK
     kinematics(b.model, b.workspace, x)
-    massless_forces(b.model, b.terrain, b.workspace, x, sc.step)
+    massless_forces(b.model, b.terrain, b.workspace, x, b.dt)
     assert b.wheel_names[2:4] == ["left.roadwheel2", "left.roadwheel3"]
     return b.workspace.wheel[:, L.WS_WHEEL_LOAD].copy()
 

@@ -127,7 +127,7 @@ def _frozen(slip, steps=800, nodes=False):
     soil_window(m, ws, x)
     for _ in range(steps):
         ws.side[0, L.WS_SIDE_VT] = vt
-        massless_soil_forces(m, b.terrain, ws, x, sc.step)
+        massless_soil_forces(m, b.terrain, ws, x, b.dt)
     # The nodes are the last track plane's; both planes see the same run on flat ground.
     nd = ws.soil_nodes
     n = m.layout[L.LAYOUT_SOIL_NODES]

@@ -101,14 +101,17 @@ def segment_overlap(ua, wa, ub, wb, cx, cz, R):
 def polyline_overlap(ug, wg, i0, i1, cx, cz, R):
     """Overlap of the circle with the ground below the polyline points i0..i1 (u decreasing).
 
-    Returns (area, sx, sz, delta): the area, the length-weighted sum of the ground normals
-    inside the circle (the force direction) and the deepest penetration of the ground into the
-    circle (R less the centre's distance to the nearest segment). Arc integrals of consecutive segments are merged into runs, so a wheel on
-    a dip costs two arcsines, not two a segment.
+    Returns (area, sx, sz, delta, length): the area, the length-weighted sum of the ground
+    normals inside the circle (the force direction), the deepest penetration of the ground into
+    the circle (R less the centre's distance to the nearest segment) and the length of ground
+    inside it (|(sx, sz)| / length < 1 says how much the normals spread: an edge). Arc integrals
+    of consecutive segments are merged into runs, so a wheel on a dip costs two arcsines, not two
+    a segment.
     """
     area = 0.0
     sx = 0.0
     sz = 0.0
+    total = 0.0
     dmax = 0.0
     run_a = 0.0
     run_b = 0.0
@@ -121,6 +124,7 @@ def polyline_overlap(ug, wg, i0, i1, cx, cz, R):
         area += poly
         sx += length * nx
         sz += length * nz
+        total += length
         # Depth of the deepest ground point inside the circle: R less the centre's distance to
         # the segment itself, not to its line. The line would do on flat ground, but at a stair
         # nose the tread's and the riser's lines run on under the wheel, and a wheel resting on
@@ -152,7 +156,7 @@ def polyline_overlap(ug, wg, i0, i1, cx, cz, R):
                 run_a, run_b, run_f = lo, hi, f
     if run_f > 0.0:
         area += run_f * (_arc(run_b, R) - _arc(run_a, R))
-    return area, sx, sz, dmax
+    return area, sx, sz, dmax, total
 
 
 @njit

@@ -107,6 +107,12 @@ def _pair_lines(ww, radius, first, count):
         ww[k1, WS_WHEEL_PAIR + 6] = span
 
 
+#: |sum of l n| / sum of l below which the ground inside a wheel is an edge, not a surface: the
+#: normals spread by some 15 deg on average (a stair nose's tread and riser differ by 90 deg; a
+#: class D road's slopes under a wheel by a few).
+EDGE_RESULTANT = math.cos(math.radians(15.0))
+
+
 @njit(inline="always")
 def _wrap_direction(ww, first, count, kk, nx, nz):
     """The ground's force on wheel kk of a side, turned into the arc the belt wraps on it.
@@ -224,13 +230,17 @@ def massless_forces(model, terrain, ws, state, dt):
                     a = math.sqrt(r * r - (cz - top) * (cz - top))
                     i0 = max(i0, int((u0 - (cx + a)) * inv_h) - 1)
                     i1 = min(i1, int((u0 - (cx - a)) * inv_h) + 1)
-                area, sx, sz, dmax = polyline_overlap(ug, wg, i0, i1, cx, cz, r)
+                area, sx, sz, dmax, length = polyline_overlap(ug, wg, i0, i1, cx, cz, r)
                 ww[k, WS_WHEEL_DELTA] = dmax
                 if area <= 0.0:
                     continue
                 smag = math.sqrt(sx * sx + sz * sz)
                 nx, nz = (sx / smag, sz / smag) if smag > 0.0 else (0.0, 1.0)
-                if lay[LAYOUT_FACTITIOUS]:
+                if lay[LAYOUT_FACTITIOUS] and smag < EDGE_RESULTANT * length:
+                    # An edge under the wheel (a stair nose, a curb): its force keeps to the
+                    # belt's wrap. On ground whose normal hardly turns under the wheel the area
+                    # law's own direction stands, the gradient of its potential, so it does no
+                    # work of its own (tests/sim/test_energy.py).
                     nx, nz = _wrap_direction(ww, first, count, kk, nx, nz)
                 vx, vy, vz = ww[k, WS_WHEEL_V], ww[k, WS_WHEEL_V + 1], ww[k, WS_WHEEL_V + 2]
                 rate = -(vx * nx + vz * nz)
