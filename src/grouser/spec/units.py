@@ -44,8 +44,7 @@ def to_si(value, unit: str) -> float:
         ureg = _registry()
         try:
             q = ureg.Quantity(text)
-        except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError, ValueError,
-                AttributeError, TypeError) as exc:
+        except Exception as exc:  # pint's parser raises many kinds (a tokenizer error on "(" too)
             raise ValueError(f"cannot read {value!r} as a quantity in {unit}: {exc}") from None
         try:
             return float(q.to(unit if unit != "1" else "dimensionless").magnitude)
