@@ -573,7 +573,9 @@ def _print_study(res, out: Path) -> None:
 def report(out: Annotated[Path, typer.Option("-o", "--out", help="report directory")] = Path("out/report"),
            quick: Annotated[bool, typer.Option("--quick", help="shorten every run (smoke test; numbers not for reading)")] = False,
            only: Annotated[Optional[str], typer.Option("--only", help="experiments or seeds, comma-separated: seed000,seed002_lhs")] = None,
-           serial: Annotated[bool, typer.Option("--serial", help="run the study's samples in this process (default with --quick)")] = False):
+           serial: Annotated[bool, typer.Option("--serial", help="run the study's samples in this process (default with --quick)")] = False,
+           track_model: Annotated[Optional[str], typer.Option(
+               "--track-model", help="run every page's scenarios on this track model, at step auto")] = None):
     """Run the seed papers' experiments and write an HTML report: DIR/index.html and one page per
     experiment with the paper's claim, our number, the verdict, figures and the scenario files."""
     from .report import VERDICTS, build_report, select
@@ -582,7 +584,11 @@ def report(out: Annotated[Path, typer.Option("-o", "--out", help="report directo
     with Progress(TextColumn("report"), BarColumn(), TextColumn("{task.completed}/{task.total} pages"),
                   TextColumn("{task.fields[key]}"), console=console, transient=True) as bar:
         task = bar.add_task("report", total=len(chosen), key="")
-        pages = build_report(out, quick=quick, only=[e.key for e in chosen],
+        if track_model is not None:
+            from .track.registry import track_model as _known
+
+            _known(track_model)            # a SpecError naming the allowed before any page runs
+        pages = build_report(out, quick=quick, only=[e.key for e in chosen], track_model=track_model,
                              scheduler="serial" if serial or quick else None,
                              log=lambda text: bar.console.print(text, soft_wrap=True),
                              on_start=lambda i, n, exp: bar.update(task, completed=i - 1, key=exp.key))

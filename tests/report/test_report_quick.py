@@ -68,3 +68,21 @@ def test_lhs_stand_in_study_resolves(tmp_path):
     assert sand or set(plan.names) == {"terrain.friction"}
     assert (Path(ctx.dir) / ("m113_sand_lhs.yaml" if sand else "m113_sand_lhs_standin.yaml")).is_file()
     assert ctx.page.sources and "parameters" in ctx.page.sources[0][1]     # embedded on the page
+
+
+def test_track_model_switches_every_run_of_a_page_at_step_auto(tmp_path):
+    """grouser report --track-model: each run of a page goes to that track model at step auto (the
+    page's own step was chosen for its own model), its scenario file says so, and the page notes
+    it. The M113 file's step (1 ms) is over the chain's stable step (~0.53 ms): auto takes one
+    inside it."""
+    from grouser.report.core import Context
+    from grouser.report.run import select
+
+    exp = select(["seed001"])[0]
+    ctx = Context(exp, tmp_path, quick=True, track_model="segmented")
+    r = ctx.run("flat", ctx.scenario("m113_flat", duration=0.02))
+    assert r is not None and r.meta["track_model"] == "segmented"
+    assert r.meta["step"] < 0.53e-3                      # the report writes auto's step out (core.AUTO_STEP)
+    text = (tmp_path / exp.key / "flat.yaml").read_text()
+    assert "track_model: segmented" in text and "stability limit" in text
+    assert any("track_model: segmented" in n for n in ctx.page.notes)

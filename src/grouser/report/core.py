@@ -179,10 +179,11 @@ class Context:
     """What an experiment function works with: its page, its folder and the run settings.
 
     quick : shorten every run (tests, smoke runs). scheduler : for studies, None (a dask
-    LocalCluster) or "serial". log : ``log(text)`` for progress lines.
+    LocalCluster) or "serial". log : ``log(text)`` for progress lines. track_model : run every
+    scenario of the page on this track model, at step auto (``grouser report --track-model``).
     """
 
-    def __init__(self, exp: Experiment, root: Path, quick: bool, scheduler=None, log=None):
+    def __init__(self, exp: Experiment, root: Path, quick: bool, scheduler=None, log=None, track_model=None):
         self.exp = exp
         self.root = Path(root)
         self.dir = self.root / exp.key
@@ -190,8 +191,13 @@ class Context:
         self.quick = quick
         self.scheduler = scheduler
         self.log = log or (lambda text: None)
+        self.track_model = track_model
         self.page = Page(key=exp.key, seed=exp.seed, title=exp.title, paper=exp.paper,
                          experiment=exp.experiment)
+        if track_model is not None:
+            self.page.notes.append(f"Every run of this page was switched to track_model: {track_model} at "
+                                   f"step: auto (grouser report --track-model); a comparison the page makes "
+                                   f"between track models then compares {track_model} with itself.")
 
     def pick(self, full, quick):
         """``quick`` in quick mode, else ``full``."""
@@ -229,6 +235,8 @@ class Context:
         import grouser
 
         data = {"name": f"{self.exp.key}_{label}", **{k: v for k, v in data.items() if k != "name"}}
+        if self.track_model is not None:
+            data.update(track_model=self.track_model, step="auto")
         header = (f"grouser report, page {self.exp.key} ({self.exp.title}), run {label!r}.\n"
                   f"Rerun: grouser run {label}.yaml -o out/{label}")
         if data.get("step") == "auto":

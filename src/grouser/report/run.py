@@ -36,11 +36,13 @@ def select(only=None) -> list[Experiment]:
     return chosen
 
 
-def build_report(out, quick: bool = False, only=None, scheduler=None, log=None, on_start=None) -> list[Page]:
+def build_report(out, quick: bool = False, only=None, scheduler=None, log=None, on_start=None,
+                 track_model=None) -> list[Page]:
     """Run the experiments (all, or those ``only`` names) and write ``out/index.html`` with one page
     folder per experiment. ``quick`` shortens every run; ``scheduler`` is for the study (None: a
     dask LocalCluster, "serial": this process); ``log(text)`` receives progress lines (rich
-    markup); ``on_start(i, n, experiment)`` is called as page i of n begins. Returns the pages of this run. An experiment that raises still gets its page, with
+    markup); ``on_start(i, n, experiment)`` is called as page i of n begins; ``track_model`` runs
+    every scenario on that track model at step auto. Returns the pages of this run. An experiment that raises still gets its page, with
     the error."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -51,7 +53,7 @@ def build_report(out, quick: bool = False, only=None, scheduler=None, log=None, 
         if on_start is not None:
             on_start(i, len(chosen), exp)
         log(f"[bold]{exp.key}[/] ({i}/{len(chosen)}): {exp.title}")
-        ctx = Context(exp, out, quick, scheduler=scheduler, log=log)
+        ctx = Context(exp, out, quick, scheduler=scheduler, log=log, track_model=track_model)
         t0 = time.perf_counter()
         try:
             exp.fn(ctx)

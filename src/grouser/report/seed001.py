@@ -10,7 +10,7 @@ import math
 import numpy as np
 
 from .core import Value, below, experiment, within
-from .figures import timeseries
+from .figures import timeseries, wheel_loads
 
 PAPER = 'RobSim, "Real-time model for simulation of tracked vehicles"'
 RISE, RUN, STEPS = 0.17, 0.28, 6          # library scenario robot_stairs
@@ -61,8 +61,7 @@ def stairs_page(ctx):
                "Hull height climbing the stairs, massless track and wheeled model.")
     ctx.figure("pitch", timeseries(pairs, ["chassis.pitch"], "pitch [deg]", "pitch (nose up is negative)", 180 / math.pi),
                "Pitch; the stairs rise at 31.3 deg.")
-    ctx.figure("loads", timeseries(tracked, [f"left.roadwheel{k}.load" for k in range(1, 8)], "load [N]",
-                                   "massless track: road wheel loads, left"),
+    ctx.figure("loads", wheel_loads(tracked, "massless track: road wheel loads"),
                "Road wheel loads on the stair noses: the penetration-area force F = κS (eqs. 1-3).")
     height = RISE * STEPS
     gain = _gain(tracked)
