@@ -21,6 +21,7 @@ import numpy as np
 from ...spec.derived import belt_geometry, belt_points, loop_geometry
 from ...model import layout as L, segmented as LS
 from ...compiler.bodies import Lump
+from .hull import upper_hull
 
 DESIGN_TENSION = 0.1       # of the vehicle's weight (Kim et al.: pre-tension about 10 %)
 BUSHING_STRETCH = 1e-3     # m under the design tension
@@ -343,22 +344,6 @@ def tensioner_push(a, lift):
     return f0 + k * lever * lift
 
 
-def _upper_hull(x, z):
-    """The least concave majorant of the points (x, z), x increasing, at the points' x (points
-    at z = -inf, under no circle, constrain nothing)."""
-    ok = np.isfinite(z)
-    xs, zs = x[ok].tolist(), z[ok].tolist()        # Python floats: a loop over numpy scalars is slow
-    hx, hz = [], []
-    for xi, zi in zip(xs, zs):
-        # Drop the last kept point while it lies on or below the chord to this one.
-        while len(hx) >= 2 and (hx[-1] - hx[-2]) * (zi - hz[-2]) - (hz[-1] - hz[-2]) * (xi - hx[-2]) >= 0.0:
-            hx.pop()
-            hz.pop()
-        hx.append(xi)
-        hz.append(zi)
-    return np.interp(x, hx, hz)
-
-
 def top_run_sag(a, lift, tension, g=9.81, samples=801):
     """How much longer the chain's top run is, m, sagging under its own weight at tension
     ``tension`` onto the circles below it (support rollers, road wheels' tops, the sprocket and
@@ -383,7 +368,7 @@ def top_run_sag(a, lift, tension, g=9.81, samples=801):
     top[-1] = (iz + ir) if sx < ix else (sz + sr)
     bow = a.track.shoe_mass * g / a.track.pitch / (2.0 * tension) * (x - x[0]) ** 2
     length = lambda z: float(np.hypot(np.diff(x), np.diff(z)).sum())
-    return length(_upper_hull(x, top - bow) + bow) - length(_upper_hull(x, top))
+    return length(upper_hull(x, top - bow) + bow) - length(upper_hull(x, top))
 
 
 def static_tension(a, kb, g=9.81, loop_of=None, q0=None):
