@@ -22,28 +22,15 @@ import math
 import numpy as np
 
 from .._jit import njit
-from ..model.layout import LAYOUT_TIME, LAYOUT_V, WS_M3_HULL, WS_V6_FHULL
-from ..sim.drive import profile_value
+from ..model.layout import (DB_DAMP, DB_FORCE, DB_HITCH, DB_ON, DB_RAMP, DB_SPEED, DB_TABLE, DB_TABLE_N, DB_TOW,
+                            LAYOUT_TIME, LAYOUT_V, NDRAWBAR, WB_FORCE, WB_POWER, WS_M3_HULL, WS_V6_FHULL)
+from ..tables import profile_value
 from ..terrain.query import terrain_height_normal
 from .spatial import add_point_force
 
-# Model.drawbar (NDRAWBAR,): the drawbar's row (zeros: no drawbar).
-DB_ON = 0             # DB_FORCE or DB_TOW with a drawbar, 0 without
-DB_HITCH = 1          # 3: hitch point, hull frame
-DB_TABLE = 4          # first row of its force table in Model.tables
-DB_TABLE_N = 5        # rows of that table
-DB_SPEED = 6          # tow: the towing point's speed along the line of pull, m/s
-DB_DAMP = 7           # tow: the coupling's damping, N s/m
-DB_RAMP = 8           # tow: the time over which the towing point's speed ramps up from 0, s
-NDRAWBAR = 9
-DB_FORCE, DB_TOW = 1.0, 2.0
 #: s: the tow coupling's time constant with the vehicle's mass, c = m / TOW_TIME; explicit in the
 #: step, it is stable for steps below 2 TOW_TIME (the massless track's 5 ms on soil is 1/8 of it).
 TOW_TIME = 0.02
-# Workspace.drawbar (KDRAWBAR,): what the step computed, for the recorder.
-WB_FORCE = 0
-WB_POWER = 1
-KDRAWBAR = 2
 
 
 def drawbar_row(drawbar, hull_com, first_table_row: int, total_mass: float) -> tuple[np.ndarray, list]:

@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .layout import WS_LINK_NCOL, WS_M3_NROW, WS_M6_NROW, WS_SIDE_NCOL, WS_V6_NROW, WS_WHEEL_NCOL
+from .layout import KDRAWBAR, NDRAWBAR, WS_LINK_NCOL, WS_M3_NROW, WS_M6_NROW, WS_SIDE_NCOL, WS_V6_NROW, WS_WHEEL_NCOL
 from .massless import WS_NODE_NROW, WS_SAMPLE_NROW
 from .segmented import CHAIN_NCOL, WS_SHOE_NCOL
 from .soil import SOIL_NCOL, SOILCELL_NCOL, SOILGRID_NCOL, SOILWIN_NCOL
@@ -39,7 +39,7 @@ class Model(NamedTuple):
     soil_grid: np.ndarray = np.ones(SOILGRID_NCOL)       # (SOILGRID_NCOL,)
     soil_follow: np.ndarray = np.zeros(3)        # (3,) hull frame, m
     # The drawbar load (chassis/drawbar.py's row; zeros: none).
-    drawbar: np.ndarray = np.zeros(9)            # (NDRAWBAR,)
+    drawbar: np.ndarray = np.zeros(NDRAWBAR)     # (NDRAWBAR,)
 
 
 class Inputs(NamedTuple):
@@ -80,7 +80,7 @@ class Workspace(NamedTuple):
     # scenario's driver and set-point tables hold; columns LIVE_* below. make_workspace gives
     # every workspace its own (a NamedTuple default would be one array shared by all).
     live: np.ndarray = np.full(7, np.nan)
-    drawbar: np.ndarray = np.zeros(2)                     # (KDRAWBAR,) chassis/drawbar.py
+    drawbar: np.ndarray = np.zeros(KDRAWBAR)              # (KDRAWBAR,) chassis/drawbar.py
 
 
 # Columns of Workspace.live. LIVE_KIND overrides the driver kind (sim/drive.py NONE, SPEED,
@@ -100,7 +100,7 @@ def make_workspace(nlink: int, nwheel: int, max_samples: int, nshoe: int = 0, so
                      counter=z(1, np.int64), shoe=z((nshoe, WS_SHOE_NCOL)),
                      soil_window=z(SOILWIN_NCOL, np.int64) if soil_window is None else soil_window,
                      soil_cells=z((1, SOILCELL_NCOL)) if soil_cells is None else soil_cells,
-                     soil_nodes=z((WS_NODE_NROW, max(1, soil_nodes))), live=np.full(NLIVE, np.nan), drawbar=z(2))
+                     soil_nodes=z((WS_NODE_NROW, max(1, soil_nodes))), live=np.full(NLIVE, np.nan), drawbar=z(KDRAWBAR))
 
 
 def no_chain() -> np.ndarray:

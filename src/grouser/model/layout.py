@@ -154,3 +154,19 @@ KIND_RIGID = 0            # massless or wheeled on rigid ground
 KIND_SOIL = 1             # massless on soft soil
 KIND_SEGMENTED = 2        # segmented chain on rigid ground
 KIND_SEGMENTED_SOIL = 3   # segmented chain on soft soil
+
+# Model.drawbar (NDRAWBAR,): the drawbar's row (zeros: no drawbar; chassis/drawbar.py).
+DB_ON = 0             # DB_FORCE or DB_TOW with a drawbar, 0 without
+DB_HITCH = 1          # 3: hitch point, hull frame
+DB_TABLE = 4          # first row of its force table in Model.tables
+DB_TABLE_N = 5        # rows of that table
+DB_SPEED = 6          # tow: the towing point's speed along the line of pull, m/s
+DB_DAMP = 7           # tow: the coupling's damping, N s/m
+DB_RAMP = 8           # tow: the time over which the towing point's speed ramps up from 0, s
+NDRAWBAR = 9
+DB_FORCE, DB_TOW = 1.0, 2.0
+
+# Workspace.drawbar (KDRAWBAR,): what the step computed, for the recorder (chassis/drawbar.py).
+WB_FORCE = 0
+WB_POWER = 1
+KDRAWBAR = 2

@@ -23,7 +23,8 @@ from ..model.segmented import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_NSP
 from ..model.layout import (KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_WHEEL_SINK, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION)
 from ..model.segmented import WS_SHOE_SINK
 from ..chassis.suspension import link_wheel, tensioner_force
-from ..chassis.drawbar import WB_FORCE, WB_POWER, ground_heading
+from ..chassis.drawbar import ground_heading
+from ..model.layout import WB_FORCE, WB_POWER
 
 SLIP_MIN_SPEED = 0.1   # m/s of track speed below which slip is reported as 0 (0/0 at rest)
 

@@ -275,10 +275,8 @@ def massless_soil_forces(model, terrain, ws, x, dt):
                     continue
                 # Janosi-Hanamoto (eq. 4.3) over the node's area, opposing the displacement, with
                 # Mohr-Coulomb's strength on the stress normal to the run: the normal force fn over
-                # the run's own area (the horizontal cell area over the normal's vertical part).
-                # (The vertical force over the horizontal area, fv tan(phi), scaled the strength
-                # with cos^2 of a slope, not cos: the massless M113 could not climb 25 deg of dry
-                # sand, where Wong's uniform-load form climbs 28 deg.)
+                # the run's own area (the horizontal cell area over the normal's vertical part), so
+                # on a slope the strength scales with cos(slope) as in Wong's uniform-load form.
                 a_run = nd[WS_NODE_A, k] / max(nwz, MIN_NORMAL_Z)
                 tau_a = mu_scale * (c_soil * a_run + fn * tan_phi) * -math.expm1(-jm / k_shear)
                 f_long = -tau_a * j_long / jm
