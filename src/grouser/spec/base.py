@@ -87,12 +87,16 @@ Coordinate = bounded(Length, -MAX_VEHICLE_EXTENT, MAX_VEHICLE_EXTENT)
 WorldLength = bounded(Length, -MAX_WORLD, MAX_WORLD)
 #: A friction coefficient: rubber on dry concrete is ~1, the bound leaves room for grousers in soil.
 Friction = bounded(Dimensionless, 0, 5)
+#: The bounds of a PlanePoint or Vector3 and of an Inertia3, for the descriptions of fields of
+#: those types: a field's own description replaces its type's, so it states them itself.
+WITHIN_VEHICLE = f"bounds: each coordinate within {MAX_VEHICLE_EXTENT:g} m of the hull reference"
+INERTIA_BOUNDS = f"bounds: each >= 0 and <= {MAX_INERTIA:g}"
 #: A point in a track's plane, hull frame: (x forward, z up), metres.
 PlanePoint = Annotated[tuple[Coordinate, Coordinate], Field(
-    description=f"(x, z) in the hull frame, m; bounds: within {MAX_VEHICLE_EXTENT:g} m of the hull reference")]
+    description=f"(x, z) in the hull frame, m; {WITHIN_VEHICLE}")]
 Vector3 = Annotated[tuple[Coordinate, Coordinate, Coordinate], Field(
-    description=f"(x, y, z), m; bounds: within {MAX_VEHICLE_EXTENT:g} m of the hull reference")]
+    description=f"(x, y, z), m; {WITHIN_VEHICLE}")]
 _Moment = bounded(float, 0, MAX_INERTIA)
 #: Principal moments (Ixx, Iyy, Izz) in kg m^2, about the body's centre of mass, hull axes.
 Inertia3 = Annotated[tuple[_Moment, _Moment, _Moment], Field(
-    description=f"(Ixx, Iyy, Izz), kg m^2; bounds: each >= 0 and <= {MAX_INERTIA:g}")]
+    description=f"(Ixx, Iyy, Izz), kg m^2; {INERTIA_BOUNDS}")]

@@ -13,8 +13,8 @@ from typing import Annotated, Literal, Union
 
 from pydantic import Field, field_validator, model_validator
 
-from .base import (At, MAX_PART_SIZE, Friction, Inertia3, NonNegativeLength, NonNegativeMass, PlanePoint,
-                   PositiveLength, PositiveMass, Spec, Vector3, bounded)
+from .base import (At, INERTIA_BOUNDS, MAX_PART_SIZE, WITHIN_VEHICLE, Friction, Inertia3, NonNegativeLength,
+                   NonNegativeMass, PlanePoint, PositiveLength, PositiveMass, Spec, Vector3, bounded)
 from .units import (Damping, Force, Length, Pressure, RotDamping, RotStiffness,
                     Stiffness, Torque)
 
@@ -54,33 +54,58 @@ def _ordered(v, what):
 
 
 class Hull(Spec):
-    mass: PositiveMass
-    cg: Vector3 = Field(description="centre of gravity in the hull frame, m")
-    inertia: Inertia3 = Field(description="principal moments about the cg, kg m^2")
+    mass: PositiveMass = Field(
+        description="sprung mass: the hull with everything it carries (engine, crew, payload), without the "
+                    "sprockets, idlers, wheels, arms and track listed below, which add their own, kg")
+    cg: Vector3 = Field(description=f"centre of gravity of the hull mass, (x, y, z) in the hull frame, m; "
+                                    f"{WITHIN_VEHICLE}")
+    inertia: Inertia3 = Field(
+        description=f"principal moments of inertia (Ixx roll, Iyy pitch, Izz yaw) of the hull mass about its "
+                    f"cg, hull axes, kg m^2; {INERTIA_BOUNDS}")
 
 
 class Sprocket(Spec):
-    position: PlanePoint
-    radius: PositiveLength = Field(description="pitch (tip) radius the track wraps on, m")
-    teeth: Annotated[int, Field(ge=3, le=MAX_TEETH)] = 10
-    mass: PositiveMass
-    inertia: Inertia3
+    position: PlanePoint = Field(
+        description=f"axle centre, (x, z) in the track plane (hull frame), m; {WITHIN_VEHICLE}")
+    radius: PositiveLength = Field(
+        description="radius of the circle the track wraps round the sprocket (the pin circle on the library "
+                    "vehicles), m: the belt's geometry and the massless ground contact use it; the track's "
+                    "speed is pitch x teeth / (2 pi) per rad/s, which must lie within a factor "
+                    f"{TRACK_RADIUS_FACTOR} of it")
+    teeth: Annotated[int, Field(ge=3, le=MAX_TEETH)] = Field(
+        10, description="number of teeth: the track advances one pitch per tooth, and the segmented chain's "
+                        "pins seat between them; default 10 (the M113's)")
+    mass: PositiveMass = Field(description="sprocket mass, kg")
+    inertia: Inertia3 = Field(
+        description=f"principal moments of inertia about the sprocket's centre, hull axes, kg m^2; Iyy, about "
+                    f"the axle, adds to the drive's inertia; {INERTIA_BOUNDS}")
 
 
 class TorsionArm(Spec):
     """Trailing arm on a torsion bar (rotational spring-damper about the pivot's y axis)."""
 
-    type: Literal["torsion_arm"] = "torsion_arm"
-    pivot: PlanePoint = Field(description="arm's hull pivot, (x, z) in the track plane, m")
-    stiffness: RotStiff
-    damping: RotDamp = 0.0
+    type: Literal["torsion_arm"] = Field(
+        "torsion_arm", description="selects a trailing (or leading) arm on a torsion bar")
+    pivot: PlanePoint = Field(
+        description=f"the arm's pivot on the hull, (x, z) in the track plane, m; the arm runs from it to the "
+                    f"wheel centre, a pivot ahead of the wheel making a trailing arm; {WITHIN_VEHICLE}")
+    stiffness: RotStiff = Field(description="torsion-bar rate about the pivot, N m/rad")
+    damping: RotDamp = Field(
+        0.0, description="rotary damping about the pivot (the shock absorber referred to the arm), N m s/rad; "
+                         "default 0: undamped but for the bump stops")
     preload: bounded(Torque, -MAX_FORCE, MAX_FORCE) = Field(
-        0.0, description="torque at the design angle pushing the wheel down, N m")
-    mass: PositiveMass = Field(description="arm mass, kg")
-    inertia: Inertia3 = (0.0, 0.0, 0.0)
+        0.0, description="torque at the design angle pushing the wheel down, N m; the static load then turns "
+                         "the arm until preload + stiffness x lift balances it; default 0: the bar is unloaded "
+                         "at the design position")
+    mass: PositiveMass = Field(description="arm mass, kg, at the middle of the arm (the wheel's own is "
+                                           "roadwheels[].mass)")
+    inertia: Inertia3 = Field(
+        (0.0, 0.0, 0.0), description=f"the arm's principal moments of inertia about its own centre, kg m^2; "
+                                     f"default 0: a point mass at mid-arm; {INERTIA_BOUNDS}")
     travel: tuple[ArmAngle, ArmAngle] = Field(
-        (-0.6, 0.6), description="arm angle limits (rad, + lifts the wheel) where the bump stops act; "
-                                 "bounds: lower < 0 < upper, within a half turn")
+        (-0.6, 0.6), description="arm angle limits (lower, upper) from the design angle, rad, + lifting the "
+                                 "wheel, beyond which the bump and rebound stops act; default (-0.6, 0.6), about "
+                                 "34 deg either way; bounds: lower < 0 < upper, within a half turn")
 
     @field_validator("travel")
     @classmethod
@@ -91,15 +116,20 @@ class TorsionArm(Spec):
 class LinearSpring(Spec):
     """Road wheel on a vertical slide with spring and damper (seed 000 model II)."""
 
-    type: Literal["linear"] = "linear"
-    stiffness: Stiff
-    damping: Damp = 0.0
+    type: Literal["linear"] = Field(
+        "linear", description="selects a vertical slide with a linear spring and damper (Kim et al., model II)")
+    stiffness: Stiff = Field(description="spring rate along the slide, N/m")
+    damping: Damp = Field(0.0, description="viscous damping along the slide, N s/m; default 0: undamped but "
+                                           "for the bump stops")
     preload: bounded(Force, -MAX_FORCE, MAX_FORCE) = Field(
-        0.0, description="force at the design position pushing the wheel down, N")
-    mass: NonNegativeMass = Field(0.0, description="unsprung mass beside the wheel, kg")
+        0.0, description="force at the design position pushing the wheel down, N; default 0: the spring is "
+                         "relaxed at the design position")
+    mass: NonNegativeMass = Field(0.0, description="unsprung mass moving with the wheel besides its own (hub, "
+                                                   "slide), kg; default 0")
     travel: tuple[SlideTravel, SlideTravel] = Field(
-        (-0.15, 0.15), description="wheel travel limits (m, + up) where the bump stops act; "
-                                   "bounds: lower < 0 < upper")
+        (-0.15, 0.15), description=f"wheel travel limits (lower, upper) from the design position, m, + up, "
+                                   f"beyond which the bump and rebound stops act; default +-0.15 m; bounds: "
+                                   f"lower < 0 < upper, each within {MAX_PART_SIZE:g} m")
 
     @field_validator("travel")
     @classmethod
@@ -110,33 +140,55 @@ class LinearSpring(Spec):
 class Rigid(Spec):
     """Wheel fixed to the hull (stiff rail of a small robot, seed 001 Fig. 10)."""
 
-    type: Literal["rigid"] = "rigid"
+    type: Literal["rigid"] = Field("rigid", description="selects a wheel fixed to the hull, no suspension")
 
 
 Suspension = Annotated[Union[TorsionArm, LinearSpring, Rigid], Field(discriminator="type")]
 
 
 class RoadWheel(Spec):
-    position: PlanePoint = Field(description="wheel centre in the design position, (x, z), m")
-    radius: PositiveLength
-    width: PositiveLength = 0.2
-    mass: PositiveMass
-    inertia: Inertia3
-    suspension: Suspension
+    position: PlanePoint = Field(
+        description=f"wheel centre in the design position, (x, z) in the track plane (hull frame), m; the "
+                    f"build settles the vehicle from there to its static ride height; {WITHIN_VEHICLE}")
+    radius: PositiveLength = Field(description="radius of the rim the track (or, wheeled, the ground) runs on, m")
+    width: PositiveLength = Field(0.2, description="wheel width across the track, m; drawn in pictures and the "
+                                                   "console, no force depends on it; default 0.2 m")
+    mass: PositiveMass = Field(description="road wheel mass (both halves of a twin wheel), kg")
+    inertia: Inertia3 = Field(
+        description=f"principal moments of inertia about the wheel centre, hull axes, kg m^2; Iyy, the spin, "
+                    f"adds to the drive's inertia at the track's speed; {INERTIA_BOUNDS}")
+    suspension: Suspension = Field(
+        description="how the wheel hangs from the hull, chosen by its type: torsion_arm, linear (a slide) "
+                    "or rigid")
 
 
 class SpringTensioner(Spec):
-    type: Literal["spring"] = "spring"
-    stiffness: Stiff
-    preload: bounded(Force, 0, MAX_FORCE)
-    damping: Damp = 0.0
-    free_length: NonNegativeLength | None = None
+    """A spring (and damper) pushing the idler out against the track: preload at the design
+    position, plus stiffness times how far the track pushes the idler in."""
+
+    type: Literal["spring"] = Field("spring", description="selects a spring tension adjuster")
+    stiffness: Stiff = Field(description="spring rate along the push at the idler, N/m (on an arm mount, "
+                                         "along the arm's tangent at the idler)")
+    preload: bounded(Force, 0, MAX_FORCE) = Field(
+        description="force the spring pushes the idler with at the design position, N; with the track's "
+                    "pull it sets the static track tension")
+    damping: Damp = Field(0.0, description="viscous damping of the idler's motion along the push, N s/m; "
+                                           "default 0: undamped")
+    free_length: NonNegativeLength | None = Field(
+        None, description=f"the spring's free length, m, kept for the record: no part of grouser reads it "
+                          f"(the force at the design position is preload); bounds: >= 0 and <= "
+                          f"{MAX_PART_SIZE:g} (m)")
 
 
 class ConstantForceTensioner(Spec):
-    type: Literal["constant_force"] = "constant_force"
-    force: bounded(Force, 0, MAX_FORCE)
-    damping: Damp = 0.0
+    """A tension adjuster that pushes the idler with the same force wherever it is in its travel."""
+
+    type: Literal["constant_force"] = Field("constant_force", description="selects a constant-force adjuster")
+    force: bounded(Force, 0, MAX_FORCE) = Field(
+        description="push on the idler, N, the same over the whole travel (an ideal gas strut or a "
+                    "pressure-held cylinder)")
+    damping: Damp = Field(0.0, description="viscous damping of the idler's motion along the push, N s/m; "
+                                           "default 0: undamped")
 
 
 class HydraulicTensioner(Spec):
@@ -144,12 +196,15 @@ class HydraulicTensioner(Spec):
     (a constant, or a table of (time s, force N) held beyond its ends), the oil column a stiff spring
     about the set position, and a damping orifice. A tension controller drives ``set_point``."""
 
-    type: Literal["hydraulic"] = "hydraulic"
+    type: Literal["hydraulic"] = Field("hydraulic", description="selects a hydraulic tension adjuster "
+                                                                 "(Kim et al., Fig. 6)")
     set_point: Union[bounded(Force, 0, MAX_FORCE), list[tuple[bounded(float, 0, 1e6), bounded(float, 0, MAX_FORCE)]]] = Field(
-        description=f"force the adjuster pushes with, N; or [[t, F], ...] in s and N; bounds: "
-                    f"0 <= F <= {MAX_FORCE:g}, 0 <= t <= 1e6")
-    stiffness: Stiff = Field(0.0, description="oil-column stiffness about the design position, N/m")
-    damping: Damp = 0.0
+        description=f"force the adjuster pushes the idler with, N; or a table [[t, F], ...] in s and N, "
+                    f"times increasing, linear between rows and held beyond the ends; a live input "
+                    f"(<side>.tensioner.setpoint) overrides it; bounds: 0 <= F <= {MAX_FORCE:g}, 0 <= t <= 1e6")
+    stiffness: Stiff = Field(0.0, description="oil-column stiffness about the design position, N/m; default 0: "
+                                              "the cylinder holds the set-point force wherever the idler is")
+    damping: Damp = Field(0.0, description="damping of the orifice, along the push, N s/m; default 0: undamped")
 
     @field_validator("set_point")
     @classmethod
@@ -172,13 +227,17 @@ Tensioner = Annotated[Union[SpringTensioner, ConstantForceTensioner, HydraulicTe
 class SliderMount(Spec):
     """Idler on a carrier sliding along ``direction`` (in the track plane), pushed by the tensioner."""
 
-    type: Literal["slider"] = "slider"
+    type: Literal["slider"] = Field("slider", description="selects an idler on a sliding carrier")
     direction: tuple[bounded(float, -1e3, 1e3), bounded(float, -1e3, 1e3)] = Field(
-        (-1.0, 0.0), description="(x, z) direction the tensioner pushes (any length but zero)")
-    carrier_mass: NonNegativeMass = 0.0
+        (-1.0, 0.0), description="(x, z) direction in the track plane in which the tensioner pushes the idler "
+                                 "(any length but zero: only its direction counts); default (-1, 0): straight "
+                                 "back, for a rear idler; bounds: each component within +-1000, not both 0")
+    carrier_mass: NonNegativeMass = Field(0.0, description="mass of the sliding carrier besides the idler, kg; "
+                                                           "default 0")
     travel: tuple[SlideTravel, SlideTravel] = Field(
-        (-0.1, 0.1), description="carrier travel along direction, m; bounds: lower < 0 < upper (the "
-                                 "design position inside it)")
+        (-0.1, 0.1), description=f"carrier travel (lower, upper) from the design position along direction, "
+                                 f"+ in the push direction, m; stops act beyond it; bounds: lower < 0 < upper "
+                                 f"(the design position inside it), each within {MAX_PART_SIZE:g} m")
 
     @field_validator("direction")
     @classmethod
@@ -196,12 +255,18 @@ class SliderMount(Spec):
 class ArmMount(Spec):
     """Idler on a pivot arm; the tensioner acts as a force at the wheel along the arm's tangent."""
 
-    type: Literal["arm"] = "arm"
-    pivot: PlanePoint
-    mass: NonNegativeMass = 0.0
-    inertia: Inertia3 = (0.0, 0.0, 0.0)
+    type: Literal["arm"] = Field("arm", description="selects an idler on a pivoting arm")
+    pivot: PlanePoint = Field(
+        description=f"the idler arm's pivot on the hull, (x, z) in the track plane, m; the arm runs from it to "
+                    f"the idler centre; {WITHIN_VEHICLE}")
+    mass: NonNegativeMass = Field(0.0, description="arm mass, kg, at the middle of the arm; default 0")
+    inertia: Inertia3 = Field(
+        (0.0, 0.0, 0.0), description=f"the arm's principal moments of inertia about its own centre, kg m^2; "
+                                     f"default 0: a point mass; {INERTIA_BOUNDS}")
     travel: tuple[ArmAngle, ArmAngle] = Field(
-        (-0.3, 0.3), description="arm angle limits, rad; bounds: lower < 0 < upper, within a half turn")
+        (-0.3, 0.3), description="arm angle limits (lower, upper) from the design angle, rad, + turning the "
+                                 "idler the way the tensioner pushes; stops act beyond them; bounds: lower < 0 "
+                                 "< upper, within a half turn")
 
     @field_validator("travel")
     @classmethod
@@ -213,44 +278,66 @@ IdlerMount = Annotated[Union[SliderMount, ArmMount], Field(discriminator="type")
 
 
 class Idler(Spec):
-    position: PlanePoint
-    radius: PositiveLength
-    width: PositiveLength = 0.2
-    mass: PositiveMass
-    inertia: Inertia3
-    mount: IdlerMount = SliderMount()
-    tensioner: Tensioner
+    position: PlanePoint = Field(
+        description=f"idler centre in the design position, (x, z) in the track plane (hull frame), m; the "
+                    f"massless and wheeled models hold it there; {WITHIN_VEHICLE}")
+    radius: PositiveLength = Field(description="radius of the rim the track wraps, m")
+    width: PositiveLength = Field(0.2, description="idler width across the track, m; drawn in pictures and the "
+                                                   "console, no force depends on it; default 0.2 m")
+    mass: PositiveMass = Field(description="idler wheel mass, kg (its carrier or arm adds the mount's)")
+    inertia: Inertia3 = Field(
+        description=f"principal moments of inertia about the idler centre, hull axes, kg m^2; Iyy, the spin, "
+                    f"adds to the drive's inertia; {INERTIA_BOUNDS}")
+    mount: IdlerMount = Field(
+        SliderMount(), description="how the idler is carried, chosen by its type: slider (default: a carrier "
+                                   "pushed straight back) or arm")
+    tensioner: Tensioner = Field(
+        description="the tension adjuster pushing the idler out against the track, chosen by its type: "
+                    "spring, constant_force or hydraulic; it moves the idler in the segmented model and sets "
+                    "the massless model's default pre-tension")
 
 
 class SupportRoller(Spec):
-    position: PlanePoint
-    radius: PositiveLength
-    mass: NonNegativeMass = 0.0
+    position: PlanePoint = Field(
+        description=f"roller centre, (x, z) in the track plane (hull frame), m, fixed to the hull; "
+                    f"{WITHIN_VEHICLE}")
+    radius: PositiveLength = Field(description="radius the top run of the track rests on, m")
+    mass: NonNegativeMass = Field(0.0, description="roller mass, kg, carried by the hull; default 0")
 
 
 class MasslessContact(Spec):
     """Parameters of the massless track-terrain force law (RobSim, eqs. 1-3)."""
 
     stiffness: bounded(Pressure, gt=0, hi=1e12) = Field(
-        description="kappa in F = kappa*S (S the penetration area), Pa, for the whole track")
+        description="kappa in F = kappa*S (S the area by which a wheel's circle penetrates the ground in its "
+                    "track plane, RobSim eq. 1), Pa, for the whole track (split among its planes); the "
+                    "library's 1e7 Pa sinks an M113 wheel about 1 cm under its static load")
     damping: bounded(float, 0, 1e4) = Field(
-        0.5, description="Hunt-Crossley damping, s/m: F = kappa*S*(1 + damping*penetration rate)")
+        0.5, description="Hunt-Crossley damping, s/m: F = kappa*S*(1 + damping*penetration rate); default 0.5 s/m")
     planes: Annotated[int, Field(ge=1, le=8)] = Field(
-        2, description="track planes per track (1: centre; 2: inner and outer edge, RobSim Fig. 11)")
-    friction: Friction = Field(0.8, description="track-ground friction coefficient")
+        2, description="track planes per track, spread evenly across its width (1: the centre; 2, the default: "
+                       "inner and outer edge, RobSim Fig. 11); the wheeled model always uses "
+                       "1")
+    friction: Friction = Field(0.8, description="track-ground friction coefficient of the massless and wheeled "
+                                                "models on rigid ground, unless terrain.friction is set; default "
+                                                "0.8 (rubber or steel on dry ground)")
     stiction_displacement: bounded(Length, gt=0, hi=1.0) = Field(
-        0.01, description="tangential displacement at which the friction anchor slides, m")
+        0.01, description="tangential displacement at which the friction anchor under a wheel slides (the "
+                          "regularised static friction), m; default 1 cm")
     rolling_resistance: bounded(float, 0, 1) = Field(
-        0.03, description="internal track resistance as a fraction of the load carried (sprocket torque)")
+        0.03, description="internal track resistance as a fraction of the normal load the track carries, "
+                          "acting as a torque against the sprocket at the track's radius (massless and wheeled "
+                          "models; the chain's losses are its own); default 0.03")
     pretension: bounded(float, 0, MAX_FORCE) | None = Field(
-        None, description="static track tension, N, whose pull T (d_out - d_in) on each wheel the belt "
-                          "wraps loads the running gear, on the design belt. Left out: the tension the "
-                          "segmented chain settles at parked with the same tensioner, chain and suspensions "
-                          "(closed form, docs/tension.md), pulling on that static geometry; 0: none "
-                          "(RobSim's track)")
+        None, description=f"static track tension, N, whose pull T (d_out - d_in) on each wheel the belt "
+                          f"wraps loads the running gear, on the design belt. Left out: the tension the "
+                          f"segmented chain settles at parked with the same tensioner, chain and suspensions "
+                          f"(closed form, docs/tension.md), pulling on that static geometry; 0: none "
+                          f"(RobSim's track); the wheeled model has none; bounds: >= 0 and <= {MAX_FORCE:g} (N)")
     sample_spacing: bounded(Length, 1e-4, 1.0) | None = Field(
-        None, description="terrain sampling along a track plane, m; default half the shoe pitch, "
-                          "at most half the smallest wheel radius; bounds: >= 1e-4 and <= 1 m")
+        None, description="spacing of the terrain samples along a track plane, m (the massless model looks "
+                          "for irregularities between the wheels at these points); default half the shoe "
+                          "pitch, at most half the smallest wheel radius; bounds: >= 1e-4 and <= 1 m")
 
 
 _Coef = bounded(float, 0, MAX_STIFFNESS)
@@ -265,66 +352,122 @@ class SegmentedTrack(Spec):
     load) and reported by ``grouser show``."""
 
     connection: Literal["bushing", "pin"] = Field(
-        "bushing", description="bushing: compliant in every direction (Madsen et al. 2010, eq. 5.3); "
-                               "pin: free rotation about the pin axis, optional friction")
-    bushing_stiffness: Triple | None = Field(None, description="translational (x, y, z) N/m, shoe frame")
-    bushing_damping: Triple | None = Field(None, description="translational (x, y, z) N s/m")
+        "bushing", description="how neighbouring shoes are joined: bushing (default), compliant in every "
+                               "direction (Madsen et al. 2010, eq. 5.3); pin, free rotation about the pin "
+                               "axis with optional pin_friction")
+    bushing_stiffness: Triple | None = Field(
+        None, description=f"translational stiffness (x, y, z) of the bushing between two shoes, shoe frame, N/m "
+                          f"(Madsen et al. 2010, eq. 5.3; the farming vehicle paper, Table 1, for a rubber "
+                          f"track); default: derived, each a stretch of 1 mm under a design tension of 10 % of "
+                          f"the vehicle's weight; bounds: each >= 0 and <= {MAX_STIFFNESS:g}")
+    bushing_damping: Triple | None = Field(
+        None, description=f"translational damping (x, y, z) of the bushing, shoe frame, N s/m; default: 0.1 of "
+                          f"critical for a shoe's mass on each stiffness; bounds: each >= 0 and <= "
+                          f"{MAX_STIFFNESS:g}")
     rotational_stiffness: Triple | None = Field(
-        None, description="about (x, y, z) N m/rad; y is the pin axis (a rubber band's bending stiffness)")
-    rotational_damping: Triple | None = Field(None, description="about (x, y, z) N m s/rad")
+        None, description=f"rotational stiffness of the bushing about (x, y, z), shoe frame, N m/rad; y is the "
+                          f"pin axis (a rubber band's bending stiffness). Default: twist and yaw (x, z) as the "
+                          f"lateral bushing stiffness at a quarter of the track width, about the pin the design "
+                          f"tension times the pitch (0 for a pin); bounds: each >= 0 and <= {MAX_STIFFNESS:g}")
+    rotational_damping: Triple | None = Field(
+        None, description=f"rotational damping of the bushing about (x, y, z), shoe frame, N m s/rad; default: "
+                          f"0.1 of critical for the shoe's inertia on each stiffness; bounds: each >= 0 and <= "
+                          f"{MAX_STIFFNESS:g}")
     zero_torque_angle: ArmAngle = Field(
-        0.0, description="relative rotation about the pin axis at which the bushing carries no torque, rad")
-    pin_friction: bounded(Torque, 0, MAX_FORCE) = Field(0.0, description="Coulomb torque of a pin, N m")
+        0.0, description="relative rotation of two shoes about the pin axis at which the bushing carries no "
+                         "torque, rad; default 0: shoes in line (a flat band is relaxed)")
+    pin_friction: bounded(Torque, 0, MAX_FORCE) = Field(
+        0.0, description="Coulomb friction torque of a pin joint (connection: pin), N m; default 0: frictionless")
     contact_stiffness: bounded(Stiffness, gt=0, hi=MAX_STIFFNESS) | None = Field(
-        None, description="shoe against road wheels, idler, rollers and sprocket teeth, N/m")
+        None, description=f"penalty stiffness of a shoe against the road wheels, idler, rollers and sprocket "
+                          f"teeth, N/m (Madsen et al. 2010, eq. 5.1); default: derived, a road wheel sinking "
+                          f"2 mm into two shoes at twice its static load; bounds: > 0 and <= {MAX_STIFFNESS:g} (N/m)")
     contact_damping: Damp | None = Field(
-        None, description="largest damping of those contacts, N s/m (Madsen et al. 2010, eq. 5.1)")
+        None, description=f"largest damping of those contacts, reached at full_damping_depth, N s/m (Madsen et "
+                          f"al. 2010, eq. 5.1); default: 0.2 of critical for a shoe's mass on contact_stiffness; "
+                          f"bounds: >= 0 and <= {MAX_DAMPING:g} (N s/m)")
     ground_stiffness: bounded(Stiffness, gt=0, hi=MAX_STIFFNESS) | None = Field(
-        None, description="shoe against rigid ground, N/m for the whole shoe")
-    ground_damping: Damp | None = None
+        None, description=f"penalty stiffness of a shoe against rigid ground, N/m for the whole shoe (shared by "
+                          f"its ground_points); default: derived, 1 mm of penetration under twice a road wheel's "
+                          f"static load on two shoes; bounds: > 0 and <= {MAX_STIFFNESS:g} (N/m)")
+    ground_damping: Damp | None = Field(
+        None, description=f"largest damping of a shoe's ground contact, N s/m for the whole shoe; default: 0.2 "
+                          f"of critical for a shoe's mass on ground_stiffness; bounds: >= 0 and <= "
+                          f"{MAX_DAMPING:g} (N s/m)")
     full_damping_depth: bounded(Length, gt=0, hi=1.0) = Field(
-        2e-4, description="penetration at which the contact damping is fully on, m (eq. 5.1 d_max); "
-                          "well inside the derived contacts' static 0.5 mm, so that a loaded contact "
-                          "is fully damped")
-    friction: Friction = Field(0.8, description="shoe-ground friction coefficient")
+        2e-4, description="penetration at which the contact damping is fully on, m (Madsen et al. 2010, "
+                          "eq. 5.1 d_max); default 0.2 mm, well inside the derived contacts' static 0.5 mm, "
+                          "so that a loaded contact is fully damped")
+    friction: Friction = Field(0.8, description="shoe-ground friction coefficient of the segmented model on "
+                                                "rigid ground, unless terrain.friction is set; default 0.8")
     stiction_displacement: bounded(Length, gt=0, hi=1.0) = Field(
         0.001, description="tangential displacement at which a shoe's ground contact slides under "
-                           "its average share of the weight, m (a rubber pad's shear; each lift-off "
-                           "lets the pad spring back, so the track creeps by about this much a cycle)")
-    grouser_height: NonNegativeLength = Field(0.0, description="grouser below the shoe plate, m")
+                           "its average share of the weight, m; default 1 mm (a rubber pad's shear; each "
+                           "lift-off lets the pad spring back, so the track creeps by about this much a cycle)")
+    grouser_height: NonNegativeLength = Field(
+        0.0, description="height of the grousers below the shoe plate, m: the ground contact points sit at "
+                         "their tips; default 0: a flat shoe")
     ground_points: tuple[Annotated[int, Field(ge=1, le=4)], Annotated[int, Field(ge=1, le=4)]] = Field(
-        (2, 2), description="ground contact points per shoe, along and across the shoe")
+        (2, 2), description="ground contact points per shoe, (along, across) the shoe, evenly spread (one "
+                            "across in planar runs); default (2, 2): four points, two along and two across; bounds: each >= 1 "
+                            "and <= 4")
     guide: Literal["tooth", "horns"] = Field(
-        "tooth", description="centre guide tooth (wheels run either side) or guide horns at the edges")
-    guide_clearance: NonNegativeLength = Field(0.01, description="lateral play of a wheel on the guide, m")
+        "tooth", description="tooth (default): a centre guide tooth, the wheels running either side of it; "
+                             "horns: guide horns at the shoe's edges")
+    guide_clearance: NonNegativeLength = Field(
+        0.01, description="lateral play of a wheel on the guide before it meets it, m; default 1 cm")
     guide_height: PositiveLength | None = Field(
-        None, description="how far the guide stands above the inner face: a wheel lifted less than "
-                          "this off a shoe is still held sideways, m (default 0.4 pitch)")
-    pin_radius: PositiveLength | None = Field(None, description="radius the sprocket teeth meet, m")
+        None, description=f"how far the guide stands above the inner face: a wheel lifted less than "
+                          f"this off a shoe is still held sideways, m; default 0.4 of the pitch; bounds: > 0 and "
+                          f"<= {MAX_PART_SIZE:g} (m)")
+    pin_radius: PositiveLength | None = Field(
+        None, description=f"radius of the shoe's pin where the sprocket teeth meet it, m; default 0.15 of the "
+                          f"pitch; bounds: > 0 and <= {MAX_PART_SIZE:g} (m)")
     tooth_clearance: NonNegativeLength = Field(
-        0.008, description="backlash between a seated pin and each tooth flank, m")
+        0.008, description="backlash between a seated pin and each tooth flank, m; default 8 mm")
 
 
 class Track(Spec):
-    width: PositiveLength
-    thickness: PositiveLength = Field(description="shoe height, m")
-    pitch: PositiveLength
-    shoes: Annotated[int, Field(ge=3, le=MAX_SHOES)]
-    shoe_mass: PositiveMass
-    shoe_inertia: Inertia3 = (0.0, 0.0, 0.0)
-    massless: MasslessContact
-    segmented: SegmentedTrack = SegmentedTrack()
+    width: PositiveLength = Field(
+        description="shoe width across the track, m: Bekker's plate width b on soft soil, the span of the "
+                    "massless track planes and of a shoe's ground points")
+    thickness: PositiveLength = Field(
+        description="shoe height from the inner face the wheels run on to the ground face (grousers "
+                    "excluded), m")
+    pitch: PositiveLength = Field(
+        description="pin-to-pin length of one shoe, m; with sprocket.teeth it sets the track's speed, "
+                    "pitch x teeth / (2 pi) per rad/s of the sprocket")
+    shoes: Annotated[int, Field(ge=3, le=MAX_SHOES)] = Field(
+        description=f"number of shoes in the loop; shoes x pitch must match the belt round the wheels within a "
+                    f"factor {MAX_STRETCH} (the M113 has 63)")
+    shoe_mass: PositiveMass = Field(
+        description="mass of one shoe with its pins and pads, kg; the massless and wheeled models add the "
+                    "whole track's to the hull and to the drive's inertia")
+    shoe_inertia: Inertia3 = Field(
+        (0.0, 0.0, 0.0), description=f"one shoe's principal moments of inertia about its centre, shoe frame "
+                                     f"(x along the chain, y the pin axis), kg m^2; default 0: those of a "
+                                     f"uniform plate of pitch x width x thickness; {INERTIA_BOUNDS}")
+    massless: MasslessContact = Field(
+        description="parameters of the massless track model (RobSim), which the wheeled model also reads")
+    segmented: SegmentedTrack = Field(
+        SegmentedTrack(), description="parameters of the segmented track (every shoe a body); each one left "
+                                      "out is derived from the vehicle's loads")
 
 
 class TrackAssembly(Spec):
     """One side: a track plane and everything that runs in it."""
 
-    y: Length = Field(description="lateral position of the track centre plane, m (left +)")
-    sprocket: Sprocket
-    idler: Idler
-    roadwheels: Annotated[list[RoadWheel], Field(min_length=1)]
-    support_rollers: list[SupportRoller] = []
-    track: Track
+    y: Length = Field(description="lateral position of the track's centre plane in the hull frame, m "
+                                  "(+ to the left); left.y must be greater than right.y")
+    sprocket: Sprocket = Field(description="the drive sprocket of this side")
+    idler: Idler = Field(description="the idler of this side, with its mount and tension adjuster")
+    roadwheels: Annotated[list[RoadWheel], Field(min_length=1)] = Field(
+        description="the road wheels with their suspensions, listed front to back (road wheel 1, the front "
+                    "one, first; x decreasing); at least one")
+    support_rollers: list[SupportRoller] = Field(
+        [], description="rollers under the top run of the track, in any order; the segmented chain rests on "
+                        "them, the other models carry their mass in the hull; default none")
+    track: Track = Field(description="the track of this side: its shoes and the parameters of each track model")
 
     @field_validator("roadwheels")
     @classmethod
@@ -374,8 +517,9 @@ def _check_geometry(side: str, a: TrackAssembly) -> None:
 
 
 class Tracks(Spec):
-    left: TrackAssembly
-    right: TrackAssembly
+    left: TrackAssembly = Field(description="the left running gear and track (y > 0)")
+    right: TrackAssembly = Field(
+        description="the right running gear and track (y < 0); `mirror` copies left with y negated")
 
     @model_validator(mode="before")
     @classmethod
@@ -401,8 +545,11 @@ class Tracks(Spec):
 
 
 class Vehicle(Spec):
-    name: str = "vehicle"
-    description: str = ""
-    source: str = Field("", description="where the numbers come from")
-    hull: Hull
-    tracks: Tracks
+    name: str = Field("vehicle", description="the vehicle's name, shown in listings, plots and the report; "
+                                             "library files use their file's stem")
+    description: str = Field("", description="one line saying what the vehicle is, shown by grouser list; "
+                                             "default empty")
+    source: str = Field("", description="where the numbers come from (papers, data sheets, grouser's own "
+                                        "choices), for the record; default empty")
+    hull: Hull = Field(description="the hull: the sprung mass and its inertia")
+    tracks: Tracks = Field(description="the two sides' running gear and tracks, in their track planes")
