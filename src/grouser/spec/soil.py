@@ -59,9 +59,14 @@ NonNegative = Annotated[float, Field(ge=0)]
 class Bekker(Spec):
     """Pressure-sinkage parameters, p = (k_c/b + k_phi) z^n (Madsen et al. 2010, eq. 4.1)."""
 
-    k_c: NonNegative = Field(description="cohesive modulus, N/m^(n+1)")
-    k_phi: NonNegative = Field(description="frictional modulus, N/m^(n+2)")
-    n: Annotated[float, Field(gt=0)] = Field(description="sinkage exponent, -")
+    k_c: NonNegative = Field(
+        description="cohesive modulus of deformation k_c, N/m^(n+1) (Wong, Theory of Ground Vehicles, Table "
+                    "2.3 prints it in kN/m^(n+1): see units); k_c and k_phi may not both be 0")
+    k_phi: NonNegative = Field(
+        description="frictional modulus of deformation k_phi, N/m^(n+2) (Wong's Table 2.3: kN/m^(n+2))")
+    n: Annotated[float, Field(gt=0)] = Field(
+        description="sinkage exponent n, dimensionless (0.11 to 1.6 across the library's soils, from Wong's "
+                    "Table 2.3 and Madsen et al. 2010, Table 1; 1.1 for their dry sand)")
 
     @model_validator(mode="after")
     def _some_stiffness(self):
@@ -74,8 +79,11 @@ class Bekker(Spec):
 class MohrCoulomb(Spec):
     """Shear strength, tau_max = c + p tan(phi) (Madsen et al. 2010, eq. 4.2)."""
 
-    c: Annotated[Pressure, Field(ge=0)] = Field(description="cohesion, Pa")
-    phi: Angle = Field(description="angle of internal shearing resistance, rad (or \"28 deg\")")
+    c: Annotated[Pressure, Field(ge=0)] = Field(
+        description="cohesion c, Pa (\"1.04 kPa\"; Wong's Table 2.3 prints kPa: see units); 0 for a dry sand")
+    phi: Angle = Field(
+        description="angle of internal shearing resistance phi, rad (or \"28 deg\"; a bare number is radians "
+                    "unless units: wong); bounds: >= 0 and < 90 deg")
 
     @field_validator("phi")
     @classmethod
@@ -89,8 +97,13 @@ class MohrCoulomb(Spec):
 class Repetitive(Spec):
     """Unloading-reloading slope k_u = k0 + A_u z_u (Madsen et al. 2010, eqs. 4.4-4.5)."""
 
-    k0: NonNegative = Field(DEFAULT_K0, description="slope at z_u = 0, N/m^3")
-    A_u: NonNegative = Field(DEFAULT_A_U, description="growth of the slope with z_u, N/m^4")
+    k0: NonNegative = Field(
+        DEFAULT_K0, description="unloading-reloading slope k_u at z_u = 0, N/m^3; default 0 (Madsen et al. 2010 "
+                                "give none; see the module docstring); k0 and A_u may not both be 0")
+    A_u: NonNegative = Field(
+        DEFAULT_A_U, description="growth of the unloading-reloading slope with the sinkage z_u reached before "
+                                 "unloading, N/m^4; default 5.03e8, Madsen et al. 2010, Table 2 (their dry sand; "
+                                 "a placeholder for other soils)")
 
     @model_validator(mode="after")
     def _some_slope(self):
@@ -102,15 +115,25 @@ class Repetitive(Spec):
 class Soil(Spec):
     """A homogeneous soft soil (see the module docstring for the file format)."""
 
-    name: str = "soil"
-    description: str = ""
-    source: str = Field("", description="where the numbers come from; required for library soils")
+    name: str = Field("soil", description="the soil's name, shown in listings and the report; library soils "
+                                          "use their file's stem")
+    description: str = Field("", description="one line saying what the soil is, shown by grouser list; "
+                                             "default empty")
+    source: str = Field("", description="where the numbers come from (a bevameter test, Wong's Table 2.3, a "
+                                        "paper); required for library soils, default empty")
     units: Literal["si", "wong"] = Field(
-        "si", description="units of the bare numbers written in the file; the loaded spec is always SI")
-    bekker: Bekker
-    mohr_coulomb: MohrCoulomb
-    shear_modulus: PositiveLength = Field(description="Janosi-Hanamoto shear deformation modulus K, m")
-    repetitive: Repetitive = Repetitive()
+        "si", description="units of the bare numbers written in the file: si (default), or wong: k_c in "
+                          "kN/m^(n+1), k_phi in kN/m^(n+2), c in kPa and phi in degrees, as Wong's Table 2.3 "
+                          "prints them; the loaded spec is always SI")
+    bekker: Bekker = Field(description="Bekker's pressure-sinkage parameters (Madsen et al. 2010, eq. 4.1)")
+    mohr_coulomb: MohrCoulomb = Field(description="Mohr-Coulomb shear strength (Madsen et al. 2010, eq. 4.2)")
+    shear_modulus: PositiveLength = Field(
+        description="Janosi-Hanamoto shear deformation modulus K, m: the shear displacement j at which the "
+                    "shear stress reaches 63 % of its maximum (Madsen et al. 2010, eq. 4.3); 0.6 to 2.5 cm across "
+                    "the library's soils")
+    repetitive: Repetitive = Field(
+        Repetitive(), description="unloading and reloading (Madsen et al. 2010, eqs. 4.4-4.5); default k0 = 0, "
+                                  "A_u = 5.03e8 N/m^4 from their Table 2")
 
     @model_validator(mode="before")
     @classmethod
