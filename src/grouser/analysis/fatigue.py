@@ -46,12 +46,18 @@ class SNCurve(Spec):
     (``sn.points``).
     """
 
-    C: float | None = Field(None, gt=0, description="Basquin coefficient, N at S = 1 (in S's unit)")
-    m: float | None = Field(None, gt=0, description="Basquin exponent (slope of log N vs log S)")
+    C: float | None = Field(None, gt=0, description="Basquin coefficient in N = C S^-m: the cycles to failure at "
+                                                    "S = 1 in S's unit (the channel's); give C and m, or points")
+    m: float | None = Field(None, gt=0, description="Basquin exponent in N = C S^-m (minus the slope of log N "
+                                                    "against log S), dimensionless")
     points: tuple[tuple[float, float], ...] | None = Field(
-        None, description="table of (S, N), S increasing, N decreasing")
-    measure: Literal["amplitude", "range"] = "range"
-    endurance_limit: float | None = Field(None, ge=0, description="S below which no damage")
+        None, description="table of (S, N), at least two, S strictly increasing and N strictly decreasing, both "
+                          "positive; log-log linear between and beyond; give points or C and m")
+    measure: Literal["amplitude", "range"] = Field(
+        "range", description="what S is: range (default), a cycle's peak to valley, or amplitude, half of it")
+    endurance_limit: float | None = Field(None, ge=0, description="S below which a cycle does no damage, in the "
+                                                                  "same measure and unit; default none: every "
+                                                                  "cycle counts")
 
     def __init__(self, **data):
         try:

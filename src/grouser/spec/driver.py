@@ -25,10 +25,13 @@ Ramp = bounded(Time, 0, MAX_TIME)
 
 
 class Table(Spec):
+    """A time profile for any driver input, written ``{table: [[t, v], ...]}``."""
+
     table: Annotated[list[tuple[bounded(float, 0, MAX_TIME), bounded(float, -1e12, 1e12)]],
                      Field(min_length=1)] = Field(
-        description=f"(time s, value SI) points; linear between, held after the last; bounds: "
-                    f"0 <= time <= {MAX_TIME:g}, each value within its input's bounds")
+        description=f"rows [t, v]: the run's time t in s, not decreasing (a repeated t is a jump), and the "
+                    f"value in its input's SI unit (rad/s, N m or m/s); linear between rows, held beyond the "
+                    f"first and last; bounds: 0 <= t <= {MAX_TIME:g}, each value within its input's bounds")
 
     @model_validator(mode="after")
     def _increasing(self):
@@ -61,18 +64,34 @@ def profile_points(value, ramp: float) -> list[tuple[float, float]]:
 
 
 class SprocketSpeed(Spec):
-    type: Literal["sprocket_speed"] = "sprocket_speed"
-    left: SprocketOmega | Table
-    right: SprocketOmega | Table
-    ramp: Ramp = 0.0
+    """Each sprocket turned at a prescribed speed, whatever torque that takes."""
+
+    type: Literal["sprocket_speed"] = Field("sprocket_speed", description="selects prescribed sprocket speeds")
+    left: SprocketOmega | Table = Field(
+        description=f"left sprocket speed, rad/s (\"270 deg/s\"), + driving forward; a constant or a "
+                    f"{{table: [[t, v], ...]}}; the track runs at it times pitch x teeth / (2 pi); bounds: "
+                    f"within +-{MAX_SPROCKET_SPEED:g} rad/s")
+    right: SprocketOmega | Table = Field(
+        description=f"right sprocket speed, rad/s, + driving forward; a constant or a table; opposite signs "
+                    f"left and right turn the vehicle on the spot (a pivot turn); bounds: within "
+                    f"+-{MAX_SPROCKET_SPEED:g} rad/s")
+    ramp: Ramp = Field(0.0, description="time over which constant speeds rise linearly from 0, s (tables are "
+                                        "used as written); default 0: at full speed from the start")
     check_table_bounds = field_validator("left", "right")(_table_within(-MAX_SPROCKET_SPEED, MAX_SPROCKET_SPEED))
 
 
 class SprocketTorque(Spec):
-    type: Literal["sprocket_torque"] = "sprocket_torque"
-    left: SprocketTau | Table
-    right: SprocketTau | Table
-    ramp: Ramp = 0.0
+    """Each sprocket driven by a prescribed torque; its speed follows from the track's resistance."""
+
+    type: Literal["sprocket_torque"] = Field("sprocket_torque", description="selects prescribed sprocket torques")
+    left: SprocketTau | Table = Field(
+        description=f"torque on the left sprocket, N m (\"2 kN*m\"), + driving forward; a constant or a "
+                    f"{{table: [[t, v], ...]}}; bounds: within +-{MAX_SPROCKET_TORQUE:g} N m")
+    right: SprocketTau | Table = Field(
+        description=f"torque on the right sprocket, N m, + driving forward; a constant or a table; bounds: "
+                    f"within +-{MAX_SPROCKET_TORQUE:g} N m")
+    ramp: Ramp = Field(0.0, description="time over which constant torques rise linearly from 0, s (tables are "
+                                        "used as written); default 0: full torque from the start")
     check_table_bounds = field_validator("left", "right")(_table_within(-MAX_SPROCKET_TORQUE, MAX_SPROCKET_TORQUE))
 
 
@@ -80,19 +99,29 @@ class SpeedControl(Spec):
     """Holds a target forward speed (seed 000 drives at a constant 15 km/h) with a PI law on the
     sprocket speed; ``yaw_rate`` adds a left/right speed difference for steering."""
 
-    type: Literal["speed"] = "speed"
-    target: TargetSpeed | Table
-    ramp: Ramp = 0.0
-    yaw_rate: bounded(AngularSpeed, -10.0, 10.0) = 0.0
-    gain: bounded(float, 0, 1e4) = Field(2.0, description="proportional gain, 1/s per m/s error")
-    integral_gain: bounded(float, 0, 1e4) = Field(1.0, description="integral gain, 1/s^2")
+    type: Literal["speed"] = Field("speed", description="selects a forward-speed controller")
+    target: TargetSpeed | Table = Field(
+        description=f"forward speed to hold, m/s (\"15 km/h\"), + forward; a constant or a "
+                    f"{{table: [[t, v], ...]}}; bounds: within +-{MAX_SPEED:g} m/s")
+    ramp: Ramp = Field(0.0, description="time over which a constant target rises linearly from 0, s (tables are "
+                                        "used as written); default 0: the target from the start")
+    yaw_rate: bounded(AngularSpeed, -10.0, 10.0) = Field(
+        0.0, description="yaw rate asked for, rad/s, + turning left: it sets the track speeds apart by yaw_rate "
+                         "times each track's y (no feedback on the yaw); default 0: straight ahead")
+    gain: bounded(float, 0, 1e4) = Field(
+        2.0, description="proportional gain: m/s of track speed added per m/s of speed error, dimensionless "
+                         "(the track is commanded target + gain x error + integral_gain x its integral); "
+                         "default 2")
+    integral_gain: bounded(float, 0, 1e4) = Field(
+        1.0, description="integral gain: m/s of track speed per metre of integrated speed error, 1/s (the "
+                         "integral is held within +-5 m); default 1 1/s")
     check_table_bounds = field_validator("target")(_table_within(-MAX_SPEED, MAX_SPEED))
 
 
 class NoDriver(Spec):
     """Sprockets held still (parked, brakes on)."""
 
-    type: Literal["none"] = "none"
+    type: Literal["none"] = Field("none", description="selects no driver: sprockets held still (the default)")
 
 
 Driver = Annotated[Union[SprocketSpeed, SprocketTorque, SpeedControl, NoDriver], Field(discriminator="type")]

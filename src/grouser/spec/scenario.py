@@ -6,7 +6,7 @@ from typing import Annotated, Literal
 from pydantic import Field, field_validator, model_validator
 
 from . import budget
-from .base import MAX_WORLD, At, Spec, bounded
+from .base import MAX_WORLD, WITHIN_VEHICLE, At, Spec, bounded
 from .driver import Driver, NoDriver
 from .terrain import Plane, Terrain
 from .base import Vector3
@@ -34,8 +34,12 @@ class IO(Spec):
     FMU): the inputs it sends and the output channels it gets, by name and in packet order
     (hil/udp.py). Output names are checked against the scenario's channels when it is built."""
 
-    inputs: list[str] = Field(default_factory=list, description="live inputs, in packet order")
-    outputs: list[str] = Field(default_factory=list, description="output channels, in packet order")
+    inputs: list[str] = Field(default_factory=list, description=f"names of the live inputs the outside program "
+                                                                 f"sends, each once, in packet order, from "
+                                                                 f"{', '.join(INPUT_UNITS)} (SI units); default none")
+    outputs: list[str] = Field(default_factory=list, description="names of the channels sent back, each once, in "
+                                                                 "packet order (grouser channels SCENARIO lists "
+                                                                 "them); default none")
 
     @field_validator("inputs")
     @classmethod
@@ -66,15 +70,17 @@ def _unique(names):
 class Initial(Spec):
     position: tuple[bounded(Length, -MAX_WORLD, MAX_WORLD), bounded(Length, -MAX_WORLD, MAX_WORLD)] = Field(
         (0.0, 0.0), description=f"hull reference (x, y) on the ground, m; bounds: within {MAX_WORLD:g} m of the origin")
-    yaw: bounded(Angle, -100.0, 100.0) = 0.0
+    yaw: bounded(Angle, -100.0, 100.0) = Field(0.0, description="initial heading about z, rad (\"90 deg\"), + "
+                                                                "turning left from +x; default 0: facing +x")
     # Wider than MAX_SPEED on purpose: a start past the kernels' own velocity sanity bound (1e3
     # m/s) is how tests/sim/test_divergence.py makes the first step diverge; the bound here only
     # keeps the number finite and the arithmetic in range.
     speed: bounded(Speed, -1e4, 1e4) = Field(
-        0.0, description="initial forward speed, m/s (tracks rolling with it)")
-    settle: bool = Field(True, description="start from static equilibrium; false drops from drop_height")
+        0.0, description="initial forward speed, m/s, the tracks rolling with it; default 0: at rest")
+    settle: bool = Field(True, description="true (default): start from static equilibrium, the vehicle settled "
+                                           "on its suspension; false: drop it from drop_height at t = 0")
     drop_height: bounded(Length, 0, 100.0) = Field(
-        0.0, description="clearance under the wheels at t=0 when settle is false, m")
+        0.0, description="clearance under the wheels at t = 0 when settle is false, m; default 0: touching")
 
 
 class Drawbar(Spec):
@@ -85,14 +91,21 @@ class Drawbar(Spec):
     (``damping``, default the vehicle's mass / 0.02 s), the slip-controlled test. It acts from
     the start of the run (not while settling); time is the run's."""
 
-    force: Force | None = Field(None, description="drawbar pull, N (rearward); the ramp's end value with ramp")
-    ramp: Annotated[Time, Field(ge=0)] = Field(0.0, description="time to ramp the force or the tow speed up from 0, s")
+    force: Force | None = Field(None, description="drawbar pull, N, + pulling the vehicle back; with ramp, the "
+                                                  "value the ramp ends at; give force, table or speed")
+    ramp: Annotated[Time, Field(ge=0)] = Field(
+        0.0, description="time to ramp the force or the tow speed up linearly from 0, s; default 0: applied at once")
     table: list[tuple[Time, Force]] | None = Field(
-        None, description="(time s, force N) rows, increasing time, linear between, held beyond the ends")
-    speed: Speed | None = Field(None, description="tow: the speed the vehicle is held to along the ground, m/s")
+        None, description="(time s, force N) rows, increasing time, linear between, held beyond the ends; "
+                          "give force, table or speed")
+    speed: Speed | None = Field(None, description="tow: the speed the vehicle is held to along the ground, m/s "
+                                                  "(slower than it drives: a slip-controlled pull test); give "
+                                                  "force, table or speed")
     damping: Annotated[float, Field(gt=0)] | None = Field(
-        None, description="tow: the coupling's damping, N s/m; default the vehicle's mass / 0.02 s")
-    hitch: Vector3 | None = Field(None, description="hitch point, hull frame, m; default the hull's centre of mass")
+        None, description="tow: the coupling's damping, N s/m; default the vehicle's mass / 0.02 s; bounds: > 0")
+    hitch: Vector3 | None = Field(
+        None, description=f"hitch point, (x, y, z) in the hull frame, m; default the hull's centre of mass; "
+                          f"{WITHIN_VEHICLE}")
 
     @model_validator(mode="after")
     def _one_law(self):
@@ -120,25 +133,41 @@ class Drawbar(Spec):
 
 
 class Scenario(Spec):
-    name: str = "scenario"
-    description: str = ""
-    vehicle: Vehicle
-    track_model: Literal["wheeled", "massless", "segmented"] = "massless"
-    terrain: Terrain = Plane()
-    driver: Driver = NoDriver()
-    duration: bounded(Time, gt=0, hi=1e6) = Field(10.0, description="simulated time, s")
+    name: str = Field("scenario", description="the scenario's name, shown in listings, plots and the report; "
+                                              "library scenarios use their file's stem")
+    description: str = Field("", description="one line saying what the scenario shows, shown by grouser list; "
+                                             "default empty")
+    vehicle: Vehicle = Field(description="the vehicle: a library name (m113), a path to a vehicle file, or the "
+                                         "vehicle inline")
+    track_model: Literal["wheeled", "massless", "segmented"] = Field(
+        "massless", description="the track's fidelity: wheeled (road wheels on the ground, no track), massless "
+                                "(the default: RobSim's track forces, real time and faster) or segmented "
+                                "(every shoe a body: track tension, bushing loads; much slower)")
+    terrain: Terrain = Field(Plane(), description="the ground, chosen by its type: plane, profile, heightmap, "
+                                                  "mesh, stairs, step, bump, ditch or iso8608, optionally with "
+                                                  "soft soil; default a level rigid plane")
+    driver: Driver = Field(NoDriver(), description="what drives the sprockets, chosen by its type: "
+                                                   "sprocket_speed, sprocket_torque, speed or none (the default: "
+                                                   "sprockets held still)")
+    duration: bounded(Time, gt=0, hi=1e6) = Field(10.0, description="simulated time of the run, s (settling before it not counted); "
+                                                                    "default 10 s")
     step: Literal["auto"] | bounded(Time, 1e-6, 1.0) = Field(
         "auto", description="integration step, s (bounds: 1e-06 to 1), or auto: the largest step that "
                             "divides output_step into whole steps and is at most 0.9 of the build's "
                             "stable step for the chosen track model (the run says which step it took and "
                             "what limits it)")
-    output_step: bounded(Time, 1e-6, 1e4) = Field(0.01, description="time between recorded samples, s")
-    initial: Initial = Initial()
-    planar: bool = Field(False, description="restrict to the x-z plane (seed 000 half-vehicle)")
+    output_step: bounded(Time, 1e-6, 1e4) = Field(
+        0.01, description="time between recorded samples, s, at least step; default 10 ms (100 Hz)")
+    initial: Initial = Field(Initial(), description="where and how the vehicle starts; default at the origin, "
+                                                    "facing +x, at rest, settled")
+    planar: bool = Field(False, description="restrict the motion to the x-z plane: the planar half-vehicle of "
+                                            "Kim et al.; default false: full 3-D")
     gravity: bounded(float, 0.1, 100.0) = Field(
         9.81, description="magnitude of gravity, m/s^2, pointing down (-z); the Moon's is 1.62")
-    io: IO = IO()
-    drawbar: Drawbar | None = Field(None, description="a drawbar load pulling the hull back (mobility tests)")
+    io: IO = Field(IO(), description="what an outside program (grouser realtime --udp, the FMU) sends and "
+                                     "receives while the model runs; default nothing")
+    drawbar: Drawbar | None = Field(None, description="a drawbar load pulling the hull back (mobility tests); "
+                                                      "default none")
 
     @field_validator("step")
     @classmethod

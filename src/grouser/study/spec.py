@@ -65,13 +65,21 @@ class Parameter(Spec):
     normal, mean, std}`` / ``{distribution: uniform, min, max}`` (the design's unit coordinate
     mapped through the inverse CDF)."""
 
-    relative: tuple[Value, Value] | None = Field(None, description="factors (lo, hi) of the base value")
-    min: Value | None = None
-    max: Value | None = None
-    values: Annotated[list[Value], Field(min_length=1)] | None = None
-    distribution: Literal["normal", "uniform"] | None = None
-    mean: Value | None = None
-    std: Annotated[Value, Field(gt=0)] | None = None
+    relative: tuple[Value, Value] | None = Field(
+        None, description="factors (lo, hi) of the base scenario's value, lo < hi: [0.95, 1.05] is the +-5 % of "
+                          "Madsen et al. 2010, section 5.4; written as a bare list, `path: [0.95, 1.05]`")
+    min: Value | None = Field(None, description="lower bound, SI or with units (\"7.5 t\"), of an absolute range "
+                                                "{min, max} or of a uniform distribution; below max")
+    max: Value | None = Field(None, description="upper bound, SI or with units, of an absolute range {min, max} "
+                                                "or of a uniform distribution")
+    values: Annotated[list[Value], Field(min_length=1)] | None = Field(
+        None, description="explicit levels, SI or with units, at least one; grid designs only")
+    distribution: Literal["normal", "uniform"] | None = Field(
+        None, description="normal (with mean, std) or uniform (with min, max): the design's unit coordinate "
+                          "is mapped through the distribution's inverse CDF")
+    mean: Value | None = Field(None, description="mean of a normal distribution, SI or with units")
+    std: Annotated[Value, Field(gt=0)] | None = Field(
+        None, description="standard deviation of a normal distribution, SI or with units; bounds: > 0")
 
     @model_validator(mode="before")
     @classmethod
@@ -109,11 +117,18 @@ class DesignSpec(Spec):
     ``include_nominal`` the unperturbed base scenario runs first as sample 0 (so seed 002 section
     5.4's "the nominal plus 25 samples" is ``samples: 25, include_nominal: true``)."""
 
-    type: Literal["grid", "lhs", "sobol"]
-    samples: Annotated[int, Field(ge=1)] | None = Field(None, description="points (lhs, sobol)")
-    seed: int = Field(0, description="seed of the lhs or sobol sequence: the same seed, the same design")
-    levels: Annotated[int, Field(ge=2)] | None = Field(None, description="levels per parameter (grid)")
-    include_nominal: bool = False
+    type: Literal["grid", "lhs", "sobol"] = Field(
+        description="grid: full factorial, the first parameter varying slowest; lhs: Latin hypercube (McKay, "
+                    "Beckman & Conover 1979); sobol: a scrambled Sobol' "
+                    "sequence, balanced for a power of 2 samples")
+    samples: Annotated[int, Field(ge=1)] | None = Field(
+        None, description="number of design points (lhs, sobol; required there, refused for a grid); bounds: >= 1")
+    seed: int = Field(0, description="seed of the lhs or sobol sequence: the same seed, the same design; default 0")
+    levels: Annotated[int, Field(ge=2)] | None = Field(
+        None, description="levels per parameter of a grid design (needed unless every parameter lists its "
+                          "values); bounds: >= 2")
+    include_nominal: bool = Field(
+        False, description="also run the unperturbed base scenario first, as sample 0; default false")
 
     @model_validator(mode="after")
     def _fields_of_type(self):
@@ -133,11 +148,16 @@ REDUCTIONS = ("final", "mean", "max", "min", "std", "rms", "peak_abs", "damage")
 class Scalar(Spec):
     """One number per sample from one channel over the window [t_start, t_end] (s)."""
 
-    channel: str
-    reduce: Literal["final", "mean", "max", "min", "std", "rms", "peak_abs", "damage"]
-    t_start: Time | None = None
-    t_end: Time | None = None
-    sn: SNCurve | None = None
+    channel: str = Field(description="the channel to reduce, by name (grouser channels SCENARIO lists them)")
+    reduce: Literal["final", "mean", "max", "min", "std", "rms", "peak_abs", "damage"] = Field(
+        description="how the window becomes one number: final (its last value), mean, max, min, std (over time), "
+                    "rms, peak_abs (the largest |value|) or damage (the Palmgren-Miner sum of its rainflow "
+                    "cycles on the S-N curve sn)")
+    t_start: Time | None = Field(None, description="start of the window, s of the run's time; default the run's "
+                                                   "start")
+    t_end: Time | None = Field(None, description="end of the window, s, after t_start; default the run's end")
+    sn: SNCurve | None = Field(None, description="the S-N curve, in the channel's unit, that reduce: damage "
+                                                 "needs (and only it takes)")
 
     @model_validator(mode="after")
     def _consistent(self):
@@ -158,21 +178,34 @@ def _h5_name(name):
 
 
 class Outputs(Spec):
-    envelopes: list[Annotated[str, BeforeValidator(_h5_name)]] = []
-    scalars: dict[Annotated[str, BeforeValidator(_h5_name)], Scalar] = {}
+    """What each sample keeps: envelopes of whole channels and named scalars."""
+
+    envelopes: list[Annotated[str, BeforeValidator(_h5_name)]] = Field(
+        [], description="channels (or globs, left.roadwheel*.load) whose mean, std, min and max across the "
+                        "samples are kept at every output time; default none")
+    scalars: dict[Annotated[str, BeforeValidator(_h5_name)], Scalar] = Field(
+        {}, description="named numbers, one per sample, each a channel reduced over a time window; the names "
+                        "(no '/') label the study's table; default none")
 
 
 class Study(Spec):
     """A study file (module docstring). Load it with ``load_study``, which checks it against the
     base scenario; ``Study.model_validate`` checks only its own shape."""
 
-    name: str = "study"
-    description: str = ""
+    name: str = Field("study", description="the study's name, shown in listings; library studies use their "
+                                           "file's stem")
+    description: str = Field("", description="one line saying what the study asks, shown by grouser list; "
+                                             "default empty")
     scenario: str = Field(description="library scenario name or a path, relative to the study file")
-    overrides: dict[str, Any] = {}
-    parameters: Annotated[dict[str, Parameter], Field(min_length=1)]
-    design: DesignSpec
-    outputs: Outputs = Outputs()
+    overrides: dict[str, Any] = Field(
+        {}, description="dotted spec paths to values applied to the base scenario for every sample (duration: "
+                        "2 s), as a scenario's own overrides; default none")
+    parameters: Annotated[dict[str, Parameter], Field(min_length=1)] = Field(
+        description="what varies: dotted spec paths (vehicle.hull.mass, vehicle.tracks.left.roadwheels[0]"
+                    ".suspension.stiffness) to how each varies; at least one")
+    design: DesignSpec = Field(description="which points of the parameter space run: a grid, lhs or sobol design")
+    outputs: Outputs = Field(Outputs(), description="what each run is reduced to: envelopes and scalars; "
+                                                    "default none")
 
     _base_dir: Path | None = PrivateAttr(None)
     _text: str | None = PrivateAttr(None)
