@@ -28,11 +28,32 @@ def on_files(files, config):
                  f"string with units, `\"15 km/h\"`. A JSON Schema for editors: "
                  f"[{kind}.schema.json](../schemas/{kind}.schema.json) "
                  f"(`grouser schema {kind} -o {kind}.schema.json`).\n\n")
-        _add(files, config, f"reference/{kind}.md", intro + reference_markdown(kind).split("\n", 2)[2])
+        body = without_repeated_bounds(reference_markdown(kind).split("\n", 2)[2])
+        _add(files, config, f"reference/{kind}.md", intro + body)
         _add(files, config, f"schemas/{kind}.schema.json", json_schema_text(kind))
     _add(files, config, "reference/cli.md", cli_markdown())
     _add(files, config, "reference/library.md", library_markdown())
     return files
+
+
+# A scalar's bounds as spec/base.py appends them to its description (for `grouser show` and
+# editors' hovers): "; bounds: > 0 and <= 20 (m)". Bounds written out by hand (a tuple's, a table's)
+# read otherwise and are kept.
+_SCALAR_BOUNDS = re.compile(r"; bounds: [<>]=? \S+( and [<>]=? \S+)?( \([^)]*\))?$")
+
+
+def without_repeated_bounds(markdown: str) -> str:
+    """The reference's field tables with a scalar's bounds left out of its description where the
+    row's "allowed" column already shows them, so a row does not state them twice."""
+    out = []
+    for line in markdown.split("\n"):
+        cells = re.split(r"(?<!\\)\|", line) if line.startswith("| `") else []
+        # ['', field, type, unit, default, allowed, description, '']
+        if len(cells) == 8 and cells[5].strip():
+            cells[6] = " " + _SCALAR_BOUNDS.sub("", cells[6].strip()) + " "
+            line = "|".join(cells)
+        out.append(line)
+    return "\n".join(out)
 
 
 def on_page_markdown(markdown, page, config, files):

@@ -165,3 +165,29 @@ def test_no_blank_description_in_the_reference(kind):
     assert all(len(c) == 6 for c in cells), [row for row, c in zip(rows, cells) if len(c) != 6][:3]
     blank = [c[0].strip() for c in cells if not c[-1].strip()]
     assert not blank, f"{kind} reference rows without a description: {blank}"
+
+
+def _hooks():
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "docs" / "hooks.py"
+    spec = importlib.util.spec_from_file_location("grouser_docs_hooks", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_site_states_a_scalars_bounds_once():
+    # docs/hooks.py leaves spec/base.py's bounds text out of a row whose "allowed" column shows
+    # them, and keeps bounds written out by hand (a tuple's) where that column is empty.
+    from grouser.spec.schema import reference_markdown
+
+    page = _hooks().without_repeated_bounds(reference_markdown("vehicle"))
+    sprocket = page.split("### Sprocket\n", 1)[1].split("\n### ", 1)[0]
+    radius = next(line for line in sprocket.splitlines() if line.startswith("| `radius` |"))
+    assert "> 0; ≤ 20.0" in radius and "bounds:" not in radius and "factor 1.5 of it |" in radius
+    position = next(line for line in sprocket.splitlines() if line.startswith("| `position` |"))
+    assert "bounds: each coordinate within 50 m of the hull reference" in position
+    # Nothing else on the page changes.
+    assert page.count("\n") == reference_markdown("vehicle").count("\n")

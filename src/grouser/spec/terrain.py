@@ -50,7 +50,7 @@ class SoilGrid(Spec):
 
     cell: bounded(Length, 1e-3, 10.0) | None = Field(
         None, description="edge of a square cell, m: each cell remembers the deepest sinkage reached in it; "
-                          "default: a third of the track pitch; bounds: >= 1e-3 and <= 10 m")
+                          "default: a third of the track pitch; bounds: >= 0.001 and <= 10 (m)")
     extent: tuple[tuple[WorldX, WorldX], tuple[WorldX, WorldX]] | None = Field(
         None, description=f"a fixed grid over [[x0, x1], [y0, y1]] in world coordinates, m (x1 > x0, y1 > y0); "
                           f"outside it the soil is virgin; give extent or moving, not both; bounds: each within "

@@ -337,7 +337,7 @@ class MasslessContact(Spec):
     sample_spacing: bounded(Length, 1e-4, 1.0) | None = Field(
         None, description="spacing of the terrain samples along a track plane, m (the massless model looks "
                           "for irregularities between the wheels at these points); default half the shoe "
-                          "pitch, at most half the smallest wheel radius; bounds: >= 1e-4 and <= 1 m")
+                          "pitch, at most half the smallest wheel radius; bounds: >= 0.0001 and <= 1 (m)")
 
 
 _Coef = bounded(float, 0, MAX_STIFFNESS)
