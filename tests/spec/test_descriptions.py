@@ -12,6 +12,7 @@ What a description must hold:
   shape the value has, not what it is;
 - the bounds of a field whose parts are bounded (a tuple of coordinates, an optional quantity):
   spec/base.py states only the bounds on the field itself, so these say theirs in words;
+- its default, where it has one other than "not given" (None) and is not a block's fixed `type`;
 - the SI unit of a quantity, as the schema's unit column gives it ("N*m", or "N m").
 """
 from __future__ import annotations
@@ -25,6 +26,7 @@ import annotated_types as at
 import pytest
 from pydantic import BaseModel
 from pydantic.fields import FieldInfo
+from pydantic_core import PydanticUndefined
 
 from grouser.spec.schema import KINDS, model
 from grouser.spec.units import Unit
@@ -103,6 +105,9 @@ def _problems(m: type[BaseModel], name: str, f: FieldInfo, generic: set[str]) ->
     own_bounds = any(isinstance(x, _BOUNDS) for x in f.metadata)
     if not own_bounds and any(isinstance(x, _BOUNDS) for x in nested) and "bounds:" not in text:
         out.append(f"{where}: its parts are bounded, but the description does not say how ('bounds: ...')")
+    fixed = typing.get_origin(f.annotation) is typing.Literal and len(typing.get_args(f.annotation)) == 1
+    if f.default not in (None, PydanticUndefined) and not fixed and "default" not in text.lower():
+        out.append(f"{where}: the default {f.default!r} is not said (or what it means)")
     units = {str(x) for x in [*f.metadata, *nested] if isinstance(x, Unit)} - {"1"}
     for unit in units:
         if not _mentions_unit(text, unit):
@@ -139,6 +144,16 @@ def test_every_field_is_described():
 def test_the_word_count_is_of_the_fields_own_text(description, ok):
     # The rule itself, on made-up descriptions: the bounds text does not count as describing.
     f = FieldInfo(annotation=float, description=description)
+    assert (not _problems(BaseModel, "x", f, set())) == ok
+
+
+@pytest.mark.parametrize("default, description, ok", [
+    (0.2, "wheel width across the track, m", False),
+    (0.2, "wheel width across the track, m; default 0.2 m", True),
+    (None, "pin radius where the teeth meet it, m", True),
+])
+def test_a_default_is_said(default, description, ok):
+    f = FieldInfo(annotation=float, default=default, description=description)
     assert (not _problems(BaseModel, "x", f, set())) == ok
 
 

@@ -69,7 +69,9 @@ def _unique(names):
 
 class Initial(Spec):
     position: tuple[bounded(Length, -MAX_WORLD, MAX_WORLD), bounded(Length, -MAX_WORLD, MAX_WORLD)] = Field(
-        (0.0, 0.0), description=f"hull reference (x, y) on the ground, m; bounds: within {MAX_WORLD:g} m of the origin")
+        (0.0, 0.0), description=f"world (x, y) of the hull reference point at the start, m, the vehicle placed "
+                                f"on the ground there; default (0, 0): the origin; bounds: within {MAX_WORLD:g} m "
+                                f"of the origin")
     yaw: bounded(Angle, -100.0, 100.0) = Field(0.0, description="initial heading about z, rad (\"90 deg\"), + "
                                                                 "turning left from +x; default 0: facing +x")
     # Wider than MAX_SPEED on purpose: a start past the kernels' own velocity sanity bound (1e3
@@ -134,7 +136,7 @@ class Drawbar(Spec):
 
 class Scenario(Spec):
     name: str = Field("scenario", description="the scenario's name, shown in listings, plots and the report; "
-                                              "library scenarios use their file's stem")
+                                              "library scenarios use their file's stem; default \"scenario\"")
     description: str = Field("", description="one line saying what the scenario shows, shown by grouser list; "
                                              "default empty")
     vehicle: Vehicle = Field(description="the vehicle: a library name (m113), a path to a vehicle file, or the "
@@ -155,7 +157,7 @@ class Scenario(Spec):
         "auto", description="integration step, s (bounds: 1e-06 to 1), or auto: the largest step that "
                             "divides output_step into whole steps and is at most 0.9 of the build's "
                             "stable step for the chosen track model (the run says which step it took and "
-                            "what limits it)")
+                            "what limits it); default auto")
     output_step: bounded(Time, 1e-6, 1e4) = Field(
         0.01, description="time between recorded samples, s, at least step; default 10 ms (100 Hz)")
     initial: Initial = Field(Initial(), description="where and how the vehicle starts; default at the origin, "
@@ -163,7 +165,8 @@ class Scenario(Spec):
     planar: bool = Field(False, description="restrict the motion to the x-z plane: the planar half-vehicle of "
                                             "Kim et al.; default false: full 3-D")
     gravity: bounded(float, 0.1, 100.0) = Field(
-        9.81, description="magnitude of gravity, m/s^2, pointing down (-z); the Moon's is 1.62")
+        9.81, description="magnitude of gravity, m/s^2, pointing down (-z); default 9.81, "
+                                "the Earth's; the Moon's is 1.62")
     io: IO = Field(IO(), description="what an outside program (grouser realtime --udp, the FMU) sends and "
                                      "receives while the model runs; default nothing")
     drawbar: Drawbar | None = Field(None, description="a drawbar load pulling the hull back (mobility tests); "

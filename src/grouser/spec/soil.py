@@ -116,7 +116,7 @@ class Soil(Spec):
     """A homogeneous soft soil (see the module docstring for the file format)."""
 
     name: str = Field("soil", description="the soil's name, shown in listings and the report; library soils "
-                                          "use their file's stem")
+                                          "use their file's stem; default \"soil\"")
     description: str = Field("", description="one line saying what the soil is, shown by grouser list; "
                                              "default empty")
     source: str = Field("", description="where the numbers come from (a bevameter test, Wong's Table 2.3, a "

@@ -176,7 +176,7 @@ class SpringTensioner(Spec):
                                            "default 0: undamped")
     free_length: NonNegativeLength | None = Field(
         None, description=f"the spring's free length, m, kept for the record: no part of grouser reads it "
-                          f"(the force at the design position is preload); bounds: >= 0 and <= "
+                          f"(the force at the design position is preload); default none; bounds: >= 0 and <= "
                           f"{MAX_PART_SIZE:g} (m)")
 
 
@@ -237,7 +237,8 @@ class SliderMount(Spec):
     travel: tuple[SlideTravel, SlideTravel] = Field(
         (-0.1, 0.1), description=f"carrier travel (lower, upper) from the design position along direction, "
                                  f"+ in the push direction, m; stops act beyond it; bounds: lower < 0 < upper "
-                                 f"(the design position inside it), each within {MAX_PART_SIZE:g} m")
+                                 f"(the design position inside it), each within {MAX_PART_SIZE:g} m; default "
+                                 f"+-0.1 m")
 
     @field_validator("direction")
     @classmethod
@@ -265,7 +266,8 @@ class ArmMount(Spec):
                                      f"default 0: a point mass; {INERTIA_BOUNDS}")
     travel: tuple[ArmAngle, ArmAngle] = Field(
         (-0.3, 0.3), description="arm angle limits (lower, upper) from the design angle, rad, + turning the "
-                                 "idler the way the tensioner pushes; stops act beyond them; bounds: lower < 0 "
+                                 "idler the way the tensioner pushes; stops act beyond them; default +-0.3 rad "
+                                 "(17 deg); bounds: lower < 0 "
                                  "< upper, within a half turn")
 
     @field_validator("travel")
@@ -450,8 +452,9 @@ class Track(Spec):
     massless: MasslessContact = Field(
         description="parameters of the massless track model (RobSim), which the wheeled model also reads")
     segmented: SegmentedTrack = Field(
-        SegmentedTrack(), description="parameters of the segmented track (every shoe a body); each one left "
-                                      "out is derived from the vehicle's loads")
+        SegmentedTrack(), description="parameters of the segmented track (every shoe a body); default: each "
+                                      "field's own default, the stiffnesses and dampings derived from the "
+                                      "vehicle's loads")
 
 
 class TrackAssembly(Spec):
@@ -546,7 +549,7 @@ class Tracks(Spec):
 
 class Vehicle(Spec):
     name: str = Field("vehicle", description="the vehicle's name, shown in listings, plots and the report; "
-                                             "library files use their file's stem")
+                                             "library files use their file's stem; default \"vehicle\"")
     description: str = Field("", description="one line saying what the vehicle is, shown by grouser list; "
                                              "default empty")
     source: str = Field("", description="where the numbers come from (papers, data sheets, grouser's own "

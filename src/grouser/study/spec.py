@@ -193,7 +193,7 @@ class Study(Spec):
     base scenario; ``Study.model_validate`` checks only its own shape."""
 
     name: str = Field("study", description="the study's name, shown in listings; library studies use their "
-                                           "file's stem")
+                                           "file's stem; default \"study\"")
     description: str = Field("", description="one line saying what the study asks, shown by grouser list; "
                                              "default empty")
     scenario: str = Field(description="library scenario name or a path, relative to the study file")
