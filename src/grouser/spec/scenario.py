@@ -68,6 +68,8 @@ def _unique(names):
 
 
 class Initial(Spec):
+    """Where and how the vehicle starts."""
+
     position: tuple[bounded(Length, -MAX_WORLD, MAX_WORLD), bounded(Length, -MAX_WORLD, MAX_WORLD)] = Field(
         (0.0, 0.0), description=f"world (x, y) of the hull reference point at the start, m, the vehicle placed "
                                 f"on the ground there; default (0, 0): the origin; bounds: within {MAX_WORLD:g} m "
@@ -135,6 +137,8 @@ class Drawbar(Spec):
 
 
 class Scenario(Spec):
+    """A scenario file: the vehicle, the track model, the ground, the driver and the run's settings."""
+
     name: str = Field("scenario", description="the scenario's name, shown in listings, plots and the report; "
                                               "library scenarios use their file's stem; default \"scenario\"")
     description: str = Field("", description="one line saying what the scenario shows, shown by grouser list; "

@@ -113,7 +113,8 @@ class Repetitive(Spec):
 
 
 class Soil(Spec):
-    """A homogeneous soft soil (see the module docstring for the file format)."""
+    """A homogeneous soft soil: Bekker's sinkage, Mohr-Coulomb strength, Janosi-Hanamoto shear and
+    repetitive loading (Madsen et al. 2010, section 4.2; the file format is in the module docstring)."""
 
     name: str = Field("soil", description="the soil's name, shown in listings and the report; library soils "
                                           "use their file's stem; default \"soil\"")

@@ -54,6 +54,8 @@ def _ordered(v, what):
 
 
 class Hull(Spec):
+    """The sprung mass: the hull and all it carries."""
+
     mass: PositiveMass = Field(
         description="sprung mass: the hull with everything it carries (engine, crew, payload), without the "
                     "sprockets, idlers, wheels, arms and track listed below, which add their own, kg")
@@ -65,6 +67,8 @@ class Hull(Spec):
 
 
 class Sprocket(Spec):
+    """The drive sprocket: its teeth move the track one pitch each."""
+
     position: PlanePoint = Field(
         description=f"axle centre, (x, z) in the track plane (hull frame), m; {WITHIN_VEHICLE}")
     radius: PositiveLength = Field(
@@ -147,6 +151,8 @@ Suspension = Annotated[Union[TorsionArm, LinearSpring, Rigid], Field(discriminat
 
 
 class RoadWheel(Spec):
+    """A road wheel on its suspension; road wheel 1 is the front one."""
+
     position: PlanePoint = Field(
         description=f"wheel centre in the design position, (x, z) in the track plane (hull frame), m; the "
                     f"build settles the vehicle from there to its static ride height; {WITHIN_VEHICLE}")
@@ -280,6 +286,9 @@ IdlerMount = Annotated[Union[SliderMount, ArmMount], Field(discriminator="type")
 
 
 class Idler(Spec):
+    """The idler wheel, carried on a slider or an arm and pushed against the track by the tension
+    adjuster."""
+
     position: PlanePoint = Field(
         description=f"idler centre in the design position, (x, z) in the track plane (hull frame), m; the "
                     f"massless and wheeled models hold it there; {WITHIN_VEHICLE}")
@@ -300,6 +309,8 @@ class Idler(Spec):
 
 
 class SupportRoller(Spec):
+    """A roller on the hull carrying the track's top run."""
+
     position: PlanePoint = Field(
         description=f"roller centre, (x, z) in the track plane (hull frame), m, fixed to the hull; "
                     f"{WITHIN_VEHICLE}")
@@ -430,6 +441,8 @@ class SegmentedTrack(Spec):
 
 
 class Track(Spec):
+    """The track of one side: its shoes, and the parameters of the massless and segmented models."""
+
     width: PositiveLength = Field(
         description="shoe width across the track, m: Bekker's plate width b on soft soil, the span of the "
                     "massless track planes and of a shoe's ground points")
@@ -520,6 +533,8 @@ def _check_geometry(side: str, a: TrackAssembly) -> None:
 
 
 class Tracks(Spec):
+    """The two sides; ``right: mirror`` copies the left one with y negated."""
+
     left: TrackAssembly = Field(description="the left running gear and track (y > 0)")
     right: TrackAssembly = Field(
         description="the right running gear and track (y < 0); `mirror` copies left with y negated")
@@ -548,6 +563,9 @@ class Tracks(Spec):
 
 
 class Vehicle(Spec):
+    """A vehicle file: the hull and the two sides' running gear and tracks (ISO 8855 axes, metres from
+    the hull reference point; see the module docstring)."""
+
     name: str = Field("vehicle", description="the vehicle's name, shown in listings, plots and the report; "
                                              "library files use their file's stem; default \"vehicle\"")
     description: str = Field("", description="one line saying what the vehicle is, shown by grouser list; "
