@@ -204,8 +204,9 @@ def _default(field: dict, required: bool) -> str:
         return "**required**"
     if "default" not in field:
         return ""
-    if isinstance(field["default"], dict):
-        # A block's default is its own fields' defaults, listed in its table.
+    if isinstance(field["default"], dict) and field["default"]:
+        # A block's default is its own fields' defaults, listed in its table (an empty mapping's
+        # default is just that, `{}`).
         return "its fields' defaults"
     return f"`{json.dumps(field['default'])}`"
 

@@ -189,8 +189,9 @@ class Outputs(Spec):
 
 
 class Study(Spec):
-    """A study file (module docstring). Load it with ``load_study``, which checks it against the
-    base scenario; ``Study.model_validate`` checks only its own shape."""
+    """A study file: a base scenario, the parameters that vary, a design and the outputs each run is
+    reduced to (the module docstring shows one). Load it with ``load_study``, which checks it
+    against the base scenario; ``Study.model_validate`` checks only its own shape."""
 
     name: str = Field("study", description="the study's name, shown in listings; library studies use their "
                                            "file's stem; default \"study\"")
@@ -201,8 +202,8 @@ class Study(Spec):
         {}, description="dotted spec paths to values applied to the base scenario for every sample (duration: "
                         "2 s), as a scenario's own overrides; default none")
     parameters: Annotated[dict[str, Parameter], Field(min_length=1)] = Field(
-        description="what varies: dotted spec paths (vehicle.hull.mass, vehicle.tracks.left.roadwheels[0]"
-                    ".suspension.stiffness) to how each varies; at least one")
+        description="what varies: dotted spec paths, as in overrides (vehicle.hull.mass, terrain.friction), "
+                    "each to how it varies; at least one")
     design: DesignSpec = Field(description="which points of the parameter space run: a grid, lhs or sobol design")
     outputs: Outputs = Field(Outputs(), description="what each run is reduced to: envelopes and scalars; "
                                                     "default none")
