@@ -34,12 +34,12 @@ class IO(Spec):
     FMU): the inputs it sends and the output channels it gets, by name and in packet order
     (hil/udp.py). Output names are checked against the scenario's channels when it is built."""
 
-    inputs: list[str] = Field(default_factory=list, description=f"names of the live inputs the outside program "
-                                                                 f"sends, each once, in packet order, from "
-                                                                 f"{', '.join(INPUT_UNITS)} (SI units); default none")
-    outputs: list[str] = Field(default_factory=list, description="names of the channels sent back, each once, in "
-                                                                 "packet order (grouser channels SCENARIO lists "
-                                                                 "them); default none")
+    inputs: list[str] = Field(default_factory=list, description=(
+        f"names of the live inputs the outside program sends, each once, in packet order, from "
+        f"{', '.join(INPUT_UNITS)} (SI units); default none"))
+    outputs: list[str] = Field(default_factory=list, description=(
+        "names of the channels sent back, each once, in packet order (grouser channels SCENARIO lists them); "
+        "default none"))
 
     @field_validator("inputs")
     @classmethod
@@ -139,7 +139,7 @@ class Drawbar(Spec):
 class Scenario(Spec):
     """A scenario file: the vehicle, the track model, the ground, the driver and the run's settings."""
 
-    name: str = Field("scenario", description="the scenario's name, shown in listings, plots and the report; "
+    name: str = Field("scenario", description="the scenario's name, recorded in its results' metadata and its FMU; "
                                               "library scenarios use their file's stem; default \"scenario\"")
     description: str = Field("", description="one line saying what the scenario shows, shown by grouser list; "
                                              "default empty")
@@ -155,8 +155,8 @@ class Scenario(Spec):
     driver: Driver = Field(NoDriver(), description="what drives the sprockets, chosen by its type: "
                                                    "sprocket_speed, sprocket_torque, speed or none (the default: "
                                                    "sprockets held still)")
-    duration: bounded(Time, gt=0, hi=1e6) = Field(10.0, description="simulated time of the run, s (settling before it not counted); "
-                                                                    "default 10 s")
+    duration: bounded(Time, gt=0, hi=1e6) = Field(
+        10.0, description="simulated time of the run, s (settling before it not counted); default 10 s")
     step: Literal["auto"] | bounded(Time, 1e-6, 1.0) = Field(
         "auto", description="integration step, s (bounds: 1e-06 to 1), or auto: the largest step that "
                             "divides output_step into whole steps and is at most 0.9 of the build's "

@@ -116,7 +116,7 @@ class Soil(Spec):
     """A homogeneous soft soil: Bekker's sinkage, Mohr-Coulomb strength, Janosi-Hanamoto shear and
     repetitive loading (Madsen et al. 2010, section 4.2; the file format is in the module docstring)."""
 
-    name: str = Field("soil", description="the soil's name, shown in listings and the report; library soils "
+    name: str = Field("soil", description="the soil's name, named in messages about it; library soils "
                                           "use their file's stem; default \"soil\"")
     description: str = Field("", description="one line saying what the soil is, shown by grouser list; "
                                              "default empty")

@@ -422,8 +422,8 @@ class SegmentedTrack(Spec):
                          "their tips; default 0: a flat shoe")
     ground_points: tuple[Annotated[int, Field(ge=1, le=4)], Annotated[int, Field(ge=1, le=4)]] = Field(
         (2, 2), description="ground contact points per shoe, (along, across) the shoe, evenly spread (one "
-                            "across in planar runs); default (2, 2): four points, two along and two across; bounds: each >= 1 "
-                            "and <= 4")
+                            "across in planar runs); default (2, 2): four points, two along and two across; "
+                            "bounds: each >= 1 and <= 4")
     guide: Literal["tooth", "horns"] = Field(
         "tooth", description="tooth (default): a centre guide tooth, the wheels running either side of it; "
                              "horns: guide horns at the shoe's edges")
@@ -566,7 +566,7 @@ class Vehicle(Spec):
     """A vehicle file: the hull and the two sides' running gear and tracks (ISO 8855 axes, metres from
     the hull reference point; see the module docstring)."""
 
-    name: str = Field("vehicle", description="the vehicle's name, shown in listings, plots and the report; "
+    name: str = Field("vehicle", description="the vehicle's name, recorded in results and benchmarks; "
                                              "library files use their file's stem; default \"vehicle\"")
     description: str = Field("", description="one line saying what the vehicle is, shown by grouser list; "
                                              "default empty")

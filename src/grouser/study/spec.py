@@ -193,8 +193,8 @@ class Study(Spec):
     reduced to (the module docstring shows one). Load it with ``load_study``, which checks it
     against the base scenario; ``Study.model_validate`` checks only its own shape."""
 
-    name: str = Field("study", description="the study's name, shown in listings; library studies use their "
-                                           "file's stem; default \"study\"")
+    name: str = Field("study", description="the study's name, shown while it runs and stored with its results; "
+                                           "library studies use their file's stem; default \"study\"")
     description: str = Field("", description="one line saying what the study asks, shown by grouser list; "
                                              "default empty")
     scenario: str = Field(description="library scenario name or a path, relative to the study file")
