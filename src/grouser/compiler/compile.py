@@ -1,7 +1,8 @@
 """Compile a Scenario into the Model, Inputs, terrain and initial state the kernels run on, in
 named stages, each in its own module:
 
-    terrain (terrain/build.py) -> hull and running gear (gear.py) -> the track model's parameters
+    the scenario the track model runs (track/<model>/ prepare: a preset's vehicle, derived as
+    data from the file's) -> terrain (terrain/build.py) -> hull and running gear (gear.py) -> the track model's parameters
     (track/<model>/) and the soil's stiffness (soil.py) -> step limit (steplimit.py) -> terrain
     sampling and soil grid -> state layout (state.py) -> the track model's arrays -> pack (pack.py)
 
@@ -62,6 +63,7 @@ def compile_scenario(scenario, track) -> Built:
     """Spec -> Model in named stages. ``track`` is the track model's package (track/registry.py)."""
     from ..terrain import build_terrain
 
+    scenario = track.prepare(scenario)                                          #    a preset's vehicle, as data
     terrain = build_terrain(scenario.terrain, path="terrain")                  # 0. terrain
     gear = running_gear(scenario, track)                                        # 1. hull, running gear
     sides, planar = gear.sides, gear.planar

@@ -25,7 +25,7 @@ BUMP_X = (63.0, 88.0)         # m: the front wheel (x = 4.92 m at rest) meets th
 BUMP_N, BUMP_PITCH, BUMP_LEN, BUMP_H = 6, 1.2, 0.4, 0.05
 TABLE1 = {"off-line": 35649.113, "real-time": 27.328}    # s for 35 s at 0.5 ms (Table 1)
 STEP_SEG = "auto"             # segmented: 0.9 of the build's limit (~0.35 ms for hsv50, its shoes pitching on the bushings)
-STEP_PAPER = "0.5 ms"         # seed 000's real-time step, for the wheeled and massless rungs
+STEP_PAPER = "0.5 ms"         # seed 000's real-time step, for the reduced (m1-m3) and massless rungs
 
 
 def road_profile() -> np.ndarray:
@@ -173,43 +173,27 @@ def ride_page(ctx):
     ctx.quick_note("2 s instead of 35 s, so the vehicle never reaches the bumps.")
 
 
-# The rungs of the ladder: (label, paper's model, track model, planar, step, linear suspension).
+# The rungs of the ladder: (label, paper's model, track model, planar, step).
 LADDER = (
-    ("wheeled_slides_planar", "model II: chassis, idler, road wheels on vertical slides (no track)", "wheeled", True, STEP_PAPER, True),
-    ("wheeled_arms_planar", "model III: chassis, idler, road wheels on arms (no track)", "wheeled", True, STEP_PAPER, False),
-    ("massless_planar", "real-time model IV: chassis subsystem with the track as forces", "massless", True, STEP_PAPER, False),
-    ("segmented_planar", "off-line model: chassis + 76 links per track (planar)", "segmented", True, STEP_SEG, False),
-    ("wheeled_arms_3d", "3-D counterpart of model III", "wheeled", False, STEP_PAPER, False),
-    ("massless_3d", "3-D counterpart of model IV (two track planes per track)", "massless", False, STEP_PAPER, False),
-    ("segmented_3d", "3-D counterpart of the off-line model", "segmented", False, STEP_SEG, False),
+    ("m1_planar", "model I: chassis, idler arm, one road wheel on its arm (no track; track_model: m1)", "m1", True, STEP_PAPER),
+    ("m2_planar", "model II: chassis, idler and road wheels on slides (no track; track_model: m2)", "m2", True, STEP_PAPER),
+    ("m3_planar", "model III: chassis, idler arm, road wheels on arms (no track; track_model: m3)", "m3", True, STEP_PAPER),
+    ("massless_planar", "real-time model IV: chassis subsystem with the track as forces", "massless", True, STEP_PAPER),
+    ("segmented_planar", "off-line model: chassis + 76 links per track (planar)", "segmented", True, STEP_SEG),
+    ("m3_3d", "3-D counterpart of model III", "m3", False, STEP_PAPER),
+    ("massless_3d", "3-D counterpart of model IV (two track planes per track)", "massless", False, STEP_PAPER),
+    ("segmented_3d", "3-D counterpart of the off-line model", "segmented", False, STEP_SEG),
 )
 
 
-def slides(veh) -> dict:
-    """Overrides turning hsv50's torsion-bar arms into vertical slides of the same wheel rate
-    (seed 000 model II): k = k_bar / l^2 at the 0.40 m lever of the vehicle file, and so on."""
-    out = {}
-    lever = 0.40
-    for i, w in enumerate(veh.tracks.left.roadwheels):
-        s = w.suspension
-        out[f"vehicle.tracks.left.roadwheels[{i}].suspension"] = {
-            "type": "linear", "stiffness": s.stiffness / lever ** 2, "damping": s.damping / lever ** 2,
-            "preload": s.preload / lever, "mass": s.mass / 3.0,
-            "travel": [s.travel[0] * lever, s.travel[1] * lever]}
-    return out
-
-
 @experiment("seed000_models", "000", "Reduced models: the fidelity ladder timed beside Table 1", PAPER,
-            "sections 2-3.2 and Table 1: models II-IV and the off-line model, as grouser track models "
-            "(wheeled, massless, segmented) and suspensions, planar and 3-D, on the same road")
+            "sections 2-3.2 and Table 1: models I-IV and the off-line model, as grouser track models "
+            "(m1, m2, m3, massless, segmented), planar and 3-D, on the same road")
 def models_page(ctx):
-    from ..spec.io import load_vehicle
-
     road = write_road(ctx)
-    veh = load_vehicle("hsv50")
     results, rows = {}, []
-    for label, paper_model, tm, planar, step, linear in LADDER:
-        res = ctx.run(label, ride(ctx, road, tm, planar, step, slides(veh) if linear else None))
+    for label, paper_model, tm, planar, step in LADDER:
+        res = ctx.run(label, ride(ctx, road, tm, planar, step))
         results[label] = res
         rows.append((label, paper_model, ctx.page.runs[-1]))
     runs = {label: run for label, _, run in rows}
@@ -234,10 +218,10 @@ def models_page(ctx):
     def t35(label):
         return Value(per35.get(label, math.nan), "s")
 
-    ctx.compare("35 s of the simplest model (wheeled, road wheels on slides, planar), stepping wall time",
-                "the 35-second simulation for these two models [I, II] was finished within 2 seconds",
-                "section 3.2", t35("wheeled_slides_planar"), below(per35["wheeled_slides_planar"], 2.0, "2 s"),
-                paper=Value(2.0, "s"))
+    for label, model in (("m1_planar", "I"), ("m2_planar", "II")):
+        ctx.compare(f"35 s of model {model} (track_model: {label.split('_')[0]}, planar), stepping wall time",
+                    "the 35-second simulation for these two models [I, II] was finished within 2 seconds",
+                    "section 3.2", t35(label), below(per35[label], 2.0, "2 s"), paper=Value(2.0, "s"))
     ctx.compare("35 s of the massless-track model (planar), stepping wall time",
                 "the real-time model took 27.328 s for 35 s at 0.5 ms steps, faster than real time",
                 "Table 1", t35("massless_planar"), below(per35["massless_planar"], 35.0, "35 s (real time)"),
@@ -255,7 +239,7 @@ def models_page(ctx):
                 Value(ratio, "", ".3g"), within(ratio, paper_ratio, 0.5), paper=Value(paper_ratio, "", ".4g"),
                 note="ours: segmented 3-D over massless planar.")
     ref = results.get("segmented_planar")
-    for label in ("wheeled_slides_planar", "massless_planar"):
+    for label in ("m2_planar", "massless_planar"):
         res = results.get(label)
         corr = math.nan
         if res is not None and ref is not None and len(res.time) > 10:
@@ -266,7 +250,9 @@ def models_page(ctx):
                     "similar trends", "section 3.2", Value(corr, "", ".3f"),
                     rule="agree if the correlation coefficient is between 0.5 and 0.99 (similar, not equal)",
                     verdict="agree" if 0.5 < corr < 0.99 else "differs")
-    ctx.note("Rungs: " + "; ".join(f"{label}: {m}" for label, m, _ in rows) + ". Model I (a single road "
-             "wheel) has no counterpart: a grouser vehicle keeps all its wheels.")
+    ctx.note("Rungs: " + "; ".join(f"{label}: {m}" for label, m, _ in rows) + ". The paper feeds its models "
+             "II-IV a delayed Profile IV (Fig. 8); these rungs all meet the road's shape (terrain road_input: "
+             "geometric), so that the massless and segmented rungs, whose track spans the wheels, ride the same "
+             "road. docs/ladder.md gives the models' assumptions.")
     ctx.note("Times are the stepping wall time on one core (build and settling excluded, paid once); "
              "runs shorter than 35 s (quick mode) are scaled to 35 s.")

@@ -13,7 +13,7 @@ from .base import Vector3
 from .units import Angle, Force, Length, Speed, Time
 from .vehicle import Vehicle
 
-TRACK_MODELS = ("wheeled", "massless", "segmented")
+TRACK_MODELS = ("wheeled", "m1", "m2", "m3", "massless", "segmented")
 #: Fastest speed a scenario may ask for, m/s (360 km/h: no tracked vehicle comes near).
 MAX_SPEED = 100.0
 #: Recorded values per sample, upper estimate: hull channels, and per body its pose (7) and its
@@ -123,7 +123,12 @@ class Scenario(Spec):
     name: str = "scenario"
     description: str = ""
     vehicle: Vehicle
-    track_model: Literal["wheeled", "massless", "segmented"] = "massless"
+    track_model: Literal["wheeled", "m1", "m2", "m3", "massless", "segmented"] = Field(
+        "massless", description="the rung of the fidelity ladder (docs/ladder.md): wheeled (road wheels on the "
+                                "ground, no track); m1, m2, m3 (Kim et al.'s reduced models, presets of wheeled: "
+                                "m1 one road wheel a side at the cg, m2 road wheels on vertical slides and the "
+                                "idler on a horizontal slide, m3 every road wheel on its arm); massless (RobSim's "
+                                "track as forces); segmented (every shoe a rigid body)")
     terrain: Terrain = Plane()
     driver: Driver = NoDriver()
     duration: bounded(Time, gt=0, hi=1e6) = Field(10.0, description="simulated time, s")

@@ -11,6 +11,9 @@ from ..errors import SpecError
 #: track_model name -> package, in the order messages list them.
 PACKAGES = {
     "wheeled": "grouser.track.wheeled",
+    "m1": "grouser.track.reduced.m1",
+    "m2": "grouser.track.reduced.m2",
+    "m3": "grouser.track.reduced.m3",
     "massless": "grouser.track.massless",
     "segmented": "grouser.track.segmented",
 }
@@ -23,6 +26,8 @@ INTERFACE = (
     "friction", "planes", "wheel_active", "rolling_resistance", "lump", "idler_link", "body_mass",
     # its parameters, step limit and arrays
     "parameters", "contact_stiffness", "step_limits", "soften", "settle_mask", "bundle", "soil_bodies",
+    # the scenario the model runs: a preset's vehicle derived from the file's (compiler/compile.py)
+    "prepare",
 )
 #: What CAPABILITIES says: rigid ground, soft soil, the planar half-vehicle.
 CAPABILITY_KEYS = ("rigid", "soil", "planar")

@@ -126,6 +126,11 @@ def soil_bodies(gear, bundle) -> list:
     return [w["name"][k] for k in range(gear.nwheel) if w["role"][k] == ROLE_ROADWHEEL]
 
 
+def prepare(scenario):
+    """The scenario this model runs: the vehicle as the file gives it."""
+    return scenario
+
+
 def pretension(a, weight, nsides, n_roadwheels, cg_x, g=9.81):
     """The static tension T, N, of side ``a``'s track and the assembly whose geometry it pulls
     on: track.massless.pretension on the design belt where a scenario sets it; else the tension

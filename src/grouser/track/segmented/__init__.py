@@ -126,3 +126,8 @@ def bundle(gear, ctx, settle_time_constant) -> dict:
 def soil_bodies(gear, bundle) -> list:
     """Bodies whose sinkage is recorded on soil: the shoes."""
     return [f"{side}.shoe{k + 1}" for side, n, _ in bundle["chain_names"] for k in range(n)]
+
+
+def prepare(scenario):
+    """The scenario this model runs: the vehicle as the file gives it."""
+    return scenario

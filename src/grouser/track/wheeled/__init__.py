@@ -11,7 +11,7 @@ import numpy as np
 from ...model.layout import ROLE_ROADWHEEL
 from ...model.segmented import CHAIN_NCOL
 from ..massless import (body_mass, contact_stiffness, friction, idler_link, lump, parameters,  # noqa: F401
-                        rolling_resistance, settle_mask, soften, soil_bodies, step_limits)
+                        prepare, rolling_resistance, settle_mask, soften, soil_bodies, step_limits)
 
 NAME = "wheeled"
 CAPABILITIES = {"rigid": True, "soil": False, "planar": True}
