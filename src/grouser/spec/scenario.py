@@ -162,6 +162,14 @@ class Scenario(Spec):
         return v
 
     @model_validator(mode="after")
+    def _delayed_road_is_planar(self):
+        if self.terrain.road_input == "delayed" and not self.planar:
+            raise At("terrain.road_input", "a delayed road input (each wheel's road a time signal along the "
+                                           "half-vehicle's line of wheels) is for planar runs: set planar: true, "
+                                           "or use road_input: geometric")
+        return self
+
+    @model_validator(mode="after")
     def _sizes(self):
         # Steps and recorded samples, estimated before the run allocates its record.
         # (step: auto is counted by the compiler, which knows the step: compiler/steplimit.py.)

@@ -10,6 +10,13 @@ into it by Bekker's law instead of touching the rigid ground. ``soil_grid`` sets
 memory (Madsen et al. 2010, section 5.2.1): cell size and either a fixed ``extent`` or a window
 ``moving`` with the vehicle; left out, a moving window sized from the vehicle with cells of a
 third of the track pitch (build/compile.py).
+
+``road_input: delayed`` (a profile, planar runs; Kim et al., section 3.1 and Fig. 8) makes the
+road a time signal: each wheel stands on level ground at the profile's height at its design
+station (the hull's travel plus the wheel's design x), so wheel k meets what the front wheel met
+after the hull has travelled the design distance d_k between them, d_k / v later at speed v,
+whatever its arm or the hull's pitch do; ``geometric`` (the default) is the profile's shape
+under each wheel's circle where the wheel is.
 """
 from __future__ import annotations
 
@@ -18,7 +25,7 @@ from typing import Annotated, Literal, Union
 from pydantic import Field, field_validator, model_validator
 
 from . import budget
-from .base import MAX_WORLD, Friction, Spec, bounded
+from .base import MAX_WORLD, At, Friction, Spec, bounded
 from .soil import Soil
 from .units import Angle, Length
 
@@ -34,6 +41,8 @@ WorldX = bounded(Length, -MAX_WORLD, MAX_WORLD)
 Height = bounded(Length, -MAX_HEIGHT, MAX_HEIGHT)
 #: Slopes and banks: strictly inside +-90 deg (tan is finite).
 Tilt = bounded(Angle, gt=-1.5707, lt=1.5707)
+#: Terrain types that compile to a profile z(x) (terrain/build.py), besides an extruded iso8608.
+PROFILE_TYPES = ("profile", "stairs", "step", "bump", "ditch")
 
 
 class MovingWindow(Spec):
@@ -92,6 +101,27 @@ class _Terrain(Spec):
     friction: Friction | None = None
     soil: Soil | None = Field(None, description="soft soil on the terrain: library name, path or mapping")
     soil_grid: SoilGrid | None = Field(None, description="the soil's memory grid (needs soil)")
+    road_input: Literal["geometric", "delayed"] = Field(
+        "geometric", description="geometric: each wheel meets the ground's shape where it is; delayed (a "
+                                 "profile on rigid ground, planar runs, track models without a track between "
+                                 "the wheels: Kim et al., Fig. 8): each wheel stands on level ground at the "
+                                 "profile's height at its design station, the road as a time signal delayed "
+                                 "by the wheel's design distance behind the front wheel over the speed")
+
+    def is_profile(self) -> bool:
+        """Whether the terrain compiles to a profile z(x) (terrain/build.py)."""
+        return self.type in PROFILE_TYPES or (self.type == "iso8608" and self.lateral == "extruded")
+
+    @model_validator(mode="after")
+    def _delayed_on_a_profile(self):
+        if self.road_input == "delayed":
+            if not self.is_profile():
+                raise At("road_input", f"a delayed road input needs a profile z(x) (type: profile, stairs, step, "
+                                       f"bump, ditch, or iso8608 with lateral: extruded), not type: {self.type}")
+            if self.soil is not None:
+                raise At("road_input", "a delayed road input is rigid ground: leave soil out, or use road_input: "
+                                       "geometric")
+        return self
 
     @field_validator("soil", mode="before")
     @classmethod

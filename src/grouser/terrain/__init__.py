@@ -12,12 +12,12 @@ from __future__ import annotations
 
 from .build import build_terrain, grid_model, profile_model
 from .mesh import heightfield_mesh, mesh_model
-from .model import GRID, MESH, NO_GROUND, PLANE, PROFILE, TerrainModel, make_model
+from .model import DELAYED, GEOMETRIC, GRID, MESH, NO_GROUND, PLANE, PROFILE, TerrainModel, make_model
 from .query import (height, height_normal, heights_slopes, mesh_query_nodes, terrain_height,
                     terrain_height_normal)
 
 __all__ = [
-    "GRID", "MESH", "NO_GROUND", "PLANE", "PROFILE", "TerrainModel", "build_terrain", "grid_model",
+    "DELAYED", "GEOMETRIC", "GRID", "MESH", "NO_GROUND", "PLANE", "PROFILE", "TerrainModel", "build_terrain", "grid_model",
     "height", "height_normal", "heightfield_mesh", "heights_slopes", "make_model", "mesh_model",
     "mesh_query_nodes", "profile_model", "terrain_height", "terrain_height_normal",
 ]

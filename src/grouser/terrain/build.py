@@ -27,7 +27,7 @@ from ..spec import terrain as ts
 from ..spec.budget import MAX_PIXELS
 from . import generators as gen
 from .mesh import mesh_model
-from .model import GRID, PLANE, PROFILE, TerrainModel, make_model
+from .model import DELAYED, GRID, PLANE, PROFILE, TerrainModel, make_model
 
 
 #: Largest terrain file read, bytes (profile CSVs, meshes): a 1e6-row profile is ~20 MB.
@@ -43,7 +43,13 @@ def build_terrain(spec, path: str = "terrain") -> TerrainModel:
     if builder is None:
         raise SpecError(path, type(spec).__name__, "a terrain spec: " + ", ".join(
             c.__name__ for c in _BUILDERS))
-    return builder(spec, path)
+    model = builder(spec, path)
+    if spec.road_input == "delayed":
+        if model.kind != PROFILE:
+            raise SpecError(f"{path}.road_input", spec.road_input, "a profile terrain (type: profile, stairs, step, "
+                            "bump, ditch, or iso8608 with lateral: extruded)")
+        model = model._replace(road_input=DELAYED)
+    return model
 
 
 def profile_model(x, z, friction=None, path: str = "terrain.points") -> TerrainModel:

@@ -21,6 +21,12 @@ GRID = 2
 MESH = 3
 KIND_NAMES = ("plane", "profile", "grid", "mesh")
 
+#: Codes stored in ``TerrainModel.road_input`` (spec/terrain.py road_input): each wheel meets the
+#: surface's shape where it is, or (a profile) level ground at the profile's height at its design
+#: station - the road as a time signal delayed along the wheels (Kim et al., section 3.1, Fig. 8).
+GEOMETRIC = 0
+DELAYED = 1
+
 #: Height a mesh query returns where no ground lies under (x, y) at or below z_hint + margin.
 #: Far below anything a vehicle reaches, so a contact law sees no penetration, and finite, so
 #: arithmetic on it never makes NaN.
@@ -47,6 +53,7 @@ class TerrainModel(NamedTuple):
 
     kind: int                  # PLANE, PROFILE, GRID or MESH
     friction: float            # track-ground coefficient; NaN: use the vehicle's track friction
+    road_input: int            # GEOMETRIC or DELAYED (a profile only)
     # plane: z = plane_z0 + plane_dzdx * x + plane_dzdy * y
     plane_z0: float
     plane_dzdx: float          # tan(slope)
@@ -97,7 +104,7 @@ _EMPTY_FIELDS = dict(
 )
 
 
-def make_model(kind: int, friction: float | None = None, **fields) -> TerrainModel:
+def make_model(kind: int, friction: float | None = None, road_input: int = GEOMETRIC, **fields) -> TerrainModel:
     """A TerrainModel of ``kind`` with ``fields`` given and every other field empty.
 
     Arrays are converted to the field's dtype, made contiguous and read-only, so every model has
@@ -116,4 +123,6 @@ def make_model(kind: int, friction: float | None = None, **fields) -> TerrainMod
         else:
             values[name] = float(fields.get(name, default))
     fr = math.nan if friction is None else float(friction)
-    return TerrainModel(kind=int(kind), friction=fr, **values)
+    if road_input not in (GEOMETRIC, DELAYED) or (road_input == DELAYED and kind != PROFILE):
+        raise ValueError(f"road input {road_input} on a {KIND_NAMES[kind]}: delayed is for a profile only")
+    return TerrainModel(kind=int(kind), friction=fr, road_input=int(road_input), **values)

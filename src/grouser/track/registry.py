@@ -45,6 +45,13 @@ def supporting(capability: str) -> tuple:
     return tuple(n for n in MODELS if track_model(n).CAPABILITIES[capability])
 
 
+def meets_road_as_signal(name: str) -> bool:
+    """Whether only the wheels of ``name`` meet the ground (no irregularities between them, no
+    shoes), so that each can take the road as its own time signal (terrain road_input: delayed)."""
+    pkg = track_model(name)
+    return not (pkg.FACTITIOUS or pkg.HAS_SHOES)
+
+
 def check_supported(scenario) -> None:
     """SpecError if the scenario asks its track model for what it does not support."""
     name = scenario.track_model
@@ -53,6 +60,11 @@ def check_supported(scenario) -> None:
         raise SpecError("terrain.soil", scenario.terrain.soil.name,
                         f"the {name} track model has no soft-soil contact; soil is supported by "
                         f"track_model: {' | '.join(supporting('soil'))}")
+    if scenario.terrain.road_input == "delayed" and not meets_road_as_signal(name):
+        raise SpecError("terrain.road_input", "delayed",
+                        f"the {name} track model has a track between its wheels, which meets the ground's "
+                        f"shape; a delayed road input is supported by track_model: "
+                        f"{' | '.join(n for n in MODELS if meets_road_as_signal(n))}")
     if scenario.planar and not caps["planar"]:
         raise SpecError("planar", True, f"the {name} track model has no planar mode; planar is supported "
                         f"by track_model: {' | '.join(supporting('planar'))}")

@@ -16,6 +16,11 @@ friction (contact/friction.py) on the slip between the track material - moving a
 speed relative to the hull - and the ground. It is applied to the hull at the patch, since a free
 road wheel passes no tangential load; normal forces go to the wheels and so through the arms.
 
+A delayed road input (terrain road_input: delayed, Kim et al. section 3.1 and Fig. 8; the wheeled
+model and its presets) gives each wheel level ground at the profile's height at its design
+station, so every wheel meets the same road as a time signal, delayed by its design distance
+behind the front wheel over the speed.
+
 A static track tension (track.massless.pretension, RobSim's track has none) starts each wheel's
 force at its pull T (d_out - d_in) from the belt (build/compile.py pretension_pulls); the wheel's
 load channel stays the ground's force alone.
@@ -28,15 +33,22 @@ from ..._jit import njit
 from ...chassis.spatial import add_point_force
 from ...contact.area_law import flat_force, polyline_overlap
 from ...contact.friction import anchor_friction
-from ...model.layout import (LAYOUT_ANCHOR, LAYOUT_FACTITIOUS, LAYOUT_MAXPATCHES, LAYOUT_MAXPLANES, LAYOUT_V, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_KAPPA, SIDE_MU, SIDE_NPLANE, SIDE_S0, SIDE_START, SIDE_TAU, SIDE_Y, WS_V6_FHULL, WHEEL_ACTIVE, WHEEL_PULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_PAIR, WS_WHEEL_V, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_VT)
+from ...model.layout import (LAYOUT_ANCHOR, LAYOUT_FACTITIOUS, LAYOUT_MAXPATCHES, LAYOUT_MAXPLANES, LAYOUT_V, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_KAPPA, SIDE_MU, SIDE_NPLANE, SIDE_S0, SIDE_START, SIDE_TAU, SIDE_Y, WS_V6_FHULL, WHEEL_ACTIVE, WHEEL_C0, WHEEL_PULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_PAIR, WS_WHEEL_V, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_VT)
 from ...model.massless import (WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ, WS_SAMPLE_U, WS_SAMPLE_W)
+from ...terrain.model import DELAYED
 from ...terrain.query import heights_slopes
 
 @njit
-def _sample_plane(terrain, ww, radius, first, last, spacing, smp, yp, pos, R):
+def _sample_plane(terrain, ww, radius, station, active, first, last, spacing, smp, yp, pos, R):
     """Ground polyline (u, w) in the plane y = yp, hull frame, under the bottom run of the wheels
     first..last (rows of ww, hull frame), at u = u0 - i*h, into smp[WS_SAMPLE_U], smp[WS_SAMPLE_W].
-    Returns (n, u0, h)."""
+    A delayed road input (terrain.road_input, Kim et al. Fig. 8) puts the samples nearest wheel k
+    of those in contact (``active``) on level ground at the profile's height at the wheel's design
+    station, the hull's x plus ``station[k]`` (its design x). Returns (n, u0, h)."""
+    delayed = terrain.road_input == DELAYED
+    ka = first
+    while ka < last and active[ka] == 0.0:
+        ka += 1
     ug, wg = smp[WS_SAMPLE_U], smp[WS_SAMPLE_W]
     qx, qy, qz = smp[WS_SAMPLE_QX], smp[WS_SAMPLE_QY], smp[WS_SAMPLE_QZ]
     front = ww[first, WS_WHEEL_C] + radius[first]
@@ -63,8 +75,25 @@ def _sample_plane(terrain, ww, radius, first, last, spacing, smp, yp, pos, R):
         qx[i] = pos[0] + R[0, 0] * u + R[0, 1] * yp + R[0, 2] * w
         qy[i] = pos[1] + R[1, 0] * u + R[1, 1] * yp + R[1, 2] * w
         qz[i] = pos[2] + R[2, 0] * u + R[2, 1] * yp + R[2, 2] * w
+        if delayed:
+            # The road where the wheel's design position is, not where its arm or the pitch put
+            # it; the nearest wheel that meets the ground owns the sample, so that a wheel that
+            # does not (an idler, a sprocket) puts no step under one that does.
+            nxt = ka + 1
+            while nxt <= last and active[nxt] == 0.0:
+                nxt += 1
+            while nxt <= last and abs(ww[nxt, WS_WHEEL_C] - u) < abs(ww[ka, WS_WHEEL_C] - u):
+                ka = nxt
+                nxt += 1
+                while nxt <= last and active[nxt] == 0.0:
+                    nxt += 1
+            qx[i] = pos[0] + station[ka]
     qh, qgx, qgy = smp[WS_SAMPLE_QH], smp[WS_SAMPLE_QGX], smp[WS_SAMPLE_QGY]
     heights_slopes(terrain, qx, qy, qz, n, qh, qgx, qgy)
+    if delayed:
+        for i in range(n):
+            qgx[i] = 0.0
+            qgy[i] = 0.0
     # ... then one Newton step along the plane's vertical (hull z) with the terrain's slope: exact
     # on planar ground whatever the hull's tilt, second order in the guess's error elsewhere.
     rz, rxz, ryz = R[2, 2], R[0, 2], R[1, 2]
@@ -178,6 +207,7 @@ def massless_forces(model, terrain, ws, state, dt):
     smp = ws.samples
     ug, wg = smp[WS_SAMPLE_U], smp[WS_SAMPLE_W]
     wheel_radius = model.wheel[:, WHEEL_RADIUS]
+    wheel_station = model.wheel[:, WHEEL_C0]
     spacing = model.sample_spacing
     for k in range(ww.shape[0]):
         start_wheel_force(model, ww, k)
@@ -203,8 +233,8 @@ def massless_forces(model, terrain, ws, state, dt):
             _pair_lines(ww, wheel_radius, first, count)
         for plane in range(int(sp[SIDE_NPLANE])):
             yp = sp[SIDE_Y] + model.plane_offset[side, plane]
-            n, u0, h = _sample_plane(terrain, ww, wheel_radius, first, first + count - 1, spacing, smp, yp,
-                                     pos, R)
+            n, u0, h = _sample_plane(terrain, ww, wheel_radius, wheel_station, model.wheel[:, WHEEL_ACTIVE], first,
+                                     first + count - 1, spacing, smp, yp, pos, R)
             inv_h = 1.0 / h
             abase = lay[LAYOUT_ANCHOR] + ((side * lay[LAYOUT_MAXPLANES] + plane) * lay[LAYOUT_MAXPATCHES]) * 2
             # Direct wheel-terrain contacts.
