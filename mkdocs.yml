@@ -78,6 +78,7 @@ nav:
       - Library: reference/library.md
       - Python API: reference/api.md
   - Models and equations: models.md
+  - The fidelity ladder: ladder.md
   - One tension for both track models: tension.md
   - Validation: validation.md
   - Input checks: input-checks.md

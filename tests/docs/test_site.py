@@ -207,7 +207,9 @@ def test_reference_gives_units_and_defaults():
     scenario = text.split("### Scenario\n", 1)[1].split("\n### ", 1)[0]
     # duration: a quantity in s, 10 s by default, positive (grouser.spec.scenario.Scenario).
     assert re.search(r"\| `duration` \| quantity \| s \| `10.0` \| > 0; ≤ 1000000.0 \|", scenario)
-    assert "`wheeled`, `massless`, `segmented`" in scenario
+    from grouser.spec.scenario import TRACK_MODELS
+
+    assert ", ".join(f"`{m}`" for m in TRACK_MODELS) in scenario
 
 
 def test_site_builds_strict(tmp_path):
