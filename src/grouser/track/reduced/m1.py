@@ -88,7 +88,10 @@ def _overrides_at(vehicle, x: float) -> dict:
         lumped = a.model_dump(mode="json")
         lumped["roadwheels"] = out[f"{root}.roadwheels"]
         t = a.track
-        shoes = max(3, round(belt_geometry(TrackAssembly.model_validate(lumped))["length"] / t.pitch))
+        try:
+            shoes = max(3, round(belt_geometry(TrackAssembly.model_validate(lumped))["length"] / t.pitch))
+        except (ValueError, RuntimeError):
+            shoes = t.shoes         # a side the one wheel cannot make: derived_vehicle says why
         out[f"{root}.track.shoes"] = shoes
         out[f"{root}.track.shoe_mass"] = t.shoe_mass * t.shoes / shoes
         # The road wheels' ground contacts side by side: the one wheel sinks as deep as each did.

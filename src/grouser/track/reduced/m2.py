@@ -16,7 +16,8 @@ import math
 from . import (CAPABILITIES, FACTITIOUS, HAS_SHOES, arm_length, arm_split, body_mass, bundle, contact_stiffness,  # noqa: F401
                derive, friction, hull_with, idler_link, lever, lump, parameters, planes, rolling_resistance,
                settle_mask, soften, soil_bodies, step_limits, wheel_active)
-from . import SIDES
+from ...errors import SpecError
+from . import MIN_LEVER, SIDES
 
 NAME = "m2"
 
@@ -49,6 +50,10 @@ def overrides(vehicle) -> dict:
         away = math.copysign(1.0, idl.position[0] - a.sprocket.position[0])
         if mount.type == "arm":
             length = math.hypot(idl.position[0] - mount.pivot[0], idl.position[1] - mount.pivot[1])
+            if length < MIN_LEVER:
+                raise SpecError(f"{root}.idler.mount.pivot", tuple(mount.pivot),
+                                f"a pivot at least {MIN_LEVER:g} m from the idler's centre: an arm of no length "
+                                f"has no slide to become")
             moving, rest = arm_split(mount.mass, mount.inertia[1], length, length)
             out[f"{root}.idler.mount"] = {"type": "slider", "direction": [away, 0.0], "carrier_mass": moving,
                                           "travel": [mount.travel[0] * length, mount.travel[1] * length]}
