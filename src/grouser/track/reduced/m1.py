@@ -12,11 +12,14 @@ it moves with the wheel as all the arms did (sum I_p,i / l_i^2 at l1). At rest t
 travels (W - m_unsprung g - sum P) / K up from its design position, and hull heave over the one
 contact is the two-mass model's bounce. Its ground contact is theirs side by side: the track's
 stiffness kappa (RobSim eq. 3, for the whole track) times the number of road wheels n, so under
-n times the load it sinks as deep as each of them did. One wheel under the cg gives pitch no stiffness (the
-hull would topple about it), so pitch is held: the hull's pitch inertia is the schema's largest
-(spec/base.py MAX_INERTIA, 1e10 kg m^2), so far above the vehicle's (~2e5 kg m^2 for a 50 t
-tank) that pitch moves by micro-radians in a run. The track's shoes are re-counted for the belt
-round the one wheel, their total mass kept (the wheeled model carries them in the hull).
+n times the load it sinks as deep as each of them did.
+
+One wheel under the cg gives pitch no stiffness (the hull would topple about it), so pitch is
+held: the hull's pitch inertia is the schema's largest (spec/base.py MAX_INERTIA, 1e10 kg m^2),
+so far above the vehicle's (~2e5 kg m^2 for a 50 t tank) that pitch moves by micro-radians on
+flat ground (0.37 mrad rms in 35 s of hsv50 on seed 000's rough road at 15 km/h; M3: 16 mrad).
+The track's shoes are re-counted for the belt round the one wheel, their total mass kept (the
+wheeled model carries them in the hull).
 """
 from __future__ import annotations
 
