@@ -60,3 +60,10 @@ def test_only_the_massless_track_pulls_on_its_wheels_with_the_pretension():
     # The belt's pull on a wheel is T |d_out - d_in|: of the order of T at the end wheels.
     assert 0.1 * 2e4 < pulls["massless"] < 2 * 2e4
     assert pulls["wheeled"] == 0.0 and pulls["segmented"] == 0.0
+
+
+@pytest.mark.parametrize("name", ["wheeled", "massless", "segmented"])
+def test_the_vehicle_file_runs_as_it_is_outside_the_presets(name):
+    # prepare() is where a preset (m1, m2) derives its vehicle; every other model runs the file's.
+    sc = grouser.load_scenario("m113_flat", track_model=name)
+    assert registry.track_model(name).prepare(sc) is sc

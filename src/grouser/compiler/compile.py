@@ -2,9 +2,10 @@
 named stages, each in its own module:
 
     the scenario the track model runs (track/<model>/ prepare: a preset's vehicle, derived as
-    data from the file's) -> terrain (terrain/build.py) -> hull and running gear (gear.py) -> the track model's parameters
-    (track/<model>/) and the soil's stiffness (soil.py) -> step limit (steplimit.py) -> terrain
-    sampling and soil grid -> state layout (state.py) -> the track model's arrays -> pack (pack.py)
+    data from the file's) -> terrain (terrain/build.py) -> hull and running gear (gear.py) -> the
+    track model's parameters (track/<model>/) and the soil's stiffness (soil.py) -> step limit
+    (steplimit.py) -> terrain sampling and soil grid -> state layout (state.py) -> the track
+    model's arrays -> pack (pack.py)
 
 What differs between track models is asked of the track model's package, never branched on here.
 """
