@@ -13,7 +13,7 @@ from .base import Vector3
 from .units import Angle, Force, Length, Speed, Time
 from .vehicle import Vehicle
 
-TRACK_MODELS = ("wheeled", "massless", "segmented")
+TRACK_MODELS = ("wheeled", "m1", "m2", "m3", "massless", "segmented")
 #: Fastest speed a scenario may ask for, m/s (360 km/h: no tracked vehicle comes near).
 MAX_SPEED = 100.0
 #: Recorded values per sample, upper estimate: hull channels, and per body its pose (7) and its
@@ -145,10 +145,13 @@ class Scenario(Spec):
                                              "default empty")
     vehicle: Vehicle = Field(description="the vehicle: a library name (m113), a path to a vehicle file, or the "
                                          "vehicle inline")
-    track_model: Literal["wheeled", "massless", "segmented"] = Field(
-        "massless", description="the track's fidelity: wheeled (road wheels on the ground, no track), massless "
-                                "(the default: RobSim's track forces, real time and faster) or segmented "
-                                "(every shoe a body: track tension, bushing loads; much slower)")
+    track_model: Literal["wheeled", "m1", "m2", "m3", "massless", "segmented"] = Field(
+        "massless", description="the rung of the fidelity ladder (docs/ladder.md): wheeled (road wheels on the "
+                                "ground, no track); m1, m2, m3 (Kim et al.'s reduced models, presets of wheeled: "
+                                "m1 one road wheel a side at the cg, m2 road wheels on vertical slides and the "
+                                "idler on a horizontal slide, m3 every road wheel on its arm); massless (the "
+                                "default: RobSim's track as forces, real time and faster); segmented (every shoe "
+                                "a rigid body: track tension, bushing loads; much slower)")
     terrain: Terrain = Field(Plane(), description="the ground, chosen by its type: plane, profile, heightmap, "
                                                   "mesh, stairs, step, bump, ditch or iso8608, optionally with "
                                                   "soft soil; default a level rigid plane")
@@ -191,6 +194,14 @@ class Scenario(Spec):
         if step is not None and step != "auto" and v < step:
             raise ValueError(f"output_step ({v} s) must not be smaller than step ({step} s)")
         return v
+
+    @model_validator(mode="after")
+    def _delayed_road_is_planar(self):
+        if self.terrain.road_input == "delayed" and not self.planar:
+            raise At("terrain.road_input", "a delayed road input (each wheel's road a time signal along the "
+                                           "half-vehicle's line of wheels) is for planar runs: set planar: true, "
+                                           "or use road_input: geometric")
+        return self
 
     @model_validator(mode="after")
     def _sizes(self):

@@ -11,6 +11,9 @@ from ..errors import SpecError
 #: track_model name -> package, in the order messages list them.
 PACKAGES = {
     "wheeled": "grouser.track.wheeled",
+    "m1": "grouser.track.reduced.m1",
+    "m2": "grouser.track.reduced.m2",
+    "m3": "grouser.track.reduced.m3",
     "massless": "grouser.track.massless",
     "segmented": "grouser.track.segmented",
 }
@@ -23,6 +26,8 @@ INTERFACE = (
     "friction", "planes", "wheel_active", "rolling_resistance", "lump", "idler_link", "body_mass",
     # its parameters, step limit and arrays
     "parameters", "contact_stiffness", "step_limits", "soften", "settle_mask", "bundle", "soil_bodies",
+    # the scenario the model runs: a preset's vehicle derived from the file's (compiler/compile.py)
+    "prepare",
 )
 #: What CAPABILITIES says: rigid ground, soft soil, the planar half-vehicle.
 CAPABILITY_KEYS = ("rigid", "soil", "planar")
@@ -40,6 +45,13 @@ def supporting(capability: str) -> tuple:
     return tuple(n for n in MODELS if track_model(n).CAPABILITIES[capability])
 
 
+def meets_road_as_signal(name: str) -> bool:
+    """Whether only the wheels of ``name`` meet the ground (no irregularities between them, no
+    shoes), so that each can take the road as its own time signal (terrain road_input: delayed)."""
+    pkg = track_model(name)
+    return not (pkg.FACTITIOUS or pkg.HAS_SHOES)
+
+
 def check_supported(scenario) -> None:
     """SpecError if the scenario asks its track model for what it does not support."""
     name = scenario.track_model
@@ -48,6 +60,11 @@ def check_supported(scenario) -> None:
         raise SpecError("terrain.soil", scenario.terrain.soil.name,
                         f"the {name} track model has no soft-soil contact; soil is supported by "
                         f"track_model: {' | '.join(supporting('soil'))}")
+    if scenario.terrain.road_input == "delayed" and not meets_road_as_signal(name):
+        raise SpecError("terrain.road_input", "delayed",
+                        f"the {name} track model has a track between its wheels, which meets the ground's "
+                        f"shape; a delayed road input is supported by track_model: "
+                        f"{' | '.join(n for n in MODELS if meets_road_as_signal(n))}")
     if scenario.planar and not caps["planar"]:
         raise SpecError("planar", True, f"the {name} track model has no planar mode; planar is supported "
                         f"by track_model: {' | '.join(supporting('planar'))}")
