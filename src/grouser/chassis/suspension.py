@@ -5,7 +5,8 @@ hydraulic cylinder holding a set-point, Kim et al. Fig. 6), compressed by the tr
 
 The coordinate of an arm is its rotation about the hull's y axis; ``link_lift_sign`` maps it to
 "lift" (positive raises the wheel) so that the preload always pushes the wheel down, for trailing
-and leading arms alike. Stops are stiff one-sided springs with damping beyond the travel limits.
+and leading arms alike. Stops are stiff one-sided springs with damping beyond the travel limits. link_rates is their
+analytic Jacobian, which the implicit step (chassis/implicit.py) linearises them with.
 """
 from __future__ import annotations
 
@@ -30,6 +31,18 @@ def link_force(row, lift, rate, set_point):
     elif lift < row[LINK_LO]:
         f -= row[LINK_STOP_K] * (lift - row[LINK_LO]) + row[LINK_STOP_C] * rate
     return f - set_point
+
+
+@njit(inline="always")
+def link_rates(row, lift):
+    """The element's stiffness -d f / d lift and damping -d f / d rate (joint units) at ``lift``:
+    spring and damper, and the stop's beyond the travel (link_force's analytic Jacobian, for the
+    implicit step). The same in q and qd, since lift = sign q and sign^2 = 1."""
+    k, c = row[LINK_K], row[LINK_C]
+    if lift > row[LINK_HI] or lift < row[LINK_LO]:
+        k += row[LINK_STOP_K]
+        c += row[LINK_STOP_C]
+    return k, c
 
 
 @njit

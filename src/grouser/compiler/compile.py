@@ -23,7 +23,7 @@ from .inputs import driver_inputs
 from .pack import SETTLE_TIME_CONSTANT, pack
 from .soil import build_soil, node_count, soil_stiffness
 from .state import state_layout
-from .steplimit import STABLE_OMEGA_DT, resolve_step, step_limit  # noqa: F401 (STABLE_OMEGA_DT re-exported)
+from .steplimit import STABLE_OMEGA_DT, implicit_limit, resolve_step, step_limit  # noqa: F401 (STABLE_OMEGA_DT re-exported)
 
 
 @dataclass
@@ -68,6 +68,8 @@ def compile_scenario(scenario, track) -> Built:
     ctx = track.parameters(gear, scenario)                                      # 2. the track model's own
     ctx["soil"] = soil_stiffness(scenario, sides, gear.weight)                  #    and the soil's stiffness
     limit = step_limit(gear, track, ctx)                                        # 3. step limit
+    if scenario.integrator == "implicit":                                       #    (implicit step's)
+        limit = implicit_limit(gear, track, ctx, scenario, limit)
     dt, step_note = resolve_step(scenario.step, scenario.output_step, limit, track.soften(ctx))
     if scenario.duration / dt > budget.MAX_STEPS:
         raise SpecError("step", scenario.step, f"{step_note}: duration / step = {scenario.duration / dt:.3g} "

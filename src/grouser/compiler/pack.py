@@ -124,6 +124,8 @@ def pack(gear, track, limit, st, soil, spacing, bundle, scenario) -> Model:
                                          float(gear.total_mass))
     if drawbar_table:
         tables = np.vstack([tables, np.array(drawbar_table, float).reshape(-1, 2)])
+    layout = layout_row(gear, track, st, soil)
+    layout[L.LAYOUT_IMPLICIT] = int(scenario.integrator == "implicit")
     wheel = wheel_rows(gear)
     for k, pull in bundle.get("wheel_pull", {}).items():
         wheel[k, L.WHEEL_PULL:L.WHEEL_PULL + 2] = pull
@@ -131,6 +133,6 @@ def pack(gear, track, limit, st, soil, spacing, bundle, scenario) -> Model:
                  gravity=np.array([0.0, 0.0, -scenario.gravity]), dof=dof_rows(gear, track), link=link,
                  link_inertia0=np.array(gear.link["I0"], float).reshape(gear.nlink, 3, 3),
                  wheel=wheel, side=side_rows(gear, soil), plane_offset=gear.offsets,
-                 layout=layout_row(gear, track, st, soil), sample_spacing=float(spacing),
+                 layout=layout, sample_spacing=float(spacing),
                  chain=bundle["chain"], tables=tables, drawbar=drawbar,
                  **({} if soil is None else dict(soil=soil.params, soil_grid=soil.grid, soil_follow=soil.follow)))

@@ -5,6 +5,18 @@ Each suspension link is a mass on two springs in parallel, its own and the groun
 wheel (whose stiffness the track model gives, at twice the static load); road wheels fixed to
 the hull act in parallel on the whole vehicle; the track model adds its own modes (the segmented
 chain's shoes on their bushings, contacts and the ground).
+
+With ``integrator: implicit`` (chassis/implicit.py) the contacts and the suspension are
+linearised and no longer bound the step; what does is (implicit_limit):
+
+- the motion to resolve: the hull's heave, pitch and roll on its road wheels, each wheel's
+  suspension spring in series with its ground contact (at twice the static load). ``step: auto``
+  takes at most RESOLVE_OMEGA_DT / omega of the fastest of them (some 25 steps a period), capped
+  by output_step; a step past MAX_OMEGA_DT / omega is refused: the ride is no longer resolved.
+- the forces left explicit: the friction anchors' stick (stiffness mu N / s0 and damping
+  mu N tau / s0 on the whole vehicle, in translation and in yaw) and, under a torque driver, the
+  same anchors on the drive's inertia. Semi-implicit Euler keeps an oscillator of stiffness
+  omega^2 and damping c per unit mass stable while h^2 omega^2 + 2 h c <= 4.
 """
 from __future__ import annotations
 
@@ -24,6 +36,11 @@ from .bodies import joint_inertia, lever2
 STABLE_OMEGA_DT = 1.5
 #: ``step: auto`` takes at most this fraction of the stable step.
 AUTO_FRACTION = 0.9
+#: Implicit step: ``auto`` resolves the fastest hull mode with omega*dt at most this, ...
+RESOLVE_OMEGA_DT = 0.25
+#: ... and a step with omega*dt above this is refused (the theta-method's period error passes
+#: 8 % and its damping 0.1 of critical there).
+MAX_OMEGA_DT = 1.0
 
 
 @dataclass
@@ -33,6 +50,13 @@ class StepLimit:
     joint_inertia: np.ndarray   # (nlink,) at q = 0
     stop_k: np.ndarray          # (nlink,) stiffness of the bump and rebound stops, joint units
     stop_c: np.ndarray
+    # integrator: implicit (implicit_limit): dt_max is then the implicit step's limit, and these
+    # say what the explicit step's was and which step auto takes.
+    implicit: bool = False
+    dt_explicit: float = 0.0
+    explicit_what: str = ""
+    dt_auto: float = 0.0
+    auto_what: str = ""
 
 
 def design_load(gear) -> float:
@@ -86,9 +110,78 @@ def _rigid_wheels(gear, track, f_design) -> list:
              f"{k_contact:.3g} N/m each at twice the static load) on the {gear.total_mass:.3g} kg vehicle")]
 
 
+def implicit_limit(gear, track, ctx, scenario, limit: StepLimit) -> StepLimit:
+    """The implicit step's limits (module docstring) in place of the explicit ``limit``'s; a
+    SpecError for a track model or ground the implicit step does not cover."""
+    if track.HAS_SHOES or ctx.get("soil") is not None:
+        raise SpecError("integrator", "implicit",
+                        "explicit, or track_model massless or wheeled on rigid ground (the implicit step "
+                        "linearises the wheels' ground contact; the chain's shoes and the soil are stepped "
+                        "explicitly)")
+    f_design = design_load(gear)
+    w = gear.wheel
+    # Road wheels: their spring (at the wheel) in series with their contact, where they sit.
+    springs = []
+    for k in range(gear.nwheel):
+        if not (w["active"][k] and w["role"][k] == L.ROLE_ROADWHEEL):
+            continue
+        si = w["side"][k]
+        k_c, _ = track.contact_stiffness(gear, ctx, si, w["radius"][k], f_design)
+        j = w["link"][k]
+        if j >= 0:
+            k_s = gear.link["k"][j] / lever2(gear.link, j)
+            k_c = k_c * k_s / (k_c + k_s) if k_s > 0 else 0.0
+        springs.append((k_c, np.asarray(w["c0"][k], float)))
+    m, c = gear.total_mass, np.asarray(gear.hull_com, float)
+    I_c = gear.hull_I[:3, :3] - gear.hull_mass * (np.dot(c, c) * np.eye(3) - np.outer(c, c))
+    modes = {"heave": sum(k for k, _ in springs) / m,
+             "pitch": sum(k * (p[0] - c[0]) ** 2 for k, p in springs) / I_c[1, 1]}
+    if not gear.planar:
+        modes["roll"] = sum(k * (p[1] - c[1]) ** 2 for k, p in springs) / I_c[0, 0]
+    mode = max(modes, key=modes.get)
+    omega = math.sqrt(modes[mode])
+    out = [(MAX_OMEGA_DT / omega, f"the hull's {mode} on its suspension ({omega / (2 * math.pi):.3g} Hz), which a "
+                                  f"step above {MAX_OMEGA_DT:g} / omega no longer resolves")]
+    # The friction anchors' stick, explicit: on the whole vehicle and, with a torque driver, the drive.
+    mu, s0, tau = (max(gear.side_par[p][si] or 0.0 for si in range(len(gear.sides))) for p in ("mu", "s0", "tau"))
+    g = gear.weight / gear.total_mass
+    r2 = [float(np.dot(p[:2] - c[:2], p[:2] - c[:2])) for _, p in springs]
+    yaw = 0.0 if gear.planar or not r2 else np.mean(r2) * m / gear.hull_I[2, 2]
+    for what, per_mass in (("the hull's", 1.0), ("the hull's yaw on its", yaw)):
+        if per_mass > 0.0:
+            out.append((_explicit_oscillator(per_mass * mu * g / s0, per_mass * mu * g * tau / s0),
+                        f"{what} friction anchors' stick (mu {mu:g}, stiction displacement {s0:g} m, "
+                        f"damping time {tau:g} s), stepped explicitly"))
+    if scenario.driver.type == "sprocket_torque":
+        for si in range(len(gear.sides)):
+            r, J = gear.side_par["r_eff"][si] or 1.0, gear.side_par["J"][si] or 1.0
+            load = mu * gear.weight / len(gear.sides) * r * r / J
+            out.append((_explicit_oscillator(load / s0, load * tau / s0),
+                        "the sprocket drive's inertia on the friction anchors, stepped explicitly"))
+    dt_max, what = min(out, key=lambda o: o[0])
+    dt_auto = min(RESOLVE_OMEGA_DT / omega, AUTO_FRACTION * min(o[0] for o in out[1:]) if out[1:] else np.inf)
+    return StepLimit(dt_max, what, limit.joint_inertia, limit.stop_k, limit.stop_c, implicit=True,
+                     dt_explicit=limit.dt_max, explicit_what=limit.stiffest, dt_auto=dt_auto,
+                     auto_what=f"{RESOLVE_OMEGA_DT:g} / omega of the hull's {mode} "
+                               f"({omega / (2 * math.pi):.3g} Hz) or {AUTO_FRACTION:g} of the explicit friction "
+                               f"anchors' limit")
+
+
+def _explicit_oscillator(k: float, c: float) -> float:
+    """Largest h with h^2 k + 2 h c <= 4: semi-implicit Euler's stability on an oscillator of
+    stiffness k and damping c per unit mass."""
+    return (-c + math.sqrt(c * c + 4.0 * k)) / k
+
+
 def resolve_step(step, output_step: float, limit: StepLimit, soften: str) -> tuple[float, str]:
     """The step a run takes and why: ``auto`` is the largest step at most AUTO_FRACTION of the
-    limit that divides output_step into whole steps; a number is checked against the limit."""
+    limit that divides output_step into whole steps (implicit: at most limit.dt_auto); a number
+    is checked against the limit."""
+    if step == "auto" and limit.implicit:
+        n = math.ceil(output_step / limit.dt_auto - 1e-9)
+        dt = output_step / n
+        return dt, (f"auto, implicit: output_step / {n}, at most {limit.auto_what}, {limit.dt_auto:.3g} s; "
+                    f"the explicit step's limit is {limit.dt_explicit:.3g} s, set by {limit.explicit_what}")
     if step == "auto":
         n = math.ceil(output_step / (AUTO_FRACTION * limit.dt_max) - 1e-9)
         dt = output_step / n
@@ -100,6 +193,10 @@ def resolve_step(step, output_step: float, limit: StepLimit, soften: str) -> tup
 
 def check_step(step: float, limit: StepLimit, soften: str) -> None:
     """Refuse a step above the limit, naming what sets it and what to soften."""
+    if step > limit.dt_max * 1.0000001 and limit.implicit:
+        raise SpecError("step", step,
+                        f"at most {limit.dt_max:.3g} s with integrator: implicit for this vehicle: the limit is "
+                        f"set by {limit.stiffest}; lower step")
     if step > limit.dt_max * 1.0000001:
         raise SpecError("step", step,
                         f"at most {limit.dt_max:.3g} s for this vehicle and track model: the stiffest element "

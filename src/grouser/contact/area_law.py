@@ -15,12 +15,20 @@ by the divergence theorem it is minus the integral of the circle's outward norma
 buried in the ground, so it points from the buried arc to the centre - straight up on flat
 ground, normal to a slope, and from the nose to the centre against a stair nose, where a
 per-segment normal would turn the riser into a wall.
+
+The same identity gives the force's analytic Jacobian, which RobSim's implicit step needs
+(section 3.1): moving the centre by dc changes the overlap by -(sx, sz).dc, so along the
+normal the area law F = kappa S (1 + hc rate) has the stiffness kappa (1 + hc rate) |s| (on
+flat ground |s| is the chord, 2 sqrt(2 R delta), the derivative of eq. 3) and the damping
+kappa S hc (area_law_rates). The turning of the normal with the wheel (a geometric stiffness of
+order F / R) is left out: it is a fraction delta / R of the material stiffness.
 """
 from __future__ import annotations
 
 import math
 
 from .._jit import njit
+from ..model.layout import WS_WHEEL_CN, WS_WHEEL_KN
 
 
 @njit
@@ -165,6 +173,28 @@ def flat_force(kappa, radius, delta):
     if delta <= 0.0:
         return 0.0
     return 4.0 / 3.0 * kappa * math.sqrt(2.0 * radius) * delta * math.sqrt(delta)
+
+
+@njit(inline="always")
+def area_law_rates(kappa, area, chord, hc, rate):
+    """Normal stiffness dF/d(penetration), N/m, and damping dF/d(rate), N s/m, of the area law
+    F = kappa S (1 + hc rate) at overlap ``area`` whose ground inside the circle has the
+    length-weighted normal sum of magnitude ``chord`` (polyline_overlap's |(sx, sz)|)."""
+    return max(0.0, kappa * (1.0 + hc * rate) * chord), kappa * area * hc
+
+
+@njit(inline="always")
+def add_normal_rates(ww, k, stiffness, damping, nx, nz):
+    """Add a contact's stiffness and damping along the unit normal (nx, nz) to wheel k's
+    hull-frame x-z matrices ws.wheel[k, WS_WHEEL_KN:], [k, WS_WHEEL_CN:] (xx, xz, zz), read by the
+    implicit step (chassis/implicit.py). Any track model whose ground forces act on the wheels
+    calls it beside adding the force."""
+    ww[k, WS_WHEEL_KN] += stiffness * nx * nx
+    ww[k, WS_WHEEL_KN + 1] += stiffness * nx * nz
+    ww[k, WS_WHEEL_KN + 2] += stiffness * nz * nz
+    ww[k, WS_WHEEL_CN] += damping * nx * nx
+    ww[k, WS_WHEEL_CN + 1] += damping * nx * nz
+    ww[k, WS_WHEEL_CN + 2] += damping * nz * nz
 
 
 def area_law_stiffness(f_design: float, kappa: float, radius: float) -> float:

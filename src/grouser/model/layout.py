@@ -82,7 +82,8 @@ LAYOUT_SOIL = 17           # 1: soft soil on the terrain (Model.soil, Workspace.
 LAYOUT_SOIL_J = 18         # soil shear displacements (massless: 2 per node and plane; segmented: 2 per shoe)
 LAYOUT_SOIL_NODES = 19     # massless on soil: nodes along each track plane's bottom run
 LAYOUT_SOIL_MOVING = 20    # 1: the soil window follows the vehicle
-LAYOUT_NCOL = 21
+LAYOUT_IMPLICIT = 21       # 1: the linearly implicit step (scenario integrator: implicit; chassis/implicit.py)
+LAYOUT_NCOL = 22
 
 # Model.dof (3, 6): free hull DOFs in a run, while settling, and the settling damping.
 DOF_RUN = 0
@@ -99,7 +100,10 @@ K_u = 19
 WS_LINK_TAU = 20
 WS_LINK_QDD = 21
 WS_LINK_F = 22              # 6: external spatial force
-WS_LINK_NCOL = 28
+WS_LINK_AHJ = 28            # 6: implicit step: the hull-joint column of its iteration matrix
+WS_LINK_AJJ = 34            # implicit step: the joint's diagonal entry
+WS_LINK_RJ = 35             # implicit step: the joint's right-hand side, then its velocity correction
+WS_LINK_NCOL = 36
 
 # Workspace.wheel (nwheel, WS_WHEEL_NCOL)
 WS_WHEEL_C = 0               # 3: centre, hull frame
@@ -114,7 +118,9 @@ WS_WHEEL_FW = 24             # 3: force from the shoes, world
 WS_WHEEL_SINK = 27           # soft soil: sinkage under the wheel (massless), m
 WS_WHEEL_LO = 28             # segmented: hull-frame x range where shoes may meet the wheel (broad phase)
 WS_WHEEL_HI = 29
-WS_WHEEL_NCOL = 30
+WS_WHEEL_KN = 30             # 3: (xx, xz, zz) the ground contact's stiffness, hull x-z, N/m (implicit step)
+WS_WHEEL_CN = 33             # 3: (xx, xz, zz) its damping, N s/m
+WS_WHEEL_NCOL = 36
 
 # Workspace.side (2, WS_SIDE_NCOL)
 WS_SIDE_VT = 0              # track speed
@@ -138,10 +144,13 @@ WS_V6_T2 = 3
 WS_V6_T3 = 4
 WS_V6_FHULL = 5
 WS_V6_AHULL = 6
-WS_V6_NROW = 7
+WS_V6_R = 7                 # implicit step: the hull's right-hand side
+WS_V6_DV = 8                # implicit step: the hull's velocity correction
+WS_V6_NROW = 9
 WS_M6_L = 0
 WS_M6_IA = 1
-WS_M6_NROW = 2
+WS_M6_A = 2                 # implicit step: the hull block of the iteration matrix, then its Schur complement
+WS_M6_NROW = 3
 WS_M3_HULL = 0
 WS_M3_LINK = 1
 WS_M3_I = 2

@@ -5,14 +5,18 @@
     dynamics -> integrate -> record
 
 Semi-implicit (symplectic) Euler: velocities first, then positions with the new velocities, so an
-undamped system keeps its energy bounded rather than gaining it. Nothing here allocates.
+undamped system keeps its energy bounded rather than gaining it. With ``integrator: implicit``
+(massless and wheeled on rigid ground) the chassis dynamics' accelerations are replaced by the
+linearly implicit step's (chassis/implicit.py, RobSim section 3.1) before they are recorded and
+integrated, positions then taken at v + theta dv. Nothing here allocates.
 """
 from __future__ import annotations
 
 from .._jit import njit
-from ..model.layout import (KIND_RIGID, KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, DOF_DAMP, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F, WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WHEEL_C0, WHEEL_LINK, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING)
+from ..model.layout import (KIND_RIGID, KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, DOF_DAMP, LAYOUT_IMPLICIT, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F, WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WHEEL_C0, WHEEL_LINK, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING)
 from ..chassis.drawbar import drawbar_force
 from ..chassis.dynamics import articulated_accelerations, update_link_inertias
+from ..chassis.implicit import THETA, implicit_accelerations
 from ..chassis.rotation import quat_integrate, quat_to_matrix
 from ..chassis.spatial import add_point_force
 from ..chassis.suspension import suspension_forces
@@ -114,20 +118,21 @@ def running_gear_forces(model, ws, x, settle):
 
 
 @njit(inline="always")
-def integrate(model, ws, x, dt, mask, shoes):
+def integrate(model, ws, x, dt, mask, shoes, theta):
     """Semi-implicit Euler: v += a dt, then q += v dt with the new v; quaternion on the group.
-    Returns the first diverging shoe (integrate_shoes), else -1."""
+    ``theta`` < 1 (the implicit step's theta-method) takes the positions at v + theta a dt and
+    then finishes the velocities. Returns the first diverging shoe (integrate_shoes), else -1."""
     lay = model.layout
     nl = lay[LAYOUT_NLINK]
     ov, oq, oqd = lay[LAYOUT_V], lay[LAYOUT_Q], lay[LAYOUT_QD]
     a = ws.v6[WS_V6_AHULL]
     for i in range(6):
         if mask[i] != 0.0:
-            x[ov + i] += a[i] * dt
+            x[ov + i] += a[i] * dt * theta
         else:
             x[ov + i] = 0.0
     for j in range(nl):
-        x[oqd + j] += ws.link[j, WS_LINK_QDD] * dt
+        x[oqd + j] += ws.link[j, WS_LINK_QDD] * dt * theta
         x[oq + j] += x[oqd + j] * dt
     R = ws.m3[WS_M3_HULL]
     vx, vy, vz = x[ov + 3], x[ov + 4], x[ov + 5]
@@ -137,6 +142,12 @@ def integrate(model, ws, x, dt, mask, shoes):
     od = lay[LAYOUT_DRIVE]
     for s in range(2):
         x[od + s] += x[od + 2 + s] * dt
+    if theta != 1.0:
+        for i in range(6):
+            if mask[i] != 0.0:
+                x[ov + i] += a[i] * dt * (1.0 - theta)
+        for j in range(nl):
+            x[oqd + j] += ws.link[j, WS_LINK_QDD] * dt * (1.0 - theta)
     bad = integrate_shoes(model, ws, x, dt) if shoes else -1
     x[lay[LAYOUT_TIME]] += dt
     return bad
@@ -173,6 +184,10 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
     ws.mu_scale[0] = 0.0 if settle else 1.0
     f_hull = ws.v6[WS_V6_FHULL]
     shoes = kind == KIND_SEGMENTED or kind == KIND_SEGMENTED_SOIL
+    # The implicit step is compiled into the rigid-ground massless/wheeled kind only.
+    implicit = kind == KIND_RIGID and lay[LAYOUT_IMPLICIT] != 0
+    # Settling is dynamic relaxation, only its end state counts: there the L-stable theta = 1.
+    theta = (1.0 if settle else THETA) if implicit else 1.0
     for n in range(nsteps):
         for i in range(6):
             f_hull[i] = 0.0
@@ -192,11 +207,13 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
         drawbar_force(model, terrain, ws, x, settle)
         articulated_accelerations(model.hull_I, model.link, ws.link_I, ws.link, ws.m6, ws.v6, ws.i6,
                                   x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6], x[lay[LAYOUT_QD]:lay[LAYOUT_QD] + nl], mask)
+        if implicit:
+            implicit_accelerations(model, ws, x, dt, mask, settle, theta)
         drive_torques(model, inputs, ws, x, dt, settle)
         if (ws.counter[0] % rec_every) == 0 and rec_index < out.shape[0]:
             record(model, terrain, ws, x, out[rec_index], poses[rec_index], kind)
             rec_index += 1
-        bad_shoe = integrate(model, ws, x, dt, mask, shoes)
+        bad_shoe = integrate(model, ws, x, dt, mask, shoes, theta)
         ws.counter[0] += 1
         bad = _diverged(model, x, bad_shoe)
         if bad > -2:

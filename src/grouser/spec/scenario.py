@@ -132,6 +132,12 @@ class Scenario(Spec):
                             "divides output_step into whole steps and is at most 0.9 of the build's "
                             "stable step for the chosen track model (the run says which step it took and "
                             "what limits it)")
+    integrator: Literal["explicit", "implicit"] = Field(
+        "explicit", description="explicit: semi-implicit Euler, its step bound by the stiffest contact; "
+                                "implicit (massless and wheeled on rigid ground): RobSim's linearly implicit step "
+                                "with analytic Jacobians of the wheels' ground contact and the suspension, its "
+                                "step bound by the motion (auto: some 25 steps a period of the hull's fastest "
+                                "heave, pitch or roll mode, capped by output_step)")
     output_step: bounded(Time, 1e-6, 1e4) = Field(0.01, description="time between recorded samples, s")
     initial: Initial = Initial()
     planar: bool = Field(False, description="restrict to the x-z plane (seed 000 half-vehicle)")

@@ -19,6 +19,12 @@ road wheel passes no tangential load; normal forces go to the wheels and so thro
 A static track tension (track.massless.pretension, RobSim's track has none) starts each wheel's
 force at its pull T (d_out - d_in) from the belt (build/compile.py pretension_pulls); the wheel's
 load channel stays the ground's force alone.
+
+Each direct contact also records its stiffness and damping along its normal on the wheel
+(contact/area_law.py add_normal_rates) for the implicit step (chassis/implicit.py). The
+factitious irregularities are left to the explicit part: their depth is measured from the
+wheels' own sinkage, so a wheel in contact moves them hardly at all, and their stiffness falls
+off with the distance from the wheel.
 """
 from __future__ import annotations
 
@@ -26,9 +32,9 @@ import math
 
 from ..._jit import njit
 from ...chassis.spatial import add_point_force
-from ...contact.area_law import flat_force, polyline_overlap
+from ...contact.area_law import add_normal_rates, area_law_rates, flat_force, polyline_overlap
 from ...contact.friction import anchor_friction
-from ...model.layout import (LAYOUT_ANCHOR, LAYOUT_FACTITIOUS, LAYOUT_MAXPATCHES, LAYOUT_MAXPLANES, LAYOUT_V, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_KAPPA, SIDE_MU, SIDE_NPLANE, SIDE_S0, SIDE_START, SIDE_TAU, SIDE_Y, WS_V6_FHULL, WHEEL_ACTIVE, WHEEL_PULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_PAIR, WS_WHEEL_V, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_VT)
+from ...model.layout import (WS_WHEEL_CN, WS_WHEEL_KN, LAYOUT_ANCHOR, LAYOUT_FACTITIOUS, LAYOUT_MAXPATCHES, LAYOUT_MAXPLANES, LAYOUT_V, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_KAPPA, SIDE_MU, SIDE_NPLANE, SIDE_S0, SIDE_START, SIDE_TAU, SIDE_Y, WS_V6_FHULL, WHEEL_ACTIVE, WHEEL_PULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_PAIR, WS_WHEEL_V, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_VT)
 from ...model.massless import (WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ, WS_SAMPLE_U, WS_SAMPLE_W)
 from ...terrain.query import heights_slopes
 
@@ -164,6 +170,9 @@ def start_wheel_force(model, ww, k):
     ww[k, WS_WHEEL_F + 1] = 0.0
     ww[k, WS_WHEEL_F + 2] = model.wheel[k, WHEEL_PULL + 1]
     ww[k, WS_WHEEL_LOAD] = 0.0
+    for i in range(3):
+        ww[k, WS_WHEEL_KN + i] = 0.0
+        ww[k, WS_WHEEL_CN + i] = 0.0
 
 
 @njit(inline="always")
@@ -251,6 +260,9 @@ def massless_forces(model, terrain, ws, state, dt):
                 ww[k, WS_WHEEL_F + 2] += fn * nz
                 ww[k, WS_WHEEL_LOAD] += fn
                 normal += fn
+                # The implicit step's Jacobian of this force (contact/area_law.py).
+                kn, cn = area_law_rates(kappa, area, smag, hc, rate)
+                add_normal_rates(ww, k, kn, cn, nx, nz)
                 # Patch at the wheel's lowest point along the normal; its velocity on the hull side.
                 px, pz = cx - r * nx, cz - r * nz
                 pvx = vx + wy * (pz - cz)
