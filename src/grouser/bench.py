@@ -42,6 +42,13 @@ CASES: dict[str, dict] = {
         "m113", "massless", 0.006,
         overrides={"vehicle.tracks.left.track.massless.planes": 1,
                    "vehicle.tracks.right.track.massless.planes": 1}),
+    # Issue 13 item 4: the same ride with RobSim's implicit step (chassis/implicit.py) at 25 ms,
+    # 3.2 times the explicit step's 7.9 ms limit; recorded every 50 ms (a whole number of steps).
+    # tests/sim/test_implicit.py checks it against a 1 ms explicit reference.
+    "m113_iso_d_massless_implicit": _iso_d_ride(
+        "m113", "massless", 0.025, integrator="implicit", output_step=0.05,
+        overrides={"vehicle.tracks.left.track.massless.planes": 1,
+                   "vehicle.tracks.right.track.massless.planes": 1}),
     "m113_iso_d_massless_2planes": _iso_d_ride("m113", "massless", 0.006),
     "m113_iso_d_wheeled": _iso_d_ride("m113", "wheeled", 0.006),
     "m113_flat_massless": {

@@ -36,11 +36,13 @@ from ..model.layout import (DOF_DAMP, LAYOUT_NLINK, LAYOUT_Q, LAYOUT_QD, LAYOUT_
 from .dynamics import _solve_masked
 from .suspension import link_rates
 
-#: The theta of the linearised theta-method: 1 is the linearly implicit (Rosenbrock-)Euler
-#: step, L-stable, which damps a mode of frequency omega by the factor 1 / sqrt(1 + (omega h)^2)
-#: a step: also the hull's pitch, by some omega h / 2 of critical at the large step. 0.6 keeps
-#: the stiff modes damped (|R| -> 2/3 a step as omega h grows) and adds only (theta - 1/2) omega h
-#: of critical to the slow modes the ride is made of.
+#: The theta of the linearised theta-method in a run. 1 is the linearly implicit (Rosenbrock-)
+#: Euler step, L-stable, but it damps every mode by about omega h / 2 of critical: at 24 ms on
+#: the M113's class D ride (tests/sim/test_implicit.py) theta 0.6 took rms pitch 4.6 % low and
+#: 0.55 2.4 %. 0.5, the linearised trapezoidal rule, adds no damping to the slow modes and
+#: keeps any damped mode decaying (A-stable); the stiff modes decay by their own damping (the
+#: contact's hc, some 0.2-0.3 of critical on the wheel hop, and the suspension's dampers).
+#: Settling, dynamic relaxation, takes theta 1 (sim/step.py).
 THETA = 0.5
 
 
