@@ -18,17 +18,19 @@ STEP = 0.025            # implicit, s: 3.2 times the M113's explicit limit (7.9 
 WINDOW = 1.0            # s: statistics after the rolling start's first second
 
 
-def _ride(integrator, step):
-    sc = grouser.load_scenario("m113_iso_d", duration=6.0, step=step, output_step=STEP, integrator=integrator)
+def _ride(integrator, step, track_model):
+    sc = grouser.load_scenario("m113_iso_d", duration=6.0, step=step, output_step=STEP, integrator=integrator,
+                               track_model=track_model)
     r = grouser.simulate(sc)
     keep = r.time >= WINDOW
     pitch = r["chassis.pitch"][keep]
     return np.mean(r["chassis.vel.x"][keep]), np.sqrt(np.mean((pitch - pitch.mean()) ** 2))
 
 
-@pytest.fixture(scope="module")
-def rides():
-    return _ride("explicit", 0.001), _ride("implicit", STEP)
+@pytest.fixture(scope="module", params=["massless", "wheeled"])
+def rides(request):
+    """The wheeled model is the massless kernel without the belt: the same implicit step."""
+    return _ride("explicit", 0.001, request.param), _ride("implicit", STEP, request.param)
 
 
 def test_the_step_is_three_times_the_explicit_limit():
@@ -60,6 +62,13 @@ def test_auto_and_check_step():
         build(grouser.load_scenario("m113_iso_d", integrator="implicit", step=0.05, output_step=0.05))
     with pytest.raises(SpecError, match="integrator"):
         build(grouser.load_scenario("m113_iso_d", integrator="implicit", track_model="segmented"))
+
+
+def test_implicit_auto_is_never_below_the_explicit_step():
+    # The robot's road wheels are fixed to its hull: its fastest hull mode is the contact's.
+    robot = {"vehicle": "robot", "track_model": "massless", "terrain": {"type": "plane"}, "output_step": 0.05}
+    explicit, implicit = (build(grouser.load_scenario({**robot, "integrator": i})) for i in ("explicit", "implicit"))
+    assert implicit.dt >= explicit.dt and implicit.dt_max >= explicit.dt_max
 
 
 def _theta_step(M, C, K, h, theta):

@@ -160,11 +160,16 @@ def implicit_limit(gear, track, ctx, scenario, limit: StepLimit) -> StepLimit:
                         "the sprocket drive's inertia on the friction anchors, stepped explicitly"))
     dt_max, what = min(out, key=lambda o: o[0])
     dt_auto = min(RESOLVE_OMEGA_DT / omega, AUTO_FRACTION * min(o[0] for o in out[1:]) if out[1:] else np.inf)
+    auto_what = (f"{RESOLVE_OMEGA_DT:g} / omega of the hull's {mode} ({omega / (2 * math.pi):.3g} Hz) or "
+                 f"{AUTO_FRACTION:g} of the explicit friction anchors' limit")
+    # Where the hull rides on its contacts alone (road wheels fixed to it) its fastest mode is
+    # the contact's, which the explicit step already takes: the implicit one is never held below.
+    if dt_max < limit.dt_max:
+        dt_max, what = limit.dt_max, f"{limit.stiffest}, as the explicit step"
+    if dt_auto < AUTO_FRACTION * limit.dt_max:
+        dt_auto, auto_what = AUTO_FRACTION * limit.dt_max, f"{AUTO_FRACTION:g} of the explicit step's limit"
     return StepLimit(dt_max, what, limit.joint_inertia, limit.stop_k, limit.stop_c, implicit=True,
-                     dt_explicit=limit.dt_max, explicit_what=limit.stiffest, dt_auto=dt_auto,
-                     auto_what=f"{RESOLVE_OMEGA_DT:g} / omega of the hull's {mode} "
-                               f"({omega / (2 * math.pi):.3g} Hz) or {AUTO_FRACTION:g} of the explicit friction "
-                               f"anchors' limit")
+                     dt_explicit=limit.dt_max, explicit_what=limit.stiffest, dt_auto=dt_auto, auto_what=auto_what)
 
 
 def _explicit_oscillator(k: float, c: float) -> float:
