@@ -130,8 +130,8 @@ class Scenario(Spec):
     step: Literal["auto"] | bounded(Time, 1e-6, 1.0) = Field(
         "auto", description="integration step, s (bounds: 1e-06 to 1), or auto: the largest step that "
                             "divides output_step into whole steps and is at most 0.9 of the build's "
-                            "stable step for the chosen track model (the run says which step it took and "
-                            "what limits it)")
+                            "stable step for the chosen track model (integrator: implicit resolves the motion "
+                            "instead, see integrator; the run says which step it took and what limits it)")
     integrator: Literal["explicit", "implicit"] = Field(
         "explicit", description="explicit: semi-implicit Euler, its step bound by the stiffest contact; "
                                 "implicit (massless and wheeled on rigid ground): RobSim's linearly implicit step "
