@@ -163,8 +163,15 @@ class Scenario(Spec):
     step: Literal["auto"] | bounded(Time, 1e-6, 1.0) = Field(
         "auto", description="integration step, s (bounds: 1e-06 to 1), or auto: the largest step that "
                             "divides output_step into whole steps and is at most 0.9 of the build's "
-                            "stable step for the chosen track model (the run says which step it took and "
-                            "what limits it); default auto")
+                            "stable step for the chosen track model (integrator: implicit resolves the motion "
+                            "instead, see integrator; the run says which step it took and what limits it); "
+                            "default auto")
+    integrator: Literal["explicit", "implicit"] = Field(
+        "explicit", description="explicit (the default): semi-implicit Euler, its step bound by the stiffest "
+                                "contact; implicit (massless and wheeled on rigid ground): RobSim's linearly "
+                                "implicit step with analytic Jacobians of the wheels' ground contact and the "
+                                "suspension, its step bound by the motion (auto: some 25 steps a period of the "
+                                "hull's fastest heave, pitch or roll mode, capped by output_step)")
     output_step: bounded(Time, 1e-6, 1e4) = Field(
         0.01, description="time between recorded samples, s, at least step; default 10 ms (100 Hz)")
     initial: Initial = Field(Initial(), description="where and how the vehicle starts; default at the origin, "
