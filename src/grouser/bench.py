@@ -44,6 +44,14 @@ CASES: dict[str, dict] = {
                    "vehicle.tracks.right.track.massless.planes": 1}),
     "m113_iso_d_massless_2planes": _iso_d_ride("m113", "massless", 0.006),
     "m113_iso_d_wheeled": _iso_d_ride("m113", "wheeled", 0.006),
+    # Issue 13's targets: the band (its tension at massless cost: at most twice
+    # m113_iso_d_massless's RTF, one plane a track like it) and seed 000's M4, the partial track,
+    # on the planar hsv50 at the paper's 0.5 ms (at most a tenth of hsv50_ride_segmented's RTF).
+    "m113_iso_d_band": _iso_d_ride(
+        "m113", "band", 0.006,
+        overrides={"vehicle.tracks.left.track.massless.planes": 1,
+                   "vehicle.tracks.right.track.massless.planes": 1}),
+    "hsv50_ride_partial": _iso_d_ride("hsv50", "partial", 0.0005, planar=True),
     "m113_flat_massless": {
         "vehicle": "m113", "track_model": "massless", "terrain": {"type": "plane"},
         "driver": {"type": "sprocket_speed", "left": "270 deg/s", "right": "270 deg/s", "ramp": "1 s"},

@@ -546,6 +546,28 @@ def mobility(vehicle: Annotated[str, typer.Argument(help="library vehicle or veh
         console.print(f"wrote {p}")
 
 
+@_command()
+def compare(scenario: Annotated[str, typer.Argument(help="scenario YAML file or library name")],
+            models: Annotated[str, typer.Option("--models", help="comma-separated track models, e.g. wheeled,massless,band,partial,segmented")] = "massless,band,partial,segmented",
+            out: Annotated[Optional[Path], typer.Option("-o", "--out", help="output directory [default: out/compare/<scenario>]")] = None):
+    """Run SCENARIO on each track model (each at its auto step) and write one table
+    (DIR/compare.csv, DIR/compare.md) and one figure (DIR/compare.png): parked road-wheel loads,
+    mean speed, rms pitch and vertical acceleration, track tension, real-time factor."""
+    from .analysis.compare import COLUMNS, compare as run_compare, parse_models, write
+    from .results.rundir import check_out_dir
+
+    names = parse_models(models)
+    out = check_out_dir(out or Path("out") / "compare" / Path(scenario).stem)
+    cmp = run_compare(scenario, names, progress=lambda m, i, n: console.print(f"[{i + 1}/{n}] {m}"))
+    paths = write(cmp, out)
+    table = Table(*[f"{h} [{u}]" if u else h for _, h, u, _ in COLUMNS])
+    for r in cmp.rows:
+        table.add_row(*[("-" if isinstance(r[k], float) and r[k] != r[k] else fmt.format(r[k])) for k, _, _, fmt in COLUMNS])
+    console.print(table)
+    for p in paths.values():
+        console.print(f"wrote {p}")
+
+
 def _print_study(res, out: Path) -> None:
     """The scalars' summary table, the failures, and where the study is."""
     n_done, failed = int(res.done.sum()), res.failed

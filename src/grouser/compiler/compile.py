@@ -45,6 +45,7 @@ class Built:
     chain_names: list = None      # segmented: per side (side, shoes, span names) for the channels
     idler_lift: list = None       # segmented: (idler link, tensioner compression) the chain closes at
     soil_names: list = None       # soft soil: the bodies whose sinkage is recorded, in kernel order
+    band_names: list = None       # band, partial: the sides whose band tension is recorded
 
     @property
     def off(self) -> SimpleNamespace:
@@ -94,6 +95,7 @@ def compile_scenario(scenario, track) -> Built:
                  dt=float(dt), step_note=step_note,
                  shoes=bundle.get("shoes"), chain_names=bundle.get("chain_names"),
                  idler_lift=bundle.get("idler_lift"), ground_depth=bundle.get("ground_depth", 0.0),
+                 band_names=bundle.get("band_names"),
                  soil_names=None if soil is None else track.soil_bodies(gear, bundle))
 
 

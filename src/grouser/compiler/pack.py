@@ -133,4 +133,5 @@ def pack(gear, track, limit, st, soil, spacing, bundle, scenario) -> Model:
                  wheel=wheel, side=side_rows(gear, soil), plane_offset=gear.offsets,
                  layout=layout_row(gear, track, st, soil), sample_spacing=float(spacing),
                  chain=bundle["chain"], tables=tables, drawbar=drawbar,
-                 **({} if soil is None else dict(soil=soil.params, soil_grid=soil.grid, soil_follow=soil.follow)))
+                 **({} if soil is None else dict(soil=soil.params, soil_grid=soil.grid, soil_follow=soil.follow)),
+                 **bundle.get("band", {}))

@@ -13,6 +13,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .layout import KDRAWBAR, NDRAWBAR, WS_LINK_NCOL, WS_M3_NROW, WS_M6_NROW, WS_SIDE_NCOL, WS_V6_NROW, WS_WHEEL_NCOL
+from .band import BAND_NCOL, BANDC_NCOL, MAX_CIRCLES, WS_BAND_NCOL, WS_BANDSIDE_NCOL
 from .massless import WS_NODE_NROW, WS_SAMPLE_NROW
 from .segmented import CHAIN_NCOL, WS_SHOE_NCOL
 from .soil import SOIL_NCOL, SOILCELL_NCOL, SOILGRID_NCOL, SOILWIN_NCOL
@@ -40,6 +41,11 @@ class Model(NamedTuple):
     soil_follow: np.ndarray = np.zeros(3)        # (3,) hull frame, m
     # The drawbar load (chassis/drawbar.py's row; zeros: none).
     drawbar: np.ndarray = np.zeros(NDRAWBAR)     # (NDRAWBAR,)
+    # The band track (model/band.py; track/band/forces.py): per side its row, its loop of circles
+    # and its top run's sag table (ln sag on a ln T grid); BAND_N = 0 where there is no band.
+    band: np.ndarray = np.zeros((2, BAND_NCOL))                    # (2, BAND_NCOL)
+    band_circle: np.ndarray = np.zeros((2, 1, BANDC_NCOL))         # (2, MAX_CIRCLES, BANDC_NCOL)
+    band_sag: np.ndarray = np.zeros((2, 1))                        # (2, rows)
 
 
 class Inputs(NamedTuple):
@@ -81,6 +87,8 @@ class Workspace(NamedTuple):
     # every workspace its own (a NamedTuple default would be one array shared by all).
     live: np.ndarray = np.full(7, np.nan)
     drawbar: np.ndarray = np.zeros(KDRAWBAR)              # (KDRAWBAR,) chassis/drawbar.py
+    band: np.ndarray = np.zeros((2, MAX_CIRCLES, WS_BAND_NCOL))   # the band's spans (model/band.py)
+    band_side: np.ndarray = np.zeros((2, WS_BANDSIDE_NCOL))       # the band's tension per side
 
 
 # Columns of Workspace.live. LIVE_KIND overrides the driver kind (sim/drive.py NONE, SPEED,
@@ -100,7 +108,8 @@ def make_workspace(nlink: int, nwheel: int, max_samples: int, nshoe: int = 0, so
                      counter=z(1, np.int64), shoe=z((nshoe, WS_SHOE_NCOL)),
                      soil_window=z(SOILWIN_NCOL, np.int64) if soil_window is None else soil_window,
                      soil_cells=z((1, SOILCELL_NCOL)) if soil_cells is None else soil_cells,
-                     soil_nodes=z((WS_NODE_NROW, max(1, soil_nodes))), live=np.full(NLIVE, np.nan), drawbar=z(KDRAWBAR))
+                     soil_nodes=z((WS_NODE_NROW, max(1, soil_nodes))), live=np.full(NLIVE, np.nan), drawbar=z(KDRAWBAR),
+                     band=z((2, MAX_CIRCLES, WS_BAND_NCOL)), band_side=z((2, WS_BANDSIDE_NCOL)))
 
 
 def no_chain() -> np.ndarray:

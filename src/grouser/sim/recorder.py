@@ -18,11 +18,12 @@ import math
 
 from .._jit import njit
 from ..chassis.rotation import matrix_to_euler
-from ..model.layout import (LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_SHOE, LAYOUT_V, WS_LINK_C, WS_LINK_QDD, WS_LINK_WHEEL, LINK_KIND, LINK_KIND_IDLER, LINK_S, LINK_SIGN, WS_M3_HULL, SIDE_Y, WS_V6_AHULL, WS_V6_T1, WS_V6_T2, WHEEL_SIDE, WS_WHEEL_C, WS_WHEEL_LOAD, WS_SIDE_NORMAL, WS_SIDE_TEETH, WS_SIDE_TORQUE, WS_SIDE_VT)
+from ..model.layout import (LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_SHOE, LAYOUT_V, WS_LINK_C, WS_LINK_QDD, WS_LINK_WHEEL, LINK_KIND, LINK_KIND_IDLER, LINK_S, LINK_SIGN, WS_M3_HULL, SIDE_Y, WS_V6_AHULL, WS_V6_T1, WS_V6_T2, WHEEL_SIDE, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_LOAD, WS_SIDE_NORMAL, WS_SIDE_TEETH, WS_SIDE_TORQUE, WS_SIDE_VT)
 from ..model.segmented import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_NSPAN, CHAIN_SPANS, SHOE_NSTATE, WS_SHOE_BUSH, WS_SHOE_GROUND, WS_SHOE_R)
 from ..model.layout import (KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_WHEEL_SINK, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION)
 from ..model.segmented import WS_SHOE_SINK
 from ..chassis.suspension import link_wheel, tensioner_force
+from ..model.band import BAND_N, WS_BANDSIDE_T
 from ..chassis.drawbar import ground_heading
 from ..model.layout import WB_FORCE, WB_POWER
 
@@ -47,17 +48,18 @@ SOIL_SIDE = [("sinkage", "m"), ("tractive_effort", "N"), ("motion_resistance", "
              ("drawbar_pull", "N")]
 
 
-def channel_layout(wheel_names, link_names, chain=None, soil=None):
+def channel_layout(wheel_names, link_names, chain=None, soil=None, band=None):
     """[(name, unit)] in recording order. wheel_names: 'left.roadwheel1'...; link_names:
     [(coordinate channel, unit, acceleration channel)] per link; chain (segmented track): per side
     (side name, shoes, span names); soil (soft soil): the bodies whose sinkage is recorded, road
-    wheels (massless) or shoes (segmented), in wheel-row or shoe order."""
+    wheels (massless) or shoes (segmented), in wheel-row or shoe order; band (band and partial
+    tracks): the side names, in side order."""
     out = list(CHASSIS)
     for side in SIDES:
         out += [(f"{side}.{n}", u) for n, u in SIDE]
     out += DRAWBAR
     for w in wheel_names:
-        out += [(f"{w}.pos.z", "m"), (f"{w}.load", "N")]
+        out += [(f"{w}.pos.z", "m"), (f"{w}.load", "N"), (f"{w}.force", "N")]
     for coord, unit, acc in link_names:
         out += [(coord, unit), (acc, "m/s^2")]
     for side, nshoe, spans in chain or ():
@@ -68,6 +70,8 @@ def channel_layout(wheel_names, link_names, chain=None, soil=None):
             out += [(f"{sh}.pos.x", "m"), (f"{sh}.pos.y", "m"), (f"{sh}.pos.z", "m"),
                     (f"{sh}.bushing.fx", "N"), (f"{sh}.bushing.fy", "N"), (f"{sh}.bushing.fz", "N"),
                     (f"{sh}.bushing.force", "N"), (f"{sh}.ground.force", "N")]
+    for side in band or ():
+        out += [(f"{side}.tensioner.force", "N"), (f"{side}.track.tension", "N")]
     if soil is not None:
         for side in SIDES:
             out += [(f"{side}.{n}", u) for n, u in SOIL_SIDE]
@@ -101,6 +105,8 @@ def record(model, terrain, ws, x, row, poses, kind):
     i = _record_common(model, terrain, ws, x, row, poses)
     if kind == KIND_SEGMENTED or kind == KIND_SEGMENTED_SOIL:
         _record_chain(model, ws, x, row, i, poses, 1 + model.wheel.shape[0])
+    else:
+        _record_band(model, ws, x, row, i)
     if kind == KIND_SOIL or kind == KIND_SEGMENTED_SOIL:
         _record_soil(model, ws, row)
 
@@ -167,7 +173,9 @@ def _record_common(model, terrain, ws, x, row, poses):
         wx, wy, wz = _world(R, ww[k, WS_WHEEL_C], ww[k, WS_WHEEL_C + 1], ww[k, WS_WHEEL_C + 2])
         row[i] = x[2] + wz
         row[i + 1] = ww[k, WS_WHEEL_LOAD]
-        i += 2
+        fx, fy, fz = ww[k, WS_WHEEL_F], ww[k, WS_WHEEL_F + 1], ww[k, WS_WHEEL_F + 2]
+        row[i + 2] = math.sqrt(fx * fx + fy * fy + fz * fz)
+        i += 3
         poses[1 + k, 0] = x[0] + wx
         poses[1 + k, 1] = x[1] + wy
         poses[1 + k, 2] = x[2] + wz
@@ -224,6 +232,27 @@ def _record_soil(model, ws, row):
 
 
 @njit
+def _side_tensioner(model, ws, x, s):
+    """The tensioner's force along its push on side s's idler link (0 without one)."""
+    f_ten = 0.0
+    for j in range(model.layout[LAYOUT_NLINK]):
+        if model.link[j, LINK_KIND] == LINK_KIND_IDLER and int(model.wheel[link_wheel(model, j), WHEEL_SIDE]) == s:
+            f_ten = tensioner_force(model, ws, x, j)
+    return f_ten
+
+
+@njit
+def _record_band(model, ws, x, row, i):
+    """Per side with a band: its tensioner's force and the band's tension."""
+    for s in range(2):
+        if model.band[s, BAND_N] == 0.0:
+            continue
+        row[i] = _side_tensioner(model, ws, x, s)
+        row[i + 1] = ws.band_side[s, WS_BANDSIDE_T]
+        i += 2
+
+
+@njit
 def _record_chain(model, ws, x, row, i, poses, p0):
     """Tensioner forces, teeth torques, span tensions, shoe positions and bushing forces."""
     lay = model.layout
@@ -236,13 +265,7 @@ def _record_chain(model, ws, x, row, i, poses, p0):
         first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
         if n == 0:
             continue
-        # The idler link of this side: the tensioner's force along its push.
-        f_ten = 0.0
-        for j in range(nl):
-            lk = model.link[j]
-            if lk[LINK_KIND] == LINK_KIND_IDLER and int(model.wheel[link_wheel(model, j), WHEEL_SIDE]) == s:
-                f_ten = tensioner_force(model, ws, x, j)
-        row[i] = f_ten
+        row[i] = _side_tensioner(model, ws, x, s)
         row[i + 1] = ws.side[s, WS_SIDE_TEETH]
         i += 2
         for sp in range(int(ch[CHAIN_NSPAN])):

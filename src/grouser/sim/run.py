@@ -44,7 +44,7 @@ def channel_names(scenario) -> list[str]:
     from .recorder import channel_layout
 
     b = build(scenario)
-    return [n for n, _ in channel_layout(b.wheel_names, b.link_names, b.chain_names, b.soil_names)]
+    return [n for n, _ in channel_layout(b.wheel_names, b.link_names, b.chain_names, b.soil_names, b.band_names)]
 
 
 def _place(b, scenario):
@@ -186,7 +186,7 @@ def _init_shoes(b):
 def _nchannels(b):
     from .recorder import channel_layout
 
-    return len(channel_layout(b.wheel_names, b.link_names, b.chain_names, b.soil_names))
+    return len(channel_layout(b.wheel_names, b.link_names, b.chain_names, b.soil_names, b.band_names))
 
 
 def _start_shoes_rolling(b, speed):
@@ -243,7 +243,7 @@ def prepare(scenario):
         if b.shoes:
             _start_shoes_rolling(b, scenario.initial.speed)
     b.workspace.counter[0] = 0
-    return b, settle_time, channel_layout(b.wheel_names, b.link_names, b.chain_names, b.soil_names)
+    return b, settle_time, channel_layout(b.wheel_names, b.link_names, b.chain_names, b.soil_names, b.band_names)
 
 
 def divergence(b, done, body, dt) -> SimulationError:

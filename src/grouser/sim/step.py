@@ -1,7 +1,7 @@
 """The step pipeline, one named stage per line, and the loop over many steps in one kernel.
 
     kinematics -> drive -> [soil window] -> track forces (terrain queries inside; on soft soil
-    the massless track's massless_soil) -> running-gear forces -> drawbar load -> chassis
+    the massless track's massless_soil; then the band's tension, where there is one) -> running-gear forces -> drawbar load -> chassis
     dynamics -> integrate -> record
 
 Semi-implicit (symplectic) Euler: velocities first, then positions with the new velocities, so an
@@ -17,6 +17,7 @@ from ..chassis.rotation import quat_integrate, quat_to_matrix
 from ..chassis.spatial import add_point_force
 from ..chassis.suspension import suspension_forces
 from ..soil.grid import grid_follow
+from ..track.band.forces import band_forces
 from ..track.massless.forces import massless_forces
 from ..track.massless.soil import massless_soil_forces
 from ..track.segmented.forces import integrate_shoes, segmented_forces
@@ -186,8 +187,10 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
             segmented_forces(model, terrain, ws, x, dt, settle, True)
         elif kind == KIND_SOIL:
             massless_soil_forces(model, terrain, ws, x, dt)
+            band_forces(model, ws, x)
         else:
             massless_forces(model, terrain, ws, x, dt)
+            band_forces(model, ws, x)
         running_gear_forces(model, ws, x, settle)
         drawbar_force(model, terrain, ws, x, settle)
         articulated_accelerations(model.hull_I, model.link, ws.link_I, ws.link, ws.m6, ws.v6, ws.i6,

@@ -123,7 +123,13 @@ class Scenario(Spec):
     name: str = "scenario"
     description: str = ""
     vehicle: Vehicle
-    track_model: Literal["wheeled", "massless", "segmented"] = "massless"
+    track_model: Literal["wheeled", "massless", "band", "partial", "segmented"] = Field(
+        "massless", description="the rung of the fidelity ladder the vehicle runs on (docs/ladder.md): wheeled "
+                                "(road wheels on the ground, no track), massless (RobSim's track as forces, "
+                                "no tension), band (the track as one elastic belt with tension and the "
+                                "tensioner), partial (seed 000's M4: road wheels on the ground, the tension "
+                                "adjuster, links on the sprocket and idler wraps), segmented (every shoe a "
+                                "body on bushings)")
     terrain: Terrain = Plane()
     driver: Driver = NoDriver()
     duration: bounded(Time, gt=0, hi=1e6) = Field(10.0, description="simulated time, s")

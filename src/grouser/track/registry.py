@@ -12,6 +12,8 @@ from ..errors import SpecError
 PACKAGES = {
     "wheeled": "grouser.track.wheeled",
     "massless": "grouser.track.massless",
+    "band": "grouser.track.band",
+    "partial": "grouser.track.partial",
     "segmented": "grouser.track.segmented",
 }
 MODELS = tuple(PACKAGES)
