@@ -115,7 +115,8 @@ def implicit_limit(gear, track, ctx, scenario, limit: StepLimit) -> StepLimit:
     SpecError for a track model or ground the implicit step does not cover."""
     if track.HAS_SHOES or ctx.get("soil") is not None:
         raise SpecError("integrator", "implicit",
-                        "explicit, or track_model massless or wheeled on rigid ground (the implicit step "
+                        "explicit, or track_model massless, wheeled (or its presets), band or partial on rigid "
+                        "ground (the implicit step "
                         "linearises the wheels' ground contact; the chain's shoes and the soil are stepped "
                         "explicitly)")
     f_design = design_load(gear)
@@ -158,10 +159,13 @@ def implicit_limit(gear, track, ctx, scenario, limit: StepLimit) -> StepLimit:
             load = mu * gear.weight / len(gear.sides) * r * r / J
             out.append((_explicit_oscillator(load / s0, load * tau / s0),
                         "the sprocket drive's inertia on the friction anchors, stepped explicitly"))
+    # What the track model steps explicitly on top of the ground contact (the band's stretch on
+    # the idler's tensioner).
+    out += track.step_limits(gear, ctx, STABLE_OMEGA_DT)
     dt_max, what = min(out, key=lambda o: o[0])
     dt_auto = min(RESOLVE_OMEGA_DT / omega, AUTO_FRACTION * min(o[0] for o in out[1:]) if out[1:] else np.inf)
     auto_what = (f"{RESOLVE_OMEGA_DT:g} / omega of the hull's {mode} ({omega / (2 * math.pi):.3g} Hz) or "
-                 f"{AUTO_FRACTION:g} of the explicit friction anchors' limit")
+                 f"{AUTO_FRACTION:g} of what is stepped explicitly (the friction anchors, a band's stretch)")
     # Where the hull rides on its contacts alone (road wheels fixed to it) its fastest mode is
     # the contact's, which the explicit step already takes: the implicit one is never held below.
     if dt_max < limit.dt_max:

@@ -13,7 +13,7 @@ from .base import Vector3
 from .units import Angle, Force, Length, Speed, Time
 from .vehicle import Vehicle
 
-TRACK_MODELS = ("wheeled", "m1", "m2", "m3", "massless", "segmented")
+TRACK_MODELS = ("wheeled", "m1", "m2", "m3", "massless", "band", "partial", "segmented")
 #: Fastest speed a scenario may ask for, m/s (360 km/h: no tracked vehicle comes near).
 MAX_SPEED = 100.0
 #: Recorded values per sample, upper estimate: hull channels, and per body its pose (7) and its
@@ -145,13 +145,16 @@ class Scenario(Spec):
                                              "default empty")
     vehicle: Vehicle = Field(description="the vehicle: a library name (m113), a path to a vehicle file, or the "
                                          "vehicle inline")
-    track_model: Literal["wheeled", "m1", "m2", "m3", "massless", "segmented"] = Field(
+    track_model: Literal["wheeled", "m1", "m2", "m3", "massless", "band", "partial", "segmented"] = Field(
         "massless", description="the rung of the fidelity ladder (docs/ladder.md): wheeled (road wheels on the "
                                 "ground, no track); m1, m2, m3 (Kim et al.'s reduced models, presets of wheeled: "
                                 "m1 one road wheel a side at the cg, m2 road wheels on vertical slides and the "
                                 "idler on a horizontal slide, m3 every road wheel on its arm); massless (the "
-                                "default: RobSim's track as forces, real time and faster); segmented (every shoe "
-                                "a rigid body: track tension, bushing loads; much slower)")
+                                "default: RobSim's track as forces, real time and faster); band (the track as "
+                                "one elastic belt: its tension and the tensioner at massless cost); partial (Kim "
+                                "et al.'s M4: m3 plus the tension adjuster and links on the sprocket's and "
+                                "idler's wraps); segmented (every shoe a rigid body: span tensions, bushing "
+                                "loads; much slower)")
     terrain: Terrain = Field(Plane(), description="the ground, chosen by its type: plane, profile, heightmap, "
                                                   "mesh, stairs, step, bump, ditch or iso8608, optionally with "
                                                   "soft soil; default a level rigid plane")

@@ -15,6 +15,8 @@ PACKAGES = {
     "m2": "grouser.track.reduced.m2",
     "m3": "grouser.track.reduced.m3",
     "massless": "grouser.track.massless",
+    "band": "grouser.track.band",
+    "partial": "grouser.track.partial",
     "segmented": "grouser.track.segmented",
 }
 MODELS = tuple(PACKAGES)
