@@ -66,32 +66,35 @@ def _closed_form(vehicle, planar=True):
     return build.static_state(a, 9.81 * mp.total_mass, 2, n_rw, mp.cg[0], 9.81)
 
 
-@pytest.mark.parametrize("vehicle", ["hsv50", "m113", "farm40"])
+@pytest.mark.parametrize("vehicle", ["hsv50", "m113", "farm40", "crawler46", "robot"])
 def test_parked_band_holds_the_chains_closed_form_tension(vehicle):
     # The band is the chain's belt (same rest length, stretch and sag), so parked it must hold the
-    # tension the closed form gives the chain. 5 %: the closed form puts the road wheels where
-    # their linearised rates carry the loads; the run's area-law contact sinks them a few mm and
-    # the arms' levers change as they turn (measured: hsv50 +2.3 %).
+    # tension the closed form gives the chain, on five vehicles from a 40 kg robot (39 N) to a 50 t
+    # tank (50 kN), with spring, constant-force and stop-held tensioners. 5 %: the closed form puts
+    # the road wheels where their linearised rates carry the loads and leaves out the idler's
+    # weight and any ground under it; the run's area-law contact sinks the wheels a few mm and
+    # the arms' levers change as they turn (measured: hsv50 +1.2 %, M113 +2.7 % with its idler
+    # on the ground, farm40 0.01 %).
     r = _parked(vehicle, "band")
     tension = _closed_form(vehicle)[0]
     assert r["left.track.tension"][-1] == pytest.approx(tension, rel=0.05)
 
 
 def test_tensioner_balances_the_band_by_virtual_work():
-    # Parked, the idler is still: the tensioner's push times its lever equals T (-dL/dq), L the
-    # belt's loop (spec/derived.py loop_geometry, an independent code) round the static wheels at
-    # the idler's settled compression q. 3 %: the static wheels are the closed form's, not the
-    # run's (a few mm apart), and dL/dq changes little over that.
-    r = _parked("hsv50", "band")
+    # Parked, the idler is still: the tensioner's push equals T (-dL/dq), L the belt's loop
+    # (spec/derived.py loop_geometry, an independent code) round the static wheels at the idler's
+    # settled compression q. The farm40's idler slides horizontally, so its weight does no work
+    # along the slide, and clears the ground. 1 %: the static wheels are the closed form's, not
+    # the run's (a few mm apart), and dL/dq changes little over that.
+    r = _parked("farm40", "band")
     q = r["left.tensioner.travel"][-1]
     T = r["left.track.tension"][-1]
-    a = load_vehicle("hsv50").tracks.left
-    static = _closed_form("hsv50")[2]
+    static = _closed_form("farm40")[2]
     h = 1e-5
     dldq = (loop_geometry(seg._wrap_loop(static, q + h))["length"]
             - loop_geometry(seg._wrap_loop(static, q - h))["length"]) / (2 * h)
-    lever = math.hypot(a.idler.position[0] - a.idler.mount.pivot[0], a.idler.position[1] - a.idler.mount.pivot[1])
-    assert r["left.tensioner.force"][-1] * lever == pytest.approx(T * -dldq, rel=0.03)
+    assert r["left.tensioner.force"][-1] == pytest.approx(T * -dldq, rel=0.01)
+    assert r["left.tensioner.force"][-1] == pytest.approx(5100.0, rel=1e-3)      # its constant force
 
 
 def test_band_and_partial_park_alike_and_carry_the_weight():
@@ -106,35 +109,6 @@ def test_band_and_partial_park_alike_and_carry_the_weight():
         ground = sum(r[c][-1] for c in r.channels if c.startswith("left.") and c.endswith(".load")
                      and c.count(".") == 2 and c != "left.load")
         assert ground == pytest.approx(w, rel=5e-3)
-
-
-def test_the_idler_on_the_tight_side_feels_the_traction():
-    # M113: front sprocket, rear idler. Driving forward the ground pushes the bottom run forward
-    # and the rear spans, over the idler to the sprocket, carry that traction on top of the band's
-    # tension; on the hsv50 (rear sprocket) the idler is on the slack side. A 30 kN drawbar at
-    # 5 km/h: the M113's tensioner force rises by about the traction per side times its parked
-    # ratio to the tension (both the idler's spans carry it); the hsv50's moves by less than 5 %.
-    def run(vehicle, drawbar):
-        data = {"vehicle": vehicle, "track_model": "band", "planar": True, "terrain": {"type": "plane"},
-                "driver": {"type": "speed", "target": "5 km/h", "ramp": "0.5 s"},
-                "duration": 3.0, "output_step": "10 ms"}
-        if drawbar:
-            data["drawbar"] = {"force": drawbar, "ramp": 0.5}
-        sc = grouser.load_scenario(data)
-        r = grouser.simulate(sc)
-        late = r.time > 2.0
-        return {c: float(np.mean(r[c][late])) for c in ("left.tensioner.force", "left.track.tension", "left.sprocket.torque")}
-
-    m0, m1 = run("m113", 0.0), run("m113", 3.0e4)
-    a = load_vehicle("m113").tracks.left
-    r_eff = a.track.pitch * a.sprocket.teeth / (2 * math.pi)
-    traction = (m1["left.sprocket.torque"] - m0["left.sprocket.torque"]) / r_eff
-    ratio = m0["left.tensioner.force"] / m0["left.track.tension"]
-    expected = ratio * (m1["left.track.tension"] + traction) - m0["left.tensioner.force"]
-    assert m1["left.tensioner.force"] - m0["left.tensioner.force"] == pytest.approx(expected, rel=0.15)
-    assert traction > 1.0e4
-    h0, h1 = run("hsv50", 0.0), run("hsv50", 3.0e4)
-    assert h1["left.tensioner.force"] == pytest.approx(h0["left.tensioner.force"], rel=0.05)
 
 
 def test_partial_tension_pulses_at_the_tooth_passing_frequency():

@@ -35,17 +35,20 @@ def test_wheeled_on_soil_is_refused_at_build_naming_the_models_that_can():
 
 @pytest.mark.parametrize("name", registry.MODELS)
 def test_each_model_builds_the_m113_with_its_own_arrays(name):
-    """The same vehicle file builds on every rung; only the segmented model has a chain row and
-    the idler link, only the massless model pulls on the wheels with the belt's pre-tension; m1
-    keeps one road wheel a side."""
-    from grouser.model import layout as L, segmented as LS
+    """The same vehicle file builds on every rung; only the segmented model has a chain row, only
+    the band and partial tracks a band row; the models with a track tension (segmented, band,
+    partial) have the idler on its tensioner as a link; the massless ground contact (massless,
+    band) has the irregularities between wheels; m1 keeps one road wheel a side."""
+    from grouser.model import band as LB, layout as L, segmented as LS
 
     b = build(grouser.load_scenario("m113_flat", track_model=name, step=1e-4))
     has_chain = b.model.chain[:, LS.CHAIN_N].sum() > 0
     assert has_chain == registry.track_model(name).HAS_SHOES
+    has_band = b.model.band[:, LB.BAND_N].sum() > 0
+    assert has_band == (name in ("band", "partial"))
     nroadwheel_links = 2 * (1 if name == "m1" else 5)
-    assert b.model.layout[L.LAYOUT_NLINK] == nroadwheel_links + (2 if has_chain else 0)
-    assert b.model.layout[L.LAYOUT_FACTITIOUS] == (name == "massless")
+    assert b.model.layout[L.LAYOUT_NLINK] == nroadwheel_links + (2 if has_chain or has_band else 0)
+    assert b.model.layout[L.LAYOUT_FACTITIOUS] == (name in ("massless", "band"))
 
 
 def test_only_the_massless_track_pulls_on_its_wheels_with_the_pretension():

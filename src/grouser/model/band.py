@@ -20,9 +20,7 @@ BANDC_Z = 2
 BANDC_R = 3            # radius of the pins' circle round it, m
 BANDC_PITCHES = 4      # links round it when its wrap is a polygon of links (partial): pins at 2 pi / n; 0: smooth
 BANDC_TRAVEL = 5       # pin angle per radian of sprocket: 1 on the sprocket, r_eff / r on the idler
-BANDC_REAR = 6         # 1: the span from this circle to the next carries the ground's forward traction
-BANDC_FRONT = 7        # 1: the span from this circle to the next carries the ground's backward traction
-BANDC_NCOL = 8
+BANDC_NCOL = 6
 MAX_CIRCLES = 20
 
 # Workspace.band (2, MAX_CIRCLES, WS_BAND_NCOL): the spans from circle i to i + 1 this step.

@@ -178,7 +178,11 @@ LADDER = (
     ("m1_planar", "model I: chassis, idler arm, one road wheel on its arm (no track; track_model: m1)", "m1", True, STEP_PAPER),
     ("m2_planar", "model II: chassis, idler and road wheels on slides (no track; track_model: m2)", "m2", True, STEP_PAPER),
     ("m3_planar", "model III: chassis, idler arm, road wheels on arms (no track; track_model: m3)", "m3", True, STEP_PAPER),
-    ("massless_planar", "real-time model IV: chassis subsystem with the track as forces", "massless", True, STEP_PAPER),
+    ("partial_planar", "real-time model M4: model III, the tension adjuster and links on the sprocket's and idler's "
+                       "wraps (track_model: partial)", "partial", True, STEP_PAPER),
+    ("band_planar", "the track as one elastic belt with the tensioner (track_model: band; Madsen et al. 2010)",
+     "band", True, STEP_PAPER),
+    ("massless_planar", "RobSim's massless track: the track as forces, no tension", "massless", True, STEP_PAPER),
     ("segmented_planar", "off-line model: chassis + 76 links per track (planar)", "segmented", True, STEP_SEG),
     ("m3_3d", "3-D counterpart of model III", "m3", False, STEP_PAPER),
     ("massless_3d", "3-D counterpart of model IV (two track planes per track)", "massless", False, STEP_PAPER),
@@ -187,8 +191,8 @@ LADDER = (
 
 
 @experiment("seed000_models", "000", "Reduced models: the fidelity ladder timed beside Table 1", PAPER,
-            "sections 2-3.2 and Table 1: models I-IV and the off-line model, as grouser track models "
-            "(m1, m2, m3, massless, segmented), planar and 3-D, on the same road")
+            "sections 2-3.2 and Table 1: models I-III, the real-time model M4 and the off-line model, as grouser "
+            "track models (m1, m2, m3, partial, segmented; band and massless beside), planar and 3-D, on the same road")
 def models_page(ctx):
     road = write_road(ctx)
     results, rows = {}, []
@@ -222,10 +226,40 @@ def models_page(ctx):
         ctx.compare(f"35 s of model {model} (track_model: {label.split('_')[0]}, planar), stepping wall time",
                     "the 35-second simulation for these two models [I, II] was finished within 2 seconds",
                     "section 3.2", t35(label), below(per35[label], 2.0, "2 s"), paper=Value(2.0, "s"))
-    ctx.compare("35 s of the massless-track model (planar), stepping wall time",
+    ctx.compare("35 s of the real-time model M4 (track_model: partial, planar, 0.5 ms), stepping wall time",
                 "the real-time model took 27.328 s for 35 s at 0.5 ms steps, faster than real time",
-                "Table 1", t35("massless_planar"), below(per35["massless_planar"], 35.0, "35 s (real time)"),
+                "Table 1", t35("partial_planar"), below(per35["partial_planar"], 35.0, "35 s (real time)"),
                 paper=Value(TABLE1["real-time"], "s"))
+    ratio_m4 = per35["segmented_planar"] / per35["partial_planar"]
+    ctx.compare("cost of the planar off-line model / M4 (machine-independent)",
+                f"off-line / real-time = 35,649.113 / 27.328 = {TABLE1['off-line'] / TABLE1['real-time']:.0f}",
+                "Table 1", Value(ratio_m4, "", ".3g"), rule="agree if M4 is at least 10 times cheaper",
+                verdict="agree" if ratio_m4 >= 10 else "differs",
+                note="ours: the planar segmented chain (76 shoes, its own stable step) over partial at 0.5 ms.")
+    m4, off = results.get("partial_planar"), results.get("segmented_planar")
+    if m4 is not None and off is not None:
+        chans = [("chassis.pitch", "pitch [deg]", 180 / math.pi), ("chassis.acc.z", "vertical acc. [m/s^2]", 1.0),
+                 ("left.arm1.acc.z", "road wheel arm 1 acc. [m/s^2]", 1.0),
+                 ("left.tensioner.force", "tension adjuster force [kN]", 1e-3)]
+        fig = Figure(figsize=(9, 8), layout="constrained")
+        axes = fig.subplots(len(chans), 1, sharex=True)
+        for ax, (ch, label, k) in zip(axes, chans):
+            for name, res, lw in (("off-line (segmented)", off, 0.6), ("M4 (partial)", m4, 0.9)):
+                if ch in res.channels:
+                    ax.plot(res.time, res[ch] * k, lw=lw, label=name)
+            ax.set_ylabel(label, fontsize="small")
+            ax.grid(True, alpha=0.3)
+        axes[0].legend(fontsize="small")
+        axes[-1].set_xlabel("time [s]")
+        ctx.figure("m4_vs_offline", fig, "The ride channels of Figs. 9-18 (pitch, vertical acceleration, a road "
+                                         "wheel arm's, the tension adjuster's force): M4 beside the off-line model.")
+        late = lambda r: r.time > RAMP
+        f_m4 = float(np.mean(m4["left.tensioner.force"][late(m4)])) if late(m4).any() else math.nan
+        f_off = float(np.mean(off["left.tensioner.force"][late(off)])) if late(off).any() else math.nan
+        ctx.compare("mean tension adjuster force after the ramp, M4 / off-line model",
+                    "the last proposed model is very similar to the high-speed multibody tracked vehicle model",
+                    "section 4", Value(f_m4 / 1e3, "kN"), within(f_m4, f_off, 0.10), paper=Value(f_off / 1e3, "kN"),
+                    note="the paper's number is our off-line (segmented) model's.")
     ctx.compare("35 s of the segmented chain in 3-D, stepping wall time",
                 "the off-line multibody model (96 bodies, 249 DOF) took 35,649.113 s for 35 s", "Table 1",
                 t35("segmented_3d"), within(per35["segmented_3d"], TABLE1["off-line"], 0.5),
@@ -239,7 +273,7 @@ def models_page(ctx):
                 Value(ratio, "", ".3g"), within(ratio, paper_ratio, 0.5), paper=Value(paper_ratio, "", ".4g"),
                 note="ours: segmented 3-D over massless planar.")
     ref = results.get("segmented_planar")
-    for label in ("m2_planar", "massless_planar"):
+    for label in ("m2_planar", "partial_planar", "massless_planar"):
         res = results.get(label)
         corr = math.nan
         if res is not None and ref is not None and len(res.time) > 10:
@@ -251,8 +285,8 @@ def models_page(ctx):
                     rule="agree if the correlation coefficient is between 0.5 and 0.99 (similar, not equal)",
                     verdict="agree" if 0.5 < corr < 0.99 else "differs")
     ctx.note("Rungs: " + "; ".join(f"{label}: {m}" for label, m, _ in rows) + ". The paper feeds its models "
-             "II-IV a delayed Profile IV (Fig. 8); these rungs all meet the road's shape (terrain road_input: "
-             "geometric), so that the massless and segmented rungs, whose track spans the wheels, ride the same "
-             "road. docs/ladder.md gives the models' assumptions.")
+             "III and M4 a delayed Profile IV (Fig. 8); these rungs all meet the road's shape (terrain road_input: "
+             "geometric), so that the band, massless and segmented rungs, whose track spans the wheels, ride the "
+             "same road. docs/ladder.md gives the models' assumptions.")
     ctx.note("Times are the stepping wall time on one core (build and settling excluded, paid once); "
              "runs shorter than 35 s (quick mode) are scaled to 35 s.")

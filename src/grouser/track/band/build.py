@@ -42,25 +42,6 @@ def static_state(a, weight, nsides, n_roadwheels, cg_x, g):
 _STATIC: dict = {}
 
 
-def _path_to_sprocket(names, start):
-    """The spans (by their first circle, span i from loop[i] to loop[i+1]) from loop[start] to the
-    sprocket the way round that meets no other road wheel: from the rearmost road wheel the side
-    that is tight under forward traction, from the front one the side tight under backward."""
-    n = len(names)
-    sprocket = names.index("sprocket")
-    for step in (1, -1):
-        i, spans = start, []
-        while True:
-            j = (i + step) % n
-            spans.append(i if step == 1 else j)
-            if j == sprocket:
-                return spans
-            if names[j].startswith("roadwheel"):
-                break
-            i = j
-    return []
-
-
 def side_rows(a, wheel_rows, weight, nsides, n_roadwheels, cg_x, g, r_eff, polygon):
     """Side ``a``'s (band row, circles, sag table). ``wheel_rows``: {'sprocket': row, ...} of its
     outline's wheels in Model.wheel; ``polygon``: the sprocket's and idler's wraps are links (partial)."""
@@ -84,9 +65,6 @@ def side_rows(a, wheel_rows, weight, nsides, n_roadwheels, cg_x, g, r_eff, polyg
             step = 2.0 * math.asin(min(1.0, p / (2.0 * r)))
             circ[i, B.BANDC_PITCHES] = 2.0 * math.pi / step
             circ[i, B.BANDC_TRAVEL] = r_eff * step / p
-    rws = [i for i, nm in enumerate(names) if nm.startswith("roadwheel")]
-    circ[_path_to_sprocket(names, min(rws, key=lambda i: design_loop[i][0])), B.BANDC_REAR] = 1.0
-    circ[_path_to_sprocket(names, max(rws, key=lambda i: design_loop[i][0])), B.BANDC_FRONT] = 1.0
     row = np.zeros(B.BAND_NCOL)
     row[B.BAND_N] = len(names)
     row[B.BAND_ORIENT] = -1.0                      # loop_geometry's wrap order runs clockwise

@@ -14,12 +14,13 @@ Per side, each step:
    chain's own closed form, track/segmented/build.py top_run_sag). Massless, it takes that
    tension at once: Newton's method in ln T, from the static tension, so the tension is a function
    of the state alone. Kelvin-Voigt damping of the stretch adds (c_b / k_b) dT/dt;
-3. every circle takes T_out d_out - T_in d_in (d the unit direction of each span along the loop;
-   -T times the gradient of L for a uniform T): a self-equilibrated set that lifts the end road
-   wheels at the ramps, pulls the sprocket and the idler in and pushes the idler's tensioner.
-   The spans between the last road wheel and the sprocket the long way round the loop's rear
-   carry the ground's forward traction on top of T, those round the front its backward one (the
-   tight side, Wong, Theory of Ground Vehicles, section 3.1: the track's drive tension).
+3. every circle takes T (d_out - d_in) (d the unit direction of each span along the loop):
+   -T times the gradient of L, a self-equilibrated set that lifts the end road wheels at the
+   ramps, pulls the sprocket and the idler in and pushes the idler's tensioner. One tension all
+   round: the traction's tight side (a chain's spans from the ground to the sprocket carry the
+   drive on top of it) is not in the band; it reaches the hull at the ground's patches, as in
+   the massless model. (Loading the tight side with the patches' instantaneous friction, which
+   moves with the hull, fed the idler's motion back into its own force and made it flutter.)
 
 The partial track (seed 000's M4, "Real-time simulation of a high speed multibody tracked
 vehicle", Kim et al., section 2.4) adds links on the sprocket's and the idler's wraps: there the
@@ -40,11 +41,11 @@ import math
 from ..._jit import njit
 from ...chassis.spatial import add_point_force
 from ...model.band import (BAND_DLNT, BAND_K, BAND_LNT0, BAND_LNT_START, BAND_MPRIME, BAND_N, BAND_NSAG, BAND_ORIENT,
-                           BAND_REST, BAND_TAU, BANDC_FRONT, BANDC_PITCHES, BANDC_R, BANDC_REAR, BANDC_ROW,
+                           BAND_REST, BAND_TAU, BANDC_PITCHES, BANDC_R, BANDC_ROW,
                            BANDC_TRAVEL, BANDC_X, BANDC_Z, WS_BAND_CX, WS_BAND_CZ, WS_BAND_DX, WS_BAND_DZ, WS_BAND_L,
                            WS_BAND_NX, WS_BAND_NZ, WS_BAND_TURN, WS_BAND_VX, WS_BAND_VZ, WS_BANDSIDE_LENGTH, WS_BANDSIDE_SAG,
                            WS_BANDSIDE_T)
-from ...model.layout import LAYOUT_DRIVE, LAYOUT_V, SIDE_Y, WS_SIDE_PULL, WS_SIDE_VT, WS_V6_FHULL, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V
+from ...model.layout import LAYOUT_DRIVE, LAYOUT_V, SIDE_Y, WS_SIDE_VT, WS_V6_FHULL, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V
 
 NEWTON_STEPS = 30
 
@@ -148,8 +149,7 @@ def band_tension(model, s, length):
 @njit(inline="always")
 def band_forces(model, ws, x):
     """Each side's band tension (ws.band_side) and its pull on the wheels it wraps (added to
-    ws.wheel[:, WS_WHEEL_F]; on the hull at the support rollers). After the ground contact, whose
-    traction along the track (ws.side WS_SIDE_PULL) loads the tight side."""
+    ws.wheel[:, WS_WHEEL_F]; on the hull at the support rollers), after the ground contact."""
     lay = model.layout
     ww = ws.wheel
     f_hull = ws.v6[WS_V6_FHULL]
@@ -240,20 +240,14 @@ def band_forces(model, ws, x):
         ws.band_side[s, WS_BANDSIDE_T] = tension
         ws.band_side[s, WS_BANDSIDE_LENGTH] = length
         ws.band_side[s, WS_BANDSIDE_SAG] = t_sag
-        pull = ws.side[s, WS_SIDE_PULL]          # the ground on the track, front to back
-        fwd = -pull if pull < 0.0 else 0.0
-        back = pull if pull > 0.0 else 0.0
         vt = ws.side[s, WS_SIDE_VT]
         relief = row[BAND_MPRIME] * vt * vt
         y = model.side[s, SIDE_Y]
         for i in range(n):
             h = i - 1 if i > 0 else n - 1
-            t_in = tension + circ[h, BANDC_REAR] * fwd + circ[h, BANDC_FRONT] * back
-            t_out = tension + circ[i, BANDC_REAR] * fwd + circ[i, BANDC_FRONT] * back
-            t_in = max(0.0, t_in - relief)
-            t_out = max(0.0, t_out - relief)
-            fx = t_out * sp[i, WS_BAND_DX] - t_in * sp[h, WS_BAND_DX]
-            fz = t_out * sp[i, WS_BAND_DZ] - t_in * sp[h, WS_BAND_DZ]
+            t = max(0.0, tension - relief)
+            fx = t * (sp[i, WS_BAND_DX] - sp[h, WS_BAND_DX])
+            fz = t * (sp[i, WS_BAND_DZ] - sp[h, WS_BAND_DZ])
             k = int(circ[i, BANDC_ROW])
             if k >= 0:
                 ww[k, WS_WHEEL_F] += fx
