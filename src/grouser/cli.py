@@ -193,7 +193,7 @@ def run(scenario: Annotated[str, typer.Argument(help="scenario YAML file or libr
         out: Annotated[Optional[Path], typer.Option("-o", "--out", help="output directory [default: out/<scenario>]")] = None,
         set_: Annotated[Optional[list[str]], typer.Option("--set", help="override key=value, e.g. vehicle.hull.mass=9000 (repeatable)")] = None,
         track_model: Annotated[Optional[str], typer.Option(
-            "--track-model", help="wheeled | massless | segmented; the step becomes auto unless --dt is given")] = None,
+            "--track-model", help="wheeled | m1 | m2 | m3 | massless | band | partial | segmented; the step becomes auto unless --dt is given")] = None,
         t_end: Annotated[Optional[str], typer.Option("--t-end", help="duration, e.g. 5 or '5 s'")] = None,
         dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '1 ms', or auto")] = None,
         format_: Annotated[str, typer.Option("--format", help="csv | parquet: parquet also writes DIR/channels.parquet")] = "csv"):
@@ -361,7 +361,7 @@ def schema(kind: Annotated[str, typer.Argument(help="scenario | vehicle | soil |
 @_command()
 def channels(scenario: Annotated[str, typer.Argument(help="scenario YAML file or library name")],
              track_model: Annotated[Optional[str], typer.Option(
-                 "--track-model", help="wheeled | massless | segmented; the step becomes auto unless --dt is given")] = None,
+                 "--track-model", help="wheeled | m1 | m2 | m3 | massless | band | partial | segmented; the step becomes auto unless --dt is given")] = None,
              dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '1 ms', or auto")] = None):
     """List the channels a run of SCENARIO records, one name a line."""
     import grouser
@@ -520,7 +520,7 @@ def mobility(vehicle: Annotated[str, typer.Argument(help="library vehicle or veh
              test: Annotated[str, typer.Option("--test", help="drawbar_pull | gradeability | motion_resistance | side_slope | step | gap")],
              soil: Annotated[Optional[str], typer.Option("--soil", help="library soil or soil file (all tests but step and gap)")] = None,
              out: Annotated[Optional[Path], typer.Option("-o", "--out", help="output directory [default: out/mobility/<vehicle>]")] = None,
-             track_model: Annotated[str, typer.Option("--track-model", help="massless | segmented")] = "massless",
+             track_model: Annotated[str, typer.Option("--track-model", help="massless | band | segmented")] = "massless",
              workers: Annotated[Optional[int], typer.Option("--workers", min=1, help="processes for the points of a sweep")] = None,
              dt: Annotated[Optional[str], typer.Option("--dt", help="step, e.g. '5 ms' [default: the model's stable step, at most 5 ms]")] = None):
     """A standard mobility test of VEHICLE: a CSV table, a plot and Wong's closed form beside the
@@ -691,7 +691,7 @@ def realtime(scenario: Annotated[str, typer.Argument(help="scenario YAML file or
              host: Annotated[str, typer.Option("--host", help="address to listen on")] = "127.0.0.1",
              out: Annotated[Optional[Path], typer.Option("-o", "--out", help="output directory [default: out/<scenario>]")] = None,
              set_: Annotated[Optional[list[str]], typer.Option("--set", help="override key=value (repeatable)")] = None,
-             track_model: Annotated[Optional[str], typer.Option("--track-model", help="wheeled | massless | segmented")] = None,
+             track_model: Annotated[Optional[str], typer.Option("--track-model", help="wheeled | m1 | m2 | m3 | massless | band | partial | segmented")] = None,
              dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '0.1 ms'")] = None,
              as_json: Annotated[bool, typer.Option("--json", help="last line of stdout: the stats as one JSON object")] = False):
     """Run SCENARIO paced to the wall clock, frame by frame (soft real time, sim/realtime.py);
@@ -798,7 +798,7 @@ def fmu(scenario: Annotated[str, typer.Argument(help="scenario YAML file or libr
         outputs: Annotated[Optional[str], typer.Option("--outputs", help="FMU outputs (channels), comma-separated [default: io.outputs]")] = None,
         parameter: Annotated[Optional[list[str]], typer.Option("--parameter", help="a scenario spec path to expose as an FMU parameter, e.g. vehicle.hull.mass (repeatable)")] = None,
         set_: Annotated[Optional[list[str]], typer.Option("--set", help="override key=value (repeatable)")] = None,
-        track_model: Annotated[Optional[str], typer.Option("--track-model", help="wheeled | massless | segmented")] = None,
+        track_model: Annotated[Optional[str], typer.Option("--track-model", help="wheeled | m1 | m2 | m3 | massless | band | partial | segmented")] = None,
         dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '1 ms'")] = None):
     """Build an FMI 2.0 co-simulation FMU of SCENARIO (pythonfmu; hil/fmu.py). It runs in a
     Python that has grouser installed, as every pythonfmu FMU needs."""

@@ -40,18 +40,23 @@ def test_rungs_with_a_track_carry_the_same_parked_loads(hsv50_ride):
     assert np.max(np.abs(loads / loads.mean(axis=0) - 1.0)) < 0.05
 
 
-def test_wheeled_misses_the_tensions_pull_on_the_front_wheel(hsv50_ride):
-    # The wheeled model has no track: its front road wheel, next to the high idler, misses the
-    # belt's pull T (d_out - d_in) there, which the chain's closed form gives (the static
-    # tension's vertical pull on road wheel 1). The difference of the parked loads is that pull,
-    # less the share the other wheels take back through the hull's pitch: within 25 % of it.
-    a = load_vehicle("hsv50").tracks.left
-    mp = grouser.spec.derived.mass_properties(load_vehicle("hsv50"))
-    tension, _, static, *_ = build.static_state(a, 9.81 * mp.total_mass, 2, 12, mp.cg[0], 9.81)
+def test_the_track_adds_its_tensions_lift_to_what_the_road_wheels_carry(hsv50_ride):
+    # The wheeled model has no track: its road wheels carry the (half) vehicle's weight and no
+    # more. On every rung with a track the end road wheels also carry the belt's pull at the
+    # ramps, T (d_out - d_in), balanced by its pull down on the sprocket and the idler: the road
+    # wheels' sum rises by the closed form's sum of those pulls (44.5 kN on the hsv50). 20 %: the
+    # chain's ramps are polygons of links that rest partly on the ground by the end wheels
+    # (measured: massless +1 %, band +4 %, segmented -17 %).
     from grouser.track.massless import pretension_pulls
-    pull = pretension_pulls(a, tension, static)["roadwheel1"][1]
-    seg, wheeled = _row(hsv50_ride, "segmented")["loads"][0], _row(hsv50_ride, "wheeled")["loads"][0]
-    assert seg - wheeled > 0.5 * pull > 0.0
+
+    v = load_vehicle("hsv50")
+    a, mp = v.tracks.left, grouser.spec.derived.mass_properties(v)
+    tension, _, static, *_ = build.static_state(a, 9.81 * mp.total_mass, 2, 12, mp.cg[0], 9.81)
+    lift = sum(z for name, (_, z) in pretension_pulls(a, tension, static).items() if name.startswith("roadwheel"))
+    wheeled = sum(_row(hsv50_ride, "wheeled")["loads"])
+    assert wheeled == pytest.approx(9.81 * mp.total_mass / 2, rel=5e-3)
+    for m in ("massless", "band", "partial", "segmented"):
+        assert sum(_row(hsv50_ride, m)["loads"]) - wheeled == pytest.approx(lift, rel=0.20)
 
 
 def test_band_and_partial_tension_is_the_chains(hsv50_ride):
