@@ -52,13 +52,18 @@ CASES: dict[str, dict] = {
     "m113_iso_d_massless_2planes": _iso_d_ride("m113", "massless", 0.006),
     "m113_iso_d_wheeled": _iso_d_ride("m113", "wheeled", 0.006),
     # Issue 13's targets: the band (its tension at massless cost: at most twice
-    # m113_iso_d_massless's RTF, one plane a track like it) and seed 000's M4, the partial track,
-    # on the planar hsv50 at the paper's 0.5 ms (at most a tenth of hsv50_ride_segmented's RTF).
+    # m113_iso_d_massless's RTF, one plane a track like it; 4 ms, since its idler rides its own
+    # link on its ground contact, its tensioner and the band's stretch, a 36 kg body where the
+    # massless model holds it in the hull: the build's limit is 5.1 ms) and seed 000's M4, the
+    # partial track, on the planar hsv50 at its own step as the chain runs at its own (5 ms, 0.9 of
+    # the build's limit: at most a tenth of hsv50_ride_segmented's RTF), and at the paper's 0.5 ms
+    # (Table 1's real-time model: 27.3 s for 35 s).
     "m113_iso_d_band": _iso_d_ride(
-        "m113", "band", 0.006,
+        "m113", "band", 0.004,
         overrides={"vehicle.tracks.left.track.massless.planes": 1,
                    "vehicle.tracks.right.track.massless.planes": 1}),
-    "hsv50_ride_partial": _iso_d_ride("hsv50", "partial", 0.0005, planar=True),
+    "hsv50_ride_partial": _iso_d_ride("hsv50", "partial", 0.005, planar=True),
+    "hsv50_ride_partial_0.5ms": _iso_d_ride("hsv50", "partial", 0.0005, planar=True),
     "m113_flat_massless": {
         "vehicle": "m113", "track_model": "massless", "terrain": {"type": "plane"},
         "driver": {"type": "sprocket_speed", "left": "270 deg/s", "right": "270 deg/s", "ramp": "1 s"},

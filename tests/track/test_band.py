@@ -53,7 +53,7 @@ def test_wrap_integral_is_the_arc_per_pitch_and_pulses_between():
 
 def _parked(vehicle, model, planar=True, **kw):
     sc = grouser.load_scenario({"vehicle": vehicle, "track_model": model, "planar": planar,
-                                "terrain": {"type": "plane"}, "driver": {"type": "none"},
+                                "terrain": kw.pop("terrain", {"type": "plane"}), "driver": {"type": "none"},
                                 "duration": kw.pop("duration", 0.5), "output_step": "10 ms", **kw})
     return grouser.simulate(sc)
 
@@ -143,3 +143,19 @@ def test_partial_has_no_soft_soil():
                                 "duration": 0.1})
     with pytest.raises(SpecError, match="band"):
         grouser.simulate(sc)
+
+
+def test_band_on_soft_soil_sinks_as_the_massless_model_and_keeps_its_tension():
+    # The band's ground contact is the massless model's, so on dry sand (Madsen et al. 2010's
+    # Table 2) parked it sinks as deep within 10 % (the band's idler rides its own link and its
+    # live tension moves a little load between wheels), and its tension is the one it holds on
+    # rigid ground within 10 % (the wheels sit a sinkage lower, the same for all: the loop keeps
+    # its length but for the ramps).
+    def run(model, soil):
+        terrain = {"type": "plane", **({"soil": "dry_sand"} if soil else {})}
+        return _parked("m113", model, planar=False, terrain=terrain, duration=0.5)
+
+    band, massless, rigid = run("band", True), run("massless", True), run("band", False)
+    assert band["left.sinkage"][-1] == pytest.approx(massless["left.sinkage"][-1], rel=0.10)
+    assert band["left.sinkage"][-1] > 0.01
+    assert band["left.track.tension"][-1] == pytest.approx(rigid["left.track.tension"][-1], rel=0.10)

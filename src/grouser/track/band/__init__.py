@@ -21,6 +21,7 @@ import numpy as np
 
 from ...compiler.bodies import track_ring_inertia
 from ...compiler.gear import SIDES
+from ...model.layout import ROLE_IDLER
 from ...model.segmented import CHAIN_NCOL
 from ...spec.derived import belt_geometry
 from .. import massless
@@ -57,14 +58,21 @@ def parameters(gear, scenario) -> dict:
 
 
 def step_limits(gear, ctx, stable_omega_dt) -> list:
-    """The idler on its tensioner and the band's stretch (build.idler_rate)."""
+    """The idler on its tensioner, its ground contact and the band's stretch together, in
+    parallel on its link (build.idler_rate; the compiler's own limit takes the first two alone)."""
+    from ...compiler.steplimit import design_load
+
     out = []
     arrays = ctx["band"]
     for si, a in enumerate(gear.sides):
-        k, inertia = build.idler_rate(a, gear, si, arrays["band"][si], arrays["band_sag"][si], ctx["band_parked"][si])
+        k, inertia, lever = build.idler_rate(a, gear, si, arrays["band"][si], arrays["band_sag"][si],
+                                             ctx["band_parked"][si])
+        k_contact, _ = contact_stiffness(gear, ctx, si, a.idler.radius, design_load(gear))
+        k += k_contact * lever ** 2 if wheel_active(ROLE_IDLER) else 0.0
         if k > 0.0 and inertia > 0.0:
             out.append((stable_omega_dt / math.sqrt(k / inertia),
-                        f"the {SIDES[si]} idler on its tensioner and the band's stretch ({k:.3g} in joint units)"))
+                        f"the {SIDES[si]} idler on its tensioner, its ground contact and the band's stretch "
+                        f"({k / lever ** 2:.3g} N/m at the idler)"))
     return out
 
 

@@ -104,8 +104,9 @@ def arrays(gear, polygon=False):
 
 
 def idler_rate(a, gear, si, band_row, sag_row, parked):
-    """(stiffness, inertia) of the idler's link on the band, joint units, parked: dT/dL (dL/dq)^2
-    with dT/dL = 1 / (L0 / K - dsag/dT), for the step limit."""
+    """(stiffness, inertia, lever) of the idler's link on the band and its tensioner, joint units,
+    parked: dT/dL (dL/dq)^2 with dT/dL = 1 / (L0 / K - dsag/dT), plus the tensioner's rate; the
+    lever turns a force at the idler into joint units (1 on a slide)."""
     tension, q, static = parked
     l0, k = band_row[B.BAND_REST], band_row[B.BAND_K]
     u = math.log(max(tension, 1e-9))
@@ -121,8 +122,8 @@ def idler_rate(a, gear, si, band_row, sag_row, parked):
     j = gear.wheel["link"][gear.wheel_row(si, ROLE_IDLER)]
     mount, idl = a.idler.mount, a.idler
     if mount.type == "slider":
-        inertia = idl.mass + mount.carrier_mass
+        inertia, lever = idl.mass + mount.carrier_mass, 1.0
     else:
         lever = math.hypot(idl.position[0] - mount.pivot[0], idl.position[1] - mount.pivot[1])
         inertia = idl.mass * lever ** 2 + mount.inertia[1] + mount.mass * (lever / 2) ** 2
-    return dtdl * dldq ** 2 + gear.link["k"][j], inertia
+    return dtdl * dldq ** 2 + gear.link["k"][j], inertia, lever

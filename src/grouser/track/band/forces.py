@@ -47,7 +47,7 @@ from ...model.band import (BAND_DLNT, BAND_K, BAND_LNT0, BAND_LNT_START, BAND_MP
                            WS_BANDSIDE_T)
 from ...model.layout import LAYOUT_DRIVE, LAYOUT_V, SIDE_Y, WS_SIDE_VT, WS_V6_FHULL, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V
 
-NEWTON_STEPS = 30
+NEWTON_STEPS = 16
 
 
 @njit(inline="always")
@@ -139,7 +139,9 @@ def band_tension(model, s, length):
         elif du < -2.0:
             du = -2.0
         u += du
-        if abs(du) < 1e-12:
+        # 1e-10 of the tension: far below what the sag table resolves; the table's kinks can
+        # keep a tighter test cycling to the last iteration.
+        if abs(du) < 1e-10:
             break
     t = math.exp(u)
     _, dsag = _sag(model, s, u)
