@@ -36,12 +36,20 @@ class ResultFileError(SpecError):
 
 
 class SimulationError(GrouserError, RuntimeError):
-    """A run that diverged or was stopped; ``result`` holds what was computed up to ``time``."""
+    """A run that diverged, ran away or was stopped; ``result`` holds what was computed up to
+    ``time``. A runaway names the ``quantity`` that passed its limit (``"track speed"``), its
+    ``value`` and the ``limit`` (SI, the quantity's unit); ``phase`` is ``"settling"`` where it
+    happened while the vehicle settled, else ``"run"``."""
 
     def __init__(self, message: str, time: float = float("nan"), body: str = "", cause: str = "",
-                 result=None):
+                 result=None, quantity: str = "", value: float = float("nan"), limit: float = float("nan"),
+                 phase: str = "run"):
         self.time = time
         self.body = body
         self.cause = cause
         self.result = result
+        self.quantity = quantity
+        self.value = value
+        self.limit = limit
+        self.phase = phase
         super().__init__(message)

@@ -1,6 +1,9 @@
 """Compiler stage 6, packing: the running gear's lists into the Model's arrays (model/layout.py),
-the state vector's layout into Model.layout, and the Model itself."""
+the state vector's layout into Model.layout, the run's sanity limits into Model.limit, and the
+Model itself."""
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -10,6 +13,14 @@ from .gear import MAX_PLANES
 
 # s: mass-proportional damping while settling, near critical for heave.
 SETTLE_TIME_CONSTANT = 0.05
+
+# The run's sanity limits (limit_row): a run past one has run away, whatever the step.
+SPEED_CAP = 100.0        # m/s: 360 km/h, the fastest a scenario may ask for (spec/driver.py MAX_SPEED)
+SPEED_FLOOR = 20.0       # m/s: a driven limit's least, 72 km/h, above any tracked vehicle's top speed
+TORQUE_MARGIN = 10.0     # the torque limit over the most the ground can react (limit_row)
+SHOE_SPIN = 1e3          # rad/s: a shoe's spin (it turns at v / r round a wheel, ~30 rad/s)
+LINK_RATE = 1e3          # rad/s or m/s: a suspension arm's rate (~10 rad/s over a bump at speed)
+ENERGY_SLACK = 2.0       # J/kg: (2 m/s)^2 / 2, the settling drop and the tensioner's stored work
 
 
 def link_rows(gear, limit):
@@ -114,6 +125,64 @@ def dof_rows(gear, track):
     return np.array([run, settle, damping], float)
 
 
+def drive_speed(scenario, r_eff) -> float:
+    """The fastest drive speed, m/s, the scenario's driver or drawbar tow asks for: a sprocket
+    speed times its track speed radius, a speed target (plus its yaw rate's share at the track),
+    the tow's speed; 0 for a torque driver or none."""
+    from ..spec.driver import profile_points
+
+    d = scenario.driver
+    v = 0.0
+    if d.type == "sprocket_speed":
+        v = max(abs(p[1]) for side in (d.left, d.right) for p in profile_points(side, d.ramp)) * max(r_eff)
+    elif d.type == "speed":
+        v = max(abs(p[1]) for p in profile_points(d.target, d.ramp))
+    db = scenario.drawbar
+    if db is not None and db.speed is not None:
+        v = max(v, abs(db.speed))
+    return float(v)
+
+
+def limit_row(gear, scenario) -> np.ndarray:
+    """Model.limit: what the vehicle cannot do, so a run past it has run away (sim/step.py
+    _diverged). A vehicle driven by speed goes no faster than DRIVE_MARGIN (model/layout.py) times what its driver
+    asks (nor its track), at least SPEED_FLOOR, at least twice its start (initial speed, or the
+    fall from its drop height), at most SPEED_CAP; driven by torque or not at all, SPEED_CAP.
+    The hull spins no faster than SPEED_CAP at its tracks (over half the gauge). An applied
+    sprocket torque stays under TORQUE_MARGIN times the most the ground can react: the whole
+    weight at a friction coefficient of 1 (or the terrain's, if higher) at the track's speed
+    radius. A shoe moves at most at the hull's speed plus its track's (the top run), doubled.
+    With nothing driving the vehicle, its energy cannot grow: the energy check's reference
+    (LIMIT_POS0, LIMIT_E0) is the phase's start, set by sim/run.py prepare."""
+    par = gear.side_par
+    r_eff = [r or 1.0 for r in par["r_eff"]]
+    g = scenario.gravity
+    ini = scenario.initial
+    v_start = max(abs(ini.speed), 0.0 if ini.settle else math.sqrt(2.0 * g * ini.drop_height))
+    cmd = drive_speed(scenario, r_eff)
+    by_speed = scenario.driver.type in ("sprocket_speed", "speed")
+    driven = min(SPEED_CAP, max(L.DRIVE_MARGIN * cmd, SPEED_FLOOR, 2.0 * v_start)) if by_speed else SPEED_CAP
+    # A tow may pull the hull faster than its own drive.
+    hull = driven if scenario.drawbar is None else SPEED_CAP
+    half_gauge = max(max(abs(y) for y in par["y"]), 0.1)
+    mu = max([1.0] + [float(m) for m in par["mu"] if m])
+    row = np.zeros(L.LIMIT_NCOL)
+    row[L.LIMIT_HULL_SPEED] = hull
+    row[L.LIMIT_SPIN] = SPEED_CAP / half_gauge
+    row[L.LIMIT_TRACK_SPEED] = driven
+    row[L.LIMIT_TORQUE] = TORQUE_MARGIN * mu * gear.total_mass * g * max(r_eff)
+    row[L.LIMIT_SHOE_SPEED] = 2.0 * (hull + driven)
+    row[L.LIMIT_SHOE_SPIN] = SHOE_SPIN
+    row[L.LIMIT_LINK_RATE] = LINK_RATE
+    row[L.LIMIT_UNDRIVEN] = float(scenario.drawbar is None)
+    row[L.LIMIT_MASS_RATIO] = gear.total_mass / gear.hull_mass
+    row[L.LIMIT_SLACK] = ENERGY_SLACK
+    row[L.LIMIT_E0] = 0.5 * ini.speed ** 2
+    row[L.LIMIT_CMD] = cmd
+    row[L.LIMIT_CAP] = SPEED_CAP
+    return row
+
+
 def pack(gear, track, limit, st, soil, spacing, bundle, scenario) -> Model:
     """Stage 7: the Model. ``bundle`` holds the track model's own arrays (track/<model>/)."""
     from ..chassis.drawbar import drawbar_row
@@ -132,5 +201,5 @@ def pack(gear, track, limit, st, soil, spacing, bundle, scenario) -> Model:
                  link_inertia0=np.array(gear.link["I0"], float).reshape(gear.nlink, 3, 3),
                  wheel=wheel, side=side_rows(gear, soil), plane_offset=gear.offsets,
                  layout=layout_row(gear, track, st, soil), sample_spacing=float(spacing),
-                 chain=bundle["chain"], tables=tables, drawbar=drawbar,
+                 chain=bundle["chain"], tables=tables, drawbar=drawbar, limit=limit_row(gear, scenario),
                  **({} if soil is None else dict(soil=soil.params, soil_grid=soil.grid, soil_follow=soil.follow)))

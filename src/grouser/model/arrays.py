@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .layout import KDRAWBAR, NDRAWBAR, WS_LINK_NCOL, WS_M3_NROW, WS_M6_NROW, WS_SIDE_NCOL, WS_V6_NROW, WS_WHEEL_NCOL
+from .layout import KDRAWBAR, LIMIT_NCOL, NDRAWBAR, WS_LINK_NCOL, WS_M3_NROW, WS_M6_NROW, WS_SIDE_NCOL, WS_V6_NROW, WS_WHEEL_NCOL
 from .massless import WS_NODE_NROW, WS_SAMPLE_NROW
 from .segmented import CHAIN_NCOL, WS_SHOE_NCOL
 from .soil import SOIL_NCOL, SOILCELL_NCOL, SOILGRID_NCOL, SOILWIN_NCOL
@@ -40,6 +40,8 @@ class Model(NamedTuple):
     soil_follow: np.ndarray = np.zeros(3)        # (3,) hull frame, m
     # The drawbar load (chassis/drawbar.py's row; zeros: none).
     drawbar: np.ndarray = np.zeros(NDRAWBAR)     # (NDRAWBAR,)
+    # The sanity limits a run is stopped at (layout.py LIMIT_*; inf: none).
+    limit: np.ndarray = np.full(LIMIT_NCOL, np.inf)  # (LIMIT_NCOL,)
 
 
 class Inputs(NamedTuple):

@@ -128,7 +128,8 @@ WS_SIDE_TRACTION = 7        # soft soil: tractive effort, the soil's shear force
 WS_SIDE_RESIST = 8          # soft soil: motion resistance, the soil's normal force against the heading
 WS_SIDE_SINK = 9            # soft soil: mean sinkage over the loaded contact
 WS_SIDE_AREA = 10           # soft soil: loaded contact area
-WS_SIDE_NCOL = 11
+WS_SIDE_FED = 11            # row 0 only: 1 once a driver has fed the vehicle since the phase began
+WS_SIDE_NCOL = 12
 
 # Workspace.v6 (WS_V6_NROW, 6) and m6 (WS_M6_NROW, 6, 6), m3 (WS_M3_NROW, 3, 3): hull-level scratch.
 WS_V6_PA = 0
@@ -170,3 +171,35 @@ DB_FORCE, DB_TOW = 1.0, 2.0
 WB_FORCE = 0
 WB_POWER = 1
 KDRAWBAR = 2
+
+# Model.limit (LIMIT_NCOL,): the run's sanity limits, far beyond what the vehicle can do
+# (compiler/pack.py limit_row says how each is set); sim/step.py _diverged stops a run that
+# passes one. LIMIT_POS0 and LIMIT_E0 are the energy check's reference, set where a phase starts
+# (sim/run.py prepare: placed, then settled).
+LIMIT_HULL_SPEED = 0     # m/s, the hull reference point's speed
+LIMIT_SPIN = 1           # rad/s, the hull's angular speed
+LIMIT_TRACK_SPEED = 2    # m/s, each side's track speed omega r_eff
+LIMIT_TORQUE = 3         # N m, an applied sprocket torque (torque driver)
+LIMIT_SHOE_SPEED = 4     # m/s, a shoe's speed (segmented)
+LIMIT_SHOE_SPIN = 5      # rad/s, a shoe's angular speed (segmented)
+LIMIT_LINK_RATE = 6      # rad/s or m/s, a suspension or idler link's joint rate
+LIMIT_UNDRIVEN = 7       # 1: no drawbar, so with no driver nothing feeds the vehicle energy
+LIMIT_MASS_RATIO = 8     # the whole vehicle's mass over the hull's
+LIMIT_SLACK = 9          # J/kg the hull's kinetic energy may exceed what it could have gained
+LIMIT_POS0 = 10          # 3: hull reference point at the phase's start, world, m
+LIMIT_E0 = 13            # J/kg: the hull's kinetic energy at the phase's start
+LIMIT_CMD = 14           # m/s: the fastest drive speed the scenario's driver asks for
+LIMIT_CAP = 15           # m/s: the driven limits' most, where a live input asks for more
+LIMIT_NCOL = 16
+# The driven limits over the fastest speed the driver asks for (a live one's too).
+DRIVE_MARGIN = 10.0
+
+# What ran away: sim/step.py run_steps' status (0: OK), sim/run.py names each.
+RUNAWAY_VELOCITY = 1     # a velocity not finite (or past 1e3: the shoes, the links)
+RUNAWAY_HULL_SPEED = 2
+RUNAWAY_SPIN = 3
+RUNAWAY_TRACK_SPEED = 4
+RUNAWAY_TORQUE = 5
+RUNAWAY_ENERGY = 6
+RUNAWAY_SHOE = 7
+RUNAWAY_LINK = 8

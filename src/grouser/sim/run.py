@@ -15,11 +15,13 @@ import numpy as np
 from .._version import __version__
 from ..errors import SimulationError
 from ..model import layout as L, segmented as LS
+from ..compiler.pack import SPEED_FLOOR, TORQUE_MARGIN
 from ..spec.scenario import Scenario
 
 SETTLE_MAX = 6.0        # s of simulated settling before giving up
 SETTLE_TOL = 2e-3       # m/s and rad/s: at rest
 SETTLE_RELEASE = 0.5    # s of settling first with the shoes' ground stick along the chain freed
+SETTLE_RECORD = 0.01    # s: the finest interval settling is recorded at (kept if it diverges)
 CHUNK_WALL = 0.25       # s of wall time between progress reports
 
 
@@ -94,21 +96,32 @@ def _run_chunk(b, settle, nsteps, out, poses, rec_index, rec_every, dt):
                      out, poses, settle)
 
 
-def _settle(b, dt):
+def _settle(b, dt, scenario=None, layout=None):
     """Dynamic relaxation with the hull free only in heave, pitch and roll: the massless model's
-    friction off; a segmented chain's on, but freed along the chain for its first SETTLE_RELEASE."""
+    friction off; a segmented chain's on, but freed along the chain for its first SETTLE_RELEASE.
+    Settling is recorded (at the scenario's output step, no finer than SETTLE_RECORD) so that a
+    vehicle that diverges while settling keeps what it computed."""
     o, x = b.off, b.state
-    scratch = np.zeros((1, _nchannels(b)))
-    pscratch = np.zeros((1, 1 + o.nwheel + o.nshoe, 7))
+    every = max(1, int(round(max(SETTLE_RECORD, scenario.output_step if scenario else 0.0) / dt)))
+    nrow = int((SETTLE_MAX + SETTLE_RELEASE + 0.2) / (every * dt)) + 2
+    out = np.full((nrow, _nchannels(b)), np.nan)
+    poses = np.full((nrow, 1 + o.nwheel + o.nshoe, 7), np.nan)
     n = max(1, int(round(0.1 / dt)))
     t = 0.0
+    rec = 0
+    steps = 0
 
-    def chunk(steps):
-        status, done, _, body = _run_chunk(b, True, steps, scratch, pscratch, 1, 1 << 30, dt)
+    def chunk(count):
+        nonlocal rec, steps
+        status, done, rec, body = _run_chunk(b, True, count, out, poses, rec, every, dt)
+        steps += done
         if status != 0:
-            raise SimulationError(f"the vehicle did not settle: {_body_name(b, body)} diverged at "
-                                  f"t = {t + done * dt:.3f} s of settling; likely cause: {_cause(b, dt)}",
-                                  time=0.0, body=_body_name(b, body), cause="settling diverged")
+            err = divergence(b, steps, body, dt, status, phase="settling")
+            if scenario is not None:
+                err.result = _result(b, scenario, layout, out[:rec], poses[:rec], every * dt, steps, dt,
+                                     0.0, 0.0, steps * dt, float("nan"))
+                err.result.meta["phase"] = "settling"
+            raise err
         return done * dt
 
     if b.shoes and b.soil_names is None:
@@ -208,6 +221,8 @@ def _start_shoes_rolling(b, speed):
 
 
 def _body_name(b, body: int) -> str:
+    if body <= -3:
+        return f"{('left', 'right')[-3 - body]} sprocket"
     if body < 0:
         return "chassis"
     if body >= b.off.nlink:
@@ -233,24 +248,113 @@ def prepare(scenario):
     b = build(scenario)
     o, x = b.off, b.state
     dt = b.dt
+    layout = channel_layout(b.wheel_names, b.link_names, b.chain_names, b.soil_names)
     _place(b, scenario)
     _init_shoes(b)
-    settle_time = _settle(b, dt) if scenario.initial.settle else 0.0
+    _energy_reference(b, 0.0)
+    settle_time = _settle(b, dt, scenario, layout) if scenario.initial.settle else 0.0
     if scenario.initial.speed:
         # Rolling start: hull and tracks at the initial speed along the heading.
         x[o.V + 3] = scenario.initial.speed
         x[o.drive + 2:o.drive + 4] = scenario.initial.speed / b.model.side[:, L.SIDE_REFF]
         if b.shoes:
             _start_shoes_rolling(b, scenario.initial.speed)
+    _energy_reference(b, 0.5 * scenario.initial.speed ** 2)
     b.workspace.counter[0] = 0
-    return b, settle_time, channel_layout(b.wheel_names, b.link_names, b.chain_names, b.soil_names)
+    return b, settle_time, layout
 
 
-def divergence(b, done, body, dt) -> SimulationError:
-    """The SimulationError of a run that diverged after ``done`` steps in ``body``."""
+def _energy_reference(b, e0):
+    """Where the energy check (sim/step.py _diverged) counts from: the hull where the phase
+    starts, with ``e0`` J/kg of kinetic energy, no driver having fed it yet."""
+    lim = b.model.limit
+    lim[L.LIMIT_POS0:L.LIMIT_POS0 + 3] = b.state[0:3]
+    lim[L.LIMIT_E0] = e0
+    b.workspace.side[0, L.WS_SIDE_FED] = 0.0
+
+
+def divergence(b, done, body, dt, status=L.RUNAWAY_VELOCITY, phase="run") -> SimulationError:
+    """The SimulationError of a run that diverged or ran away (``status``, model/layout.py
+    RUNAWAY_*) after ``done`` steps in ``body``, ``phase`` "run" or "settling"."""
     t_fail = done * dt
-    return SimulationError(f"the simulation diverged at t = {t_fail:.4f} s in {_body_name(b, body)}",
-                           time=t_fail, body=_body_name(b, body), cause=_cause(b, dt))
+    name = _body_name(b, body)
+    where = f"t = {t_fail:.4f} s" + (" of settling" if phase == "settling" else "")
+    if status == L.RUNAWAY_VELOCITY:
+        return SimulationError(f"the simulation diverged at {where} in {name}", time=t_fail, body=name,
+                               cause=_cause(b, dt), quantity="velocity", phase=phase)
+    quantity, value, limit, unit, why, cause = _runaway(b, status, body, dt)
+    return SimulationError(f"the simulation ran away at {where}: {name}: {quantity} {value:.3g} {unit} over "
+                           f"the {limit:.3g} {unit} limit ({why})", time=t_fail, body=name, cause=cause,
+                           quantity=quantity, value=value, limit=limit, phase=phase)
+
+
+def _runaway(b, status, body, dt):
+    """(quantity, value, limit, unit, what the limit is, likely cause) of a runaway, read from
+    the state it left (the step that passed the limit is the last one taken)."""
+    from .drive import SPEED, SPEED_CONTROL, TORQUE
+
+    m, x, o, ws = b.model, b.state, b.off, b.workspace
+    lim = m.limit
+    V = x[o.V:o.V + 6]
+    step = _cause(b, dt)
+    live_kind = ws.live[0]
+    kind = b.inputs.kind if np.isnan(live_kind) else int(live_kind)
+    cmd = lim[L.LIMIT_CMD]
+    live = [abs(v * m.side[k, L.SIDE_REFF]) for k, v in enumerate(ws.live[1:3]) if kind == SPEED and not np.isnan(v)]
+    if kind == SPEED_CONTROL and not np.isnan(ws.live[3]):
+        live.append(abs(ws.live[3]))
+    # A live command past the scenario's raised the driven limits (sim/step.py _diverged).
+    raised = min(lim[L.LIMIT_CAP], L.DRIVE_MARGIN * max(live, default=0.0))
+    cmd = max([cmd] + live)
+    asked = (f"{L.DRIVE_MARGIN:g} x the {cmd:.3g} m/s the driver asks for, at least "
+             f"{SPEED_FLOOR:g}, at most {lim[L.LIMIT_CAP]:g} m/s") if kind in (SPEED, SPEED_CONTROL) \
+        else f"no vehicle comes near {lim[L.LIMIT_CAP]:g} m/s"
+    if status == L.RUNAWAY_HULL_SPEED:
+        return ("speed", float(np.linalg.norm(V[3:6])), max(lim[L.LIMIT_HULL_SPEED], raised), "m/s", asked,
+                f"the driver, or {step}")
+    if status == L.RUNAWAY_SPIN:
+        return ("spin rate", float(np.linalg.norm(V[0:3])), lim[L.LIMIT_SPIN], "rad/s",
+                f"{lim[L.LIMIT_CAP]:g} m/s at the tracks", step)
+    if status == L.RUNAWAY_ENERGY:
+        e = 0.5 * float(V[3:6] @ V[3:6])
+        fell = float(m.gravity @ (x[0:3] - lim[L.LIMIT_POS0:L.LIMIT_POS0 + 3]))
+        bound = lim[L.LIMIT_MASS_RATIO] * max(0.0, lim[L.LIMIT_E0] + fell) + lim[L.LIMIT_SLACK]
+        return ("kinetic energy", e, bound, "J/kg",
+                "what it started with and what gravity gave it since, with nothing driving it",
+                f"energy from nowhere: {step}")
+    if status == L.RUNAWAY_LINK:
+        rate = float(abs(x[o.qd + body]))
+        return ("joint rate", rate, lim[L.LIMIT_LINK_RATE], "rad/s" if b.model.link[body, L.LINK_TYPE] == 0 else "m/s",
+                "a suspension arm swings at some 10 rad/s over a bump", step)
+    if status == L.RUNAWAY_SHOE:
+        st = _shoe_states(b)[body - o.nlink]
+        v = float(np.abs(st[LS.SHOE_VEL:LS.SHOE_VEL + 3]).sum())
+        w = float(np.abs(st[LS.SHOE_W:LS.SHOE_W + 3]).sum())
+        if not w < lim[L.LIMIT_SHOE_SPIN]:
+            return ("spin rate", w, lim[L.LIMIT_SHOE_SPIN], "rad/s", "a shoe turns some 30 rad/s round a wheel", step)
+        return ("speed", v, lim[L.LIMIT_SHOE_SPEED], "m/s", "twice the hull's and the track's speed limits", step)
+    s = -3 - body
+    r = m.side[s, L.SIDE_REFF]
+    ground = lim[L.LIMIT_TORQUE] / TORQUE_MARGIN
+    if status == L.RUNAWAY_TORQUE:
+        T = float(ws.side[s, L.WS_SIDE_TORQUE])
+        return ("sprocket torque", abs(T), lim[L.LIMIT_TORQUE], "N m",
+                f"{TORQUE_MARGIN:g} x the {ground:.3g} N m the ground can react: the whole weight at a friction "
+                f"coefficient of 1 at the track's {r:.3g} m speed radius",
+                f"the driver's torque, {abs(T) / ground:.3g} times what the ground can take")
+    vt = float(abs(x[o.drive + 2 + s] * r))
+    if kind == TORQUE:
+        cause = (f"the sprocket torque ({abs(ws.side[s, L.WS_SIDE_TORQUE]):.3g} N m) spins the track up "
+                 f"faster than the ground holds it back: the vehicle passes at most about {ground:.3g} N m "
+                 f"to the ground")
+    elif kind == SPEED_CONTROL:
+        cause = (f"the speed controller (gain {b.inputs.kp:g} 1/s per m/s) asks the track for {vt:.3g} m/s: "
+                 f"ramp the target up or lower the gain")
+    elif kind == SPEED:
+        cause = f"the driver's sprocket speed ({x[o.drive + 2 + s]:.3g} rad/s)"
+    else:
+        cause = step
+    return "track speed", vt, max(lim[L.LIMIT_TRACK_SPEED], raised), "m/s", asked, cause
 
 
 def simulate(scenario, progress=None):
@@ -283,7 +387,7 @@ def simulate(scenario, progress=None):
         run_wall += elapsed
         done += n
         if status != 0:
-            error = divergence(b, done, body, dt)
+            error = divergence(b, done, body, dt, status)
             break
         if progress is not None:
             progress(done * dt, nsteps * dt, run_wall / max(done * dt, 1e-12))

@@ -193,7 +193,7 @@ class Simulation:
         if self._record:
             self._rec = rec
         if status != 0:
-            err = _run.divergence(self._b, self._steps, body, self._dt)
+            err = _run.divergence(self._b, self._steps, body, self._dt, status)
             err.result = self.result()
             self._failed = err
             raise err

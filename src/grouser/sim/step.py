@@ -9,8 +9,15 @@ undamped system keeps its energy bounded rather than gaining it. Nothing here al
 """
 from __future__ import annotations
 
+import math
+
 from .._jit import njit
-from ..model.layout import (KIND_RIGID, KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, DOF_DAMP, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F, WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WHEEL_C0, WHEEL_LINK, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING)
+from ..model.layout import (KIND_RIGID, KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, DOF_DAMP, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F, WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WHEEL_C0, WHEEL_LINK, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING,
+                            DRIVE_MARGIN, LIMIT_CAP, LIMIT_E0, LIMIT_HULL_SPEED, LIMIT_LINK_RATE, LIMIT_MASS_RATIO, LIMIT_POS0,
+                            LIMIT_SLACK, LIMIT_SPIN, LIMIT_TORQUE, LIMIT_TRACK_SPEED, LIMIT_UNDRIVEN, SIDE_REFF,
+                            WS_SIDE_FED, WS_SIDE_TORQUE, RUNAWAY_ENERGY, RUNAWAY_HULL_SPEED, RUNAWAY_LINK,
+                            RUNAWAY_SHOE, RUNAWAY_SPIN, RUNAWAY_TORQUE, RUNAWAY_TRACK_SPEED, RUNAWAY_VELOCITY)
+from ..model.arrays import LIVE_SIDE, LIVE_TARGET
 from ..chassis.drawbar import drawbar_force
 from ..chassis.dynamics import articulated_accelerations, update_link_inertias
 from ..chassis.rotation import quat_integrate, quat_to_matrix
@@ -20,7 +27,7 @@ from ..soil.grid import grid_follow
 from ..track.massless.forces import massless_forces
 from ..track.massless.soil import massless_soil_forces
 from ..track.segmented.forces import integrate_shoes, segmented_forces
-from .drive import drive_speeds, drive_torques
+from .drive import NONE, SPEED, SPEED_CONTROL, TORQUE, drive_kind, drive_speeds, drive_torques
 from .recorder import record
 
 OK, DIVERGED = 0, 1
@@ -143,19 +150,58 @@ def integrate(model, ws, x, dt, mask, shoes):
 
 
 @njit(inline="always")
-def _diverged(model, x, bad_shoe):
-    """-2 if fine, -1 for the hull, j for link j, nlink + i for shoe i, when a velocity is not
-    finite or absurd (the shoes' found while integrating them)."""
+def _diverged(model, inputs, ws, x, bad_shoe, settle):
+    """(RUNAWAY_* code, body) of the first sanity limit (Model.limit, compiler/pack.py
+    limit_row) the step passed, else (0, -2): body -1 for the hull, j for link j, nlink + i for
+    shoe i (the shoes' found while integrating them), -3 - s for side s's sprocket."""
     lay = model.layout
+    lim = model.limit
+    ov = lay[LAYOUT_V]
     for i in range(6):
-        if not (abs(x[lay[LAYOUT_V] + i]) < 1e3):
-            return -1
+        if not (abs(x[ov + i]) < 1e3):
+            return RUNAWAY_VELOCITY, -1
     for j in range(lay[LAYOUT_NLINK]):
-        if not (abs(x[lay[LAYOUT_QD] + j]) < 1e3):
-            return j
+        if not (abs(x[lay[LAYOUT_QD] + j]) < lim[LIMIT_LINK_RATE]):
+            return RUNAWAY_LINK, j
     if bad_shoe >= 0:
-        return lay[LAYOUT_NLINK] + bad_shoe
-    return -2
+        return RUNAWAY_SHOE, lay[LAYOUT_NLINK] + bad_shoe
+    kind = drive_kind(inputs, ws)
+    # A live command past the scenario's raises the driven limits with it, up to the cap.
+    cmd = 0.0
+    if kind == SPEED:
+        for s in range(2):
+            if not math.isnan(ws.live[LIVE_SIDE + s]):
+                cmd = max(cmd, abs(ws.live[LIVE_SIDE + s] * model.side[s, SIDE_REFF]))
+    elif kind == SPEED_CONTROL and not math.isnan(ws.live[LIVE_TARGET]):
+        cmd = abs(ws.live[LIVE_TARGET])
+    live_lim = min(lim[LIMIT_CAP], DRIVE_MARGIN * cmd)
+    v2 = x[ov + 3] * x[ov + 3] + x[ov + 4] * x[ov + 4] + x[ov + 5] * x[ov + 5]
+    vl = max(lim[LIMIT_HULL_SPEED], live_lim)
+    if v2 > vl * vl:
+        return RUNAWAY_HULL_SPEED, -1
+    w2 = x[ov] * x[ov] + x[ov + 1] * x[ov + 1] + x[ov + 2] * x[ov + 2]
+    if w2 > lim[LIMIT_SPIN] * lim[LIMIT_SPIN]:
+        return RUNAWAY_SPIN, -1
+    od = lay[LAYOUT_DRIVE]
+    tl = max(lim[LIMIT_TRACK_SPEED], live_lim)
+    for s in range(2):
+        # The torque first: where it is past its limit, it is why the track ran away.
+        if kind == TORQUE and not settle and not (abs(ws.side[s, WS_SIDE_TORQUE]) <= lim[LIMIT_TORQUE]):
+            return RUNAWAY_TORQUE, -3 - s
+        if not (abs(x[od + 2 + s] * model.side[s, SIDE_REFF]) <= tl):
+            return RUNAWAY_TRACK_SPEED, -3 - s
+    if kind != NONE and not settle:
+        ws.side[0, WS_SIDE_FED] = 1.0
+    elif settle or (lim[LIMIT_UNDRIVEN] > 0.5 and ws.side[0, WS_SIDE_FED] == 0.0):
+        # Nothing feeds the vehicle energy: the hull's kinetic energy per kg stays under what it
+        # had at the start plus what gravity gave the whole vehicle since, all of it put in the
+        # hull (times the mass ratio).
+        g = model.gravity
+        p0 = LIMIT_POS0
+        fell = g[0] * (x[0] - lim[p0]) + g[1] * (x[1] - lim[p0 + 1]) + g[2] * (x[2] - lim[p0 + 2])
+        if 0.5 * v2 > lim[LIMIT_MASS_RATIO] * max(0.0, lim[LIMIT_E0] + fell) + lim[LIMIT_SLACK]:
+            return RUNAWAY_ENERGY, -1
+    return 0, -2
 
 
 @njit(inline="always")
@@ -164,8 +210,9 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
     ``kind`` (model/layout.py KIND_*) is a constant of each entry kernel below, so the branches
     it does not take are pruned and their kernels never compiled.
 
-    Returns (status, steps_done, next_rec_index, body) with body -1 for the hull, a link index,
-    or nlink + a shoe index.
+    Returns (status, steps_done, next_rec_index, body): status 0, or what ran away
+    (model/layout.py RUNAWAY_*); body -1 for the hull, a link index, nlink + a shoe index, or
+    -3 - s for side s's sprocket.
     """
     lay = model.layout
     nl = lay[LAYOUT_NLINK]
@@ -198,9 +245,9 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
             rec_index += 1
         bad_shoe = integrate(model, ws, x, dt, mask, shoes)
         ws.counter[0] += 1
-        bad = _diverged(model, x, bad_shoe)
-        if bad > -2:
-            return DIVERGED, n + 1, rec_index, bad
+        what, body = _diverged(model, inputs, ws, x, bad_shoe, settle)
+        if what != OK:
+            return what, n + 1, rec_index, body
     return OK, nsteps, rec_index, -2
 
 

@@ -42,7 +42,7 @@ from __future__ import annotations
 import math
 
 from ..._jit import njit
-from ...model.layout import (ROLE_ROADWHEEL, WHEEL_ROLE, LAYOUT_DRIVE, LAYOUT_GANCHOR, LAYOUT_PLANAR, LAYOUT_SHOE, WS_M3_HULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_CW, WS_WHEEL_F, WS_WHEEL_FW, WS_WHEEL_HI, WS_WHEEL_LO, WS_WHEEL_LOAD, WS_WHEEL_V, WS_WHEEL_VW, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_TEETH, SIDE_REFF, WS_V6_FHULL)
+from ...model.layout import (ROLE_ROADWHEEL, WHEEL_ROLE, LAYOUT_DRIVE, LAYOUT_GANCHOR, LAYOUT_PLANAR, LAYOUT_SHOE, WS_M3_HULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_CW, WS_WHEEL_F, WS_WHEEL_FW, WS_WHEEL_HI, WS_WHEEL_LO, WS_WHEEL_LOAD, WS_WHEEL_V, WS_WHEEL_VW, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_TEETH, SIDE_REFF, WS_V6_FHULL, LIMIT_SHOE_SPEED, LIMIT_SHOE_SPIN)
 from ...model.massless import (WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ)
 from ...model.segmented import (CHAIN_CB, CHAIN_CG, CHAIN_CR, CHAIN_CW, CHAIN_DMAX, CHAIN_FIRST, CHAIN_GUIDE_C, CHAIN_GUIDE_CLEAR, CHAIN_GUIDE_H, CHAIN_GUIDE_K, CHAIN_HALF_PITCH, CHAIN_I, CHAIN_KB, CHAIN_KG, CHAIN_KR, CHAIN_KW, CHAIN_MASS, CHAIN_MU, CHAIN_N, CHAIN_NPT, CHAIN_PHASE, CHAIN_PIN_FRICTION, CHAIN_PIN_R, CHAIN_PTS, CHAIN_PITCH_R, CHAIN_REACH, CHAIN_RIM, CHAIN_KT, CHAIN_CT, CHAIN_SETTLE, CHAIN_SPROCKET, CHAIN_TEETH, CHAIN_THETA0, CHAIN_TOOTH_HALF, CHAIN_TOOTH_ROOT, CHAIN_TOOTH_TIP, CHAIN_WHEEL_FIRST, CHAIN_WHEEL_N, CHAIN_WIDTH, SHOE_NSTATE, SHOE_POS, SHOE_QUAT, SHOE_VEL, SHOE_W, WS_SHOE_BUSH, WS_SHOE_F, WS_SHOE_R, WS_SHOE_T, WS_SHOE_TOOTH, WS_SHOE_GROUND, WS_SHOE_WW, WS_SHOE_CL, WS_SHOE_CR)
 from ...contact.friction import elastic_plastic_friction
@@ -661,13 +661,15 @@ def segmented_forces(model, terrain, ws, x, dt, settle, soil):
 @njit
 def integrate_shoes(model, ws, x, dt):
     """Semi-implicit Euler for every shoe: Newton and Euler equations, then positions. Returns
-    the index of the first shoe whose new velocity is not finite or absurd (divergence), else -1:
+    the index of the first shoe whose new velocity is not finite or past the run's limits
+    (Model.limit LIMIT_SHOE_SPEED, LIMIT_SHOE_SPIN: compiler/pack.py limit_row), else -1:
     checked here, while the velocities are in registers, instead of in a second pass."""
     lay = model.layout
     o0 = lay[LAYOUT_SHOE]
     planar = lay[LAYOUT_PLANAR] != 0
     zs = ws.shoe
     bad = -1
+    v_lim, w_lim = model.limit[LIMIT_SHOE_SPEED], model.limit[LIMIT_SHOE_SPIN]
     for s in range(2):
         ch = model.chain[s]
         first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
@@ -728,6 +730,7 @@ def integrate_shoes(model, ws, x, dt):
             x[o + SHOE_POS] += vx * dt
             x[o + SHOE_POS + 1] += vy * dt
             x[o + SHOE_POS + 2] += vz * dt
-            if bad < 0 and not (abs(vx) + abs(vy) + abs(vz) + abs(wx) + abs(wy) + abs(wz) < 1e3):
+            # The sums of magnitudes: within sqrt(3) of the speeds, and no square roots.
+            if bad < 0 and not (abs(vx) + abs(vy) + abs(vz) < v_lim and abs(wx) + abs(wy) + abs(wz) < w_lim):
                 bad = i
     return bad
