@@ -127,7 +127,7 @@ def dof_rows(gear, track):
 
 def drive_speed(scenario, r_eff) -> float:
     """The fastest drive speed, m/s, the scenario's driver or drawbar tow asks for: a sprocket
-    speed times its track speed radius, a speed target (plus its yaw rate's share at the track),
+    speed times its track speed radius, a speed target (a speed driver's or a path follower's),
     the tow's speed; 0 for a torque driver or none."""
     from ..spec.driver import profile_points
 
@@ -135,8 +135,8 @@ def drive_speed(scenario, r_eff) -> float:
     v = 0.0
     if d.type == "sprocket_speed":
         v = max(abs(p[1]) for side in (d.left, d.right) for p in profile_points(side, d.ramp)) * max(r_eff)
-    elif d.type == "speed":
-        v = max(abs(p[1]) for p in profile_points(d.target, d.ramp))
+    elif d.type in ("speed", "path"):
+        v = max(abs(p[1]) for p in profile_points(d.target if d.type == "speed" else d.speed, d.ramp))
     db = scenario.drawbar
     if db is not None and db.speed is not None:
         v = max(v, abs(db.speed))
@@ -160,7 +160,7 @@ def limit_row(gear, scenario) -> np.ndarray:
     ini = scenario.initial
     v_start = max(abs(ini.speed), 0.0 if ini.settle else math.sqrt(2.0 * g * ini.drop_height))
     cmd = drive_speed(scenario, r_eff)
-    by_speed = scenario.driver.type in ("sprocket_speed", "speed")
+    by_speed = scenario.driver.type in ("sprocket_speed", "speed", "path")
     driven = min(SPEED_CAP, max(L.DRIVE_MARGIN * cmd, SPEED_FLOOR, 2.0 * v_start)) if by_speed else SPEED_CAP
     # A tow may pull the hull faster than its own drive.
     hull = driven if scenario.drawbar is None else SPEED_CAP

@@ -2,7 +2,7 @@
 (Model.layout), and how long the scratch buffers must be.
 
     [hull pose (3 + quaternion 4) | link q | hull velocity (6) | link qd | sprocket angles (2) and
-     speeds (2) | speed-controller integral | time | friction anchors | shoe states | shoes'
+     speeds (2) | the driver's memory (CONTROL) | time | friction anchors | shoe states | shoes'
      ground anchors | soil shear]
 """
 from __future__ import annotations
@@ -15,6 +15,7 @@ from .gear import MAX_PLANES
 HULL_POSE = 7          # position (3) and orientation quaternion (4)
 HULL_VELOCITY = 6      # (w; v_O), body frame
 DRIVE = 4              # two sprocket angles, then their speeds
+CONTROL = 4            # the driver's memory (model/layout.py CTRL_*): state, so a replay repeats it
 ANCHORS_PER_PATCH = 2  # friction anchors (x, y) of a contact patch
 
 
@@ -46,7 +47,7 @@ def state_layout(gear, nshoe: int, ground_points: int, soil, soil_nodes: int) ->
     qd = V + HULL_VELOCITY
     drive = qd + nl
     ctrl = drive + DRIVE
-    time = ctrl + 1
+    time = ctrl + CONTROL
     anchor = time + 1
     shoe = anchor + ANCHORS_PER_PATCH * MAX_PLANES * max_patches * 2     # 2 sides
     ganchor = shoe + SHOE_NSTATE * nshoe

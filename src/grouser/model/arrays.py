@@ -45,7 +45,8 @@ class Model(NamedTuple):
 
 
 class Inputs(NamedTuple):
-    """Driver inputs: per-side (time, value) tables; for speed control row 0 is the target."""
+    """Driver inputs: per-side (time, value) tables; for speed control and path following row 0
+    is the target speed."""
 
     kind: int
     t: np.ndarray               # (2, m)
@@ -55,6 +56,15 @@ class Inputs(NamedTuple):
     ki: float
     integral_limit: float
     yaw_rate: float
+    # Heading hold (speed driver): 1 on; the heading held at t = 0 (rad) and the PI's gains.
+    hold: int = 0
+    heading: float = 0.0
+    hold_kp: float = 0.0
+    hold_ki: float = 0.0
+    # Path following: the polyline's (x, y) points (world, m), 1 for a loop, the look-ahead (m).
+    path: np.ndarray = np.zeros((2, 2))     # (npoint, 2)
+    path_closed: int = 0
+    look_ahead: float = 1.0
 
 
 class Workspace(NamedTuple):

@@ -67,7 +67,7 @@ LAYOUT_Q = 2               # link coordinates
 LAYOUT_V = 3               # hull velocity (w; v_O), body frame
 LAYOUT_QD = 4              # link velocities
 LAYOUT_DRIVE = 5           # sprocket angles (2) then speeds (2)
-LAYOUT_CTRL = 6            # speed-controller integral
+LAYOUT_CTRL = 6            # the driver's memory, CTRL_* below
 LAYOUT_TIME = 7
 LAYOUT_ANCHOR = 8          # friction anchors
 LAYOUT_SIZE = 9
@@ -83,6 +83,14 @@ LAYOUT_SOIL_J = 18         # soil shear displacements (massless: 2 per node and 
 LAYOUT_SOIL_NODES = 19     # massless on soil: nodes along each track plane's bottom run
 LAYOUT_SOIL_MOVING = 20    # 1: the soil window follows the vehicle
 LAYOUT_NCOL = 21
+
+# The driver's memory in the state vector, from LAYOUT_CTRL (sim/drive.py): the speed
+# controller's integral (m), the heading hold's integral of its error (rad s) and how far its held
+# heading has turned (rad), and 1 + the path segment the path follower found nearest (0: none yet).
+CTRL_SPEED_I = 0
+CTRL_HEADING_I = 1
+CTRL_TURNED = 2
+CTRL_SEGMENT = 3
 
 # Model.dof (3, 6): free hull DOFs in a run, while settling, and the settling damping.
 DOF_RUN = 0

@@ -155,7 +155,7 @@ def _settle(b, dt, scenario=None, layout=None):
         # while settling anyway).
         x[o.soil_j:] = 0.0
     x[o.time] = 0.0
-    x[o.ctrl] = 0.0
+    x[o.ctrl:o.time] = 0.0
     return t
 
 
@@ -291,7 +291,7 @@ def divergence(b, done, body, dt, status=L.RUNAWAY_VELOCITY, phase="run") -> Sim
 def _runaway(b, status, body, dt):
     """(quantity, value, limit, unit, what the limit is, likely cause) of a runaway, read from
     the state it left (the step that passed the limit is the last one taken)."""
-    from .drive import SPEED, SPEED_CONTROL, TORQUE
+    from .drive import PATH, SPEED, SPEED_CONTROL, TORQUE
 
     m, x, o, ws = b.model, b.state, b.off, b.workspace
     lim = m.limit
@@ -301,13 +301,13 @@ def _runaway(b, status, body, dt):
     kind = b.inputs.kind if np.isnan(live_kind) else int(live_kind)
     cmd = lim[L.LIMIT_CMD]
     live = [abs(v * m.side[k, L.SIDE_REFF]) for k, v in enumerate(ws.live[1:3]) if kind == SPEED and not np.isnan(v)]
-    if kind == SPEED_CONTROL and not np.isnan(ws.live[3]):
+    if kind in (SPEED_CONTROL, PATH) and not np.isnan(ws.live[3]):
         live.append(abs(ws.live[3]))
     # A live command past the scenario's raised the driven limits (sim/step.py _diverged).
     raised = min(lim[L.LIMIT_CAP], L.DRIVE_MARGIN * max(live, default=0.0))
     cmd = max([cmd] + live)
     asked = (f"{L.DRIVE_MARGIN:g} x the {cmd:.3g} m/s the driver asks for, at least "
-             f"{SPEED_FLOOR:g}, at most {lim[L.LIMIT_CAP]:g} m/s") if kind in (SPEED, SPEED_CONTROL) \
+             f"{SPEED_FLOOR:g}, at most {lim[L.LIMIT_CAP]:g} m/s") if kind in (SPEED, SPEED_CONTROL, PATH) \
         else f"no vehicle comes near {lim[L.LIMIT_CAP]:g} m/s"
     if status == L.RUNAWAY_HULL_SPEED:
         return ("speed", float(np.linalg.norm(V[3:6])), max(lim[L.LIMIT_HULL_SPEED], raised), "m/s", asked,
@@ -347,7 +347,7 @@ def _runaway(b, status, body, dt):
         cause = (f"the sprocket torque ({abs(ws.side[s, L.WS_SIDE_TORQUE]):.3g} N m) spins the track up "
                  f"faster than the ground holds it back: the vehicle passes at most about {ground:.3g} N m "
                  f"to the ground")
-    elif kind == SPEED_CONTROL:
+    elif kind in (SPEED_CONTROL, PATH):
         cause = (f"the speed controller (gain {b.inputs.kp:g} 1/s per m/s) asks the track for {vt:.3g} m/s: "
                  f"ramp the target up or lower the gain")
     elif kind == SPEED:

@@ -27,7 +27,7 @@ from ..soil.grid import grid_follow
 from ..track.massless.forces import massless_forces
 from ..track.massless.soil import massless_soil_forces
 from ..track.segmented.forces import integrate_shoes, segmented_forces
-from .drive import NONE, SPEED, SPEED_CONTROL, TORQUE, drive_kind, drive_speeds, drive_torques
+from .drive import NONE, PATH, SPEED, SPEED_CONTROL, TORQUE, drive_kind, drive_speeds, drive_torques
 from .recorder import record
 
 OK, DIVERGED = 0, 1
@@ -172,7 +172,7 @@ def _diverged(model, inputs, ws, x, bad_shoe, settle):
         for s in range(2):
             if not math.isnan(ws.live[LIVE_SIDE + s]):
                 cmd = max(cmd, abs(ws.live[LIVE_SIDE + s] * model.side[s, SIDE_REFF]))
-    elif kind == SPEED_CONTROL and not math.isnan(ws.live[LIVE_TARGET]):
+    elif (kind == SPEED_CONTROL or kind == PATH) and not math.isnan(ws.live[LIVE_TARGET]):
         cmd = abs(ws.live[LIVE_TARGET])
     live_lim = min(lim[LIMIT_CAP], DRIVE_MARGIN * cmd)
     v2 = x[ov + 3] * x[ov + 3] + x[ov + 4] * x[ov + 4] + x[ov + 5] * x[ov + 5]

@@ -1,4 +1,5 @@
-"""Driver inputs: per-side sprocket speed or torque as time profiles, or a vehicle-speed controller.
+"""Driver inputs: per-side sprocket speed or torque as time profiles, a vehicle-speed controller
+(optionally holding a heading), or a path follower (pure pursuit on a polyline).
 
 A profile is a constant, a constant reached by a linear ramp (``ramp`` seconds from 0), or a table
 of (time, value) points interpolated linearly and held after the last point.
@@ -10,8 +11,8 @@ from typing import Annotated, Literal, Union
 
 from pydantic import Field, field_validator, model_validator
 
-from .base import Spec, bounded
-from .units import AngularSpeed, Speed, Time, Torque
+from .base import MAX_WORLD, Spec, bounded
+from .units import Angle, AngularSpeed, Length, Speed, Time, Torque
 
 #: Sanity bounds of driver inputs: a tank's sprocket turns at ~50 rad/s and takes ~1e5 N m.
 MAX_SPROCKET_SPEED = 1000.0
@@ -76,9 +77,27 @@ class SprocketTorque(Spec):
     check_table_bounds = field_validator("left", "right")(_table_within(-MAX_SPROCKET_TORQUE, MAX_SPROCKET_TORQUE))
 
 
+class HeadingHold(Spec):
+    """A PI law on the heading error that splits the sprocket speeds (sim/drive.py
+    heading_yaw_rate): the yaw rate asked for is the driver's ``yaw_rate`` plus ``gain`` times
+    the error plus ``integral_gain`` times its integral, the held heading turning at the
+    driver's (or a live) ``yaw_rate``. The integral takes out a steady yaw moment (a staggered
+    running gear, a side slope); the defaults put the closed loop's poles at -0.29 and -1.71 1/s
+    (overdamped, settling in some 10 s)."""
+
+    heading: bounded(Angle, -100.0, 100.0) | None = Field(
+        None, description="heading to hold at t = 0, rad (x forward, counter-clockwise); default the "
+                          "initial yaw")
+    gain: bounded(float, 0, 100.0) = Field(2.0, description="yaw rate asked per radian of heading error, 1/s")
+    integral_gain: bounded(float, 0, 100.0) = Field(
+        0.5, description="yaw rate asked per radian-second of the error's integral, 1/s^2")
+
+
 class SpeedControl(Spec):
     """Holds a target forward speed (seed 000 drives at a constant 15 km/h) with a PI law on the
-    sprocket speed; ``yaw_rate`` adds a left/right speed difference for steering."""
+    sprocket speed; ``yaw_rate`` adds a left/right speed difference for steering; ``heading_hold``
+    closes a loop on the heading so equal commands keep it (a staggered running gear, a rough
+    road or a side slope turn the vehicle otherwise)."""
 
     type: Literal["speed"] = "speed"
     target: TargetSpeed | Table
@@ -86,7 +105,47 @@ class SpeedControl(Spec):
     yaw_rate: bounded(AngularSpeed, -10.0, 10.0) = 0.0
     gain: bounded(float, 0, 1e4) = Field(2.0, description="proportional gain, 1/s per m/s error")
     integral_gain: bounded(float, 0, 1e4) = Field(1.0, description="integral gain, 1/s^2")
+    heading_hold: HeadingHold | None = Field(
+        None, description="hold the heading (a PI on the yaw error splitting the sprocket speeds); "
+                          "{} holds the initial one with the default gains")
     check_table_bounds = field_validator("target")(_table_within(-MAX_SPEED, MAX_SPEED))
+
+
+#: Most points in a path (the follower searches a window of them each step).
+MAX_PATH_POINTS = 100000
+
+
+class PathFollow(Spec):
+    """Follows a polyline of (x, y) points on the ground by pure pursuit: the goal is the point
+    ``look_ahead`` metres along the path past the point nearest the vehicle's centre of mass,
+    and the vehicle is steered on the circle through the goal tangent to its heading (curvature
+    2 y_goal / d^2 in the vehicle's frame, d the distance to the goal), the yaw rate asked for
+    being the forward speed times that curvature. The speed is held as the ``speed`` driver holds
+    it. Past the last point of an open path the follower aims along its last segment."""
+
+    type: Literal["path"] = "path"
+    path: Annotated[list[tuple[bounded(Length, -MAX_WORLD, MAX_WORLD), bounded(Length, -MAX_WORLD, MAX_WORLD)]],
+                    Field(min_length=2, max_length=MAX_PATH_POINTS)] = Field(
+        description=f"(x, y) points on the ground, world, m, in the order driven; 2 to {MAX_PATH_POINTS} "
+                    f"points, no two in a row equal")
+    closed: bool = Field(False, description="the path is a loop: its last point joins its first")
+    speed: TargetSpeed | Table
+    ramp: Ramp = 0.0
+    look_ahead: bounded(Length, 0.1, 1e3) = Field(
+        5.0, description="distance along the path to the goal point, m (about the vehicle's length or "
+                         "the distance covered in 1 s, whichever is longer, follows a road well)")
+    gain: bounded(float, 0, 1e4) = Field(2.0, description="speed controller's proportional gain, 1/s per m/s error")
+    integral_gain: bounded(float, 0, 1e4) = Field(1.0, description="speed controller's integral gain, 1/s^2")
+    check_table_bounds = field_validator("speed")(_table_within(-MAX_SPEED, MAX_SPEED))
+
+    @model_validator(mode="after")
+    def _segments(self):
+        pts = self.path + ([self.path[0]] if self.closed else [])
+        for i, (a, b) in enumerate(zip(pts, pts[1:])):
+            if a == b:
+                raise ValueError(f"path points {i} and {(i + 1) % len(self.path)} are both {list(a)}: "
+                                 f"a segment needs two distinct points")
+        return self
 
 
 class NoDriver(Spec):
@@ -95,4 +154,5 @@ class NoDriver(Spec):
     type: Literal["none"] = "none"
 
 
-Driver = Annotated[Union[SprocketSpeed, SprocketTorque, SpeedControl, NoDriver], Field(discriminator="type")]
+Driver = Annotated[Union[SprocketSpeed, SprocketTorque, SpeedControl, PathFollow, NoDriver],
+                   Field(discriminator="type")]
