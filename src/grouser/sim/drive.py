@@ -46,6 +46,9 @@ def drive_kind(inputs, ws):
     k = ws.live[LIVE_KIND]
     if math.isnan(k):
         return inputs.kind
+    if int(k) == SPEED_CONTROL and inputs.kind == PATH:
+        # A live speed target drives the path follower on its path.
+        return PATH
     return int(k)
 
 
