@@ -128,3 +128,24 @@ def test_pure_pursuit_on_a_circle_keeps_the_offset_its_steady_state_predicts():
     # means over the late run leave.
     assert e[late].mean() == pytest.approx(predicted, abs=0.02)
     assert np.abs(e[late]).max() < predicted + 0.05
+
+
+def test_the_followers_memory_is_state_so_a_replay_repeats_it_and_a_live_speed_keeps_the_path():
+    # The path segment found nearest and the speed integral live in the state vector: a run
+    # restored and stepped again is the same run to the last bit. A live speed target sets the
+    # speed and leaves the follower on its path.
+    sc = grouser.load_scenario(dict(vehicle=symmetric(), track_model="massless", terrain={"type": "plane"},
+                                    driver={"type": "path", "path": [[-10, 2.0], [500, 2.0]], "speed": "10 km/h",
+                                            "ramp": 1.0},
+                                    duration=30.0, step=0.002, output_step=0.01))
+    sim = grouser.Simulation(sc)
+    sim.step(500)
+    saved = sim.save_state()
+    first = sim.step(1000, speed=4.0)
+    sim.restore_state(saved)
+    again = sim.step(1000, speed=4.0)
+    assert first == again
+    sim.step(3000)
+    out = sim.step(1)
+    assert out["chassis.vel.x"] == pytest.approx(4.0, abs=0.05)
+    assert abs(out["chassis.pos.y"] - 2.0) < 0.05

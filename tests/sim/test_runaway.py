@@ -128,3 +128,15 @@ def test_a_divergence_while_settling_keeps_what_settling_computed(monkeypatch):
     res = err.result
     assert res is not None and res.meta["phase"] == "settling"
     assert len(res) == 1 and res["chassis.vel.z"][0] == pytest.approx(-50.0, rel=1e-3)
+
+
+def test_a_segmented_chain_stops_at_the_torque_limit_too():
+    # The hsv50's chain: the same check in the segmented kernels' step.
+    sc = grouser.load_scenario(dict(vehicle="hsv50", track_model="segmented", terrain={"type": "plane"},
+                                    driver={"type": "none"}, duration=1.0, output_step=0.01))
+    sim = grouser.Simulation(sc)
+    with pytest.raises(grouser.SimulationError) as info:
+        sim.step(5, **{"right.sprocket.torque": 1e8})
+    err = info.value
+    assert err.quantity == "sprocket torque" and err.body == "right sprocket" and err.value == 1e8
+    assert err.limit == pytest.approx(TORQUE_MARGIN * _ground_torque(sc), rel=1e-9)
