@@ -12,8 +12,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .layout import KDRAWBAR, NDRAWBAR, WS_LINK_NCOL, WS_M3_NROW, WS_M6_NROW, WS_SIDE_NCOL, WS_V6_NROW, WS_WHEEL_NCOL
 from .band import BAND_NCOL, BANDC_NCOL, MAX_CIRCLES, WS_BAND_NCOL, WS_BANDSIDE_NCOL
+from .layout import KDRAWBAR, LIMIT_NCOL, NDRAWBAR, WS_LINK_NCOL, WS_M3_NROW, WS_M6_NROW, WS_SIDE_NCOL, WS_V6_NROW, WS_WHEEL_NCOL
 from .massless import WS_NODE_NROW, WS_SAMPLE_NROW
 from .segmented import CHAIN_NCOL, WS_SHOE_NCOL
 from .soil import SOIL_NCOL, SOILCELL_NCOL, SOILGRID_NCOL, SOILWIN_NCOL
@@ -41,6 +41,8 @@ class Model(NamedTuple):
     soil_follow: np.ndarray = np.zeros(3)        # (3,) hull frame, m
     # The drawbar load (chassis/drawbar.py's row; zeros: none).
     drawbar: np.ndarray = np.zeros(NDRAWBAR)     # (NDRAWBAR,)
+    # The sanity limits a run is stopped at (layout.py LIMIT_*; inf: none).
+    limit: np.ndarray = np.full(LIMIT_NCOL, np.inf)  # (LIMIT_NCOL,)
     # The band track (model/band.py; track/band/forces.py): per side its row, its loop of circles
     # and its top run's sag table (ln sag on a ln T grid); BAND_N = 0 where there is no band.
     band: np.ndarray = np.zeros((2, BAND_NCOL))                    # (2, BAND_NCOL)
@@ -49,7 +51,8 @@ class Model(NamedTuple):
 
 
 class Inputs(NamedTuple):
-    """Driver inputs: per-side (time, value) tables; for speed control row 0 is the target."""
+    """Driver inputs: per-side (time, value) tables; for speed control and path following row 0
+    is the target speed."""
 
     kind: int
     t: np.ndarray               # (2, m)
@@ -59,6 +62,15 @@ class Inputs(NamedTuple):
     ki: float
     integral_limit: float
     yaw_rate: float
+    # Heading hold (speed driver): 1 on; the heading held at t = 0 (rad) and the PI's gains.
+    hold: int = 0
+    heading: float = 0.0
+    hold_kp: float = 0.0
+    hold_ki: float = 0.0
+    # Path following: the polyline's (x, y) points (world, m), 1 for a loop, the look-ahead (m).
+    path: np.ndarray = np.zeros((2, 2))     # (npoint, 2)
+    path_closed: int = 0
+    look_ahead: float = 1.0
 
 
 class Workspace(NamedTuple):
