@@ -259,7 +259,6 @@ def _record_chain(model, ws, x, row, i, poses, p0):
     o0 = lay[LAYOUT_SHOE]
     R = ws.m3[WS_M3_HULL]
     zs = ws.shoe
-    nl = lay[LAYOUT_NLINK]
     for s in range(2):
         ch = model.chain[s]
         first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
