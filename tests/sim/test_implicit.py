@@ -27,9 +27,11 @@ def _ride(integrator, step, track_model):
     return np.mean(r["chassis.vel.x"][keep]), np.sqrt(np.mean((pitch - pitch.mean()) ** 2))
 
 
-@pytest.fixture(scope="module", params=["massless", "wheeled"])
+@pytest.fixture(scope="module", params=["massless", "wheeled", "band"])
 def rides(request):
-    """The wheeled model is the massless kernel without the belt: the same implicit step."""
+    """The wheeled model is the massless kernel without the belt: the same implicit step; the
+    band adds its belt's tension, stepped explicitly inside it (its stretch's limit is far above
+    the step), and its idler on its own link, whose contact and tensioner are linearised."""
     return _ride("explicit", 0.001, request.param), _ride("implicit", STEP, request.param)
 
 
@@ -47,6 +49,17 @@ def test_ride_matches_the_1ms_explicit_reference(rides):
     assert p_ref > 1e-3                                   # class D does pitch the hull
     assert v == pytest.approx(v_ref, rel=0.005)
     assert p == pytest.approx(p_ref, rel=0.02)
+
+
+def test_the_band_takes_five_times_its_explicit_step():
+    # The band's idler rides its own link on the ground (M113: 36 kg): explicit, its contact,
+    # tensioner and the band's stretch together hold the step to 5.1 ms; implicit, only the
+    # stretch stays explicit, and the hull's motion sets the step.
+    explicit = build(grouser.load_scenario("m113_iso_d", track_model="band"))
+    assert STEP >= 4.5 * explicit.dt_max
+    implicit = build(grouser.load_scenario("m113_iso_d", track_model="band", step=STEP, output_step=STEP,
+                                           integrator="implicit"))
+    assert implicit.dt == STEP and implicit.dt_max > STEP
 
 
 def test_explicit_refuses_that_step():

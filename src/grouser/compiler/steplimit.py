@@ -159,9 +159,9 @@ def implicit_limit(gear, track, ctx, scenario, limit: StepLimit) -> StepLimit:
             load = mu * gear.weight / len(gear.sides) * r * r / J
             out.append((_explicit_oscillator(load / s0, load * tau / s0),
                         "the sprocket drive's inertia on the friction anchors, stepped explicitly"))
-    # What the track model steps explicitly on top of the ground contact (the band's stretch on
-    # the idler's tensioner).
-    out += track.step_limits(gear, ctx, STABLE_OMEGA_DT)
+    # What the track model steps explicitly on top of the ground contact and the suspension (the
+    # band's stretch on the idler's link): its own limits, told that those two are implicit.
+    out += track.step_limits(gear, {**ctx, "implicit": True}, STABLE_OMEGA_DT)
     dt_max, what = min(out, key=lambda o: o[0])
     dt_auto = min(RESOLVE_OMEGA_DT / omega, AUTO_FRACTION * min(o[0] for o in out[1:]) if out[1:] else np.inf)
     auto_what = (f"{RESOLVE_OMEGA_DT:g} / omega of the hull's {mode} ({omega / (2 * math.pi):.3g} Hz) or "

@@ -105,11 +105,14 @@ class HeadingHold(Spec):
     (overdamped, settling in some 10 s)."""
 
     heading: bounded(Angle, -100.0, 100.0) | None = Field(
-        None, description="heading to hold at t = 0, rad (x forward, counter-clockwise); default the "
-                          "initial yaw")
-    gain: bounded(float, 0, 100.0) = Field(2.0, description="yaw rate asked per radian of heading error, 1/s")
+        None, description="heading to hold at t = 0, rad (x forward, counter-clockwise); bounds: within "
+                          "+-100 rad; default none: the initial yaw")
+    gain: bounded(float, 0, 100.0) = Field(
+        2.0, description="yaw rate asked per radian of heading error, 1/s; default 2 (with the default "
+                         "integral gain an overdamped loop settling in some 10 s)")
     integral_gain: bounded(float, 0, 100.0) = Field(
-        0.5, description="yaw rate asked per radian-second of the error's integral, 1/s^2")
+        0.5, description="yaw rate asked per radian-second of the error's integral, 1/s^2; default 0.5, "
+                         "which takes out a steady yaw moment (a staggered running gear, a side slope)")
 
 
 class SpeedControl(Spec):
@@ -153,19 +156,27 @@ class PathFollow(Spec):
     being the forward speed times that curvature. The speed is held as the ``speed`` driver holds
     it. Past the last point of an open path the follower aims along its last segment."""
 
-    type: Literal["path"] = "path"
+    type: Literal["path"] = Field("path", description="selects the path follower (pure pursuit)")
     path: Annotated[list[tuple[bounded(Length, -MAX_WORLD, MAX_WORLD), bounded(Length, -MAX_WORLD, MAX_WORLD)]],
                     Field(min_length=2, max_length=MAX_PATH_POINTS)] = Field(
         description=f"(x, y) points on the ground, world, m, in the order driven; 2 to {MAX_PATH_POINTS} "
-                    f"points, no two in a row equal")
-    closed: bool = Field(False, description="the path is a loop: its last point joins its first")
-    speed: TargetSpeed | Table
-    ramp: Ramp = 0.0
+                    f"points, no two in a row equal; bounds: each coordinate within +-{MAX_WORLD:g} m")
+    closed: bool = Field(False, description="the path is a loop, its last point joined to its first; default "
+                                            "false: an open path, followed along its last segment past its end")
+    speed: TargetSpeed | Table = Field(
+        description=f"forward speed to hold along the path, m/s (\"15 km/h\"), + forward; a constant or a "
+                    f"{{table: [[t, v], ...]}}; bounds: within +-{MAX_SPEED:g} m/s")
+    ramp: Ramp = Field(0.0, description="time over which a constant speed rises linearly from 0, s (tables are "
+                                        "used as written); default 0: the speed from the start")
     look_ahead: bounded(Length, 0.1, 1e3) = Field(
         5.0, description="distance along the path to the goal point, m (about the vehicle's length or "
-                         "the distance covered in 1 s, whichever is longer, follows a road well)")
-    gain: bounded(float, 0, 1e4) = Field(2.0, description="speed controller's proportional gain, 1/s per m/s error")
-    integral_gain: bounded(float, 0, 1e4) = Field(1.0, description="speed controller's integral gain, 1/s^2")
+                         "the distance covered in 1 s, whichever is longer, follows a road well); default 5 m")
+    gain: bounded(float, 0, 1e4) = Field(
+        2.0, description="speed controller's proportional gain: m/s of track speed added per m/s of speed "
+                         "error, dimensionless; default 2")
+    integral_gain: bounded(float, 0, 1e4) = Field(
+        1.0, description="speed controller's integral gain: m/s of track speed per metre of integrated speed "
+                         "error, 1/s; default 1 1/s")
     check_table_bounds = field_validator("speed")(_table_within(-MAX_SPEED, MAX_SPEED))
 
     @model_validator(mode="after")

@@ -116,7 +116,7 @@ class _Terrain(Spec):
         None, description="the soil's memory of its deepest sinkage, cell by cell (needs soil); default: a "
                           "window moving with the vehicle, cells a third of the track pitch")
     road_input: Literal["geometric", "delayed"] = Field(
-        "geometric", description="geometric: each wheel meets the ground's shape where it is; delayed (a "
+        "geometric", description="geometric (the default): each wheel meets the ground's shape where it is; delayed (a "
                                  "profile on rigid ground, planar runs, track models without a track between "
                                  "the wheels: Kim et al., Fig. 8): each wheel stands on level ground at the "
                                  "profile's height at its design station, the road as a time signal delayed "

@@ -59,20 +59,24 @@ def parameters(gear, scenario) -> dict:
 
 def step_limits(gear, ctx, stable_omega_dt) -> list:
     """The idler on its tensioner, its ground contact and the band's stretch together, in
-    parallel on its link (build.idler_rate; the compiler's own limit takes the first two alone)."""
+    parallel on its link (build.idler_rate; the compiler's own limit takes the first two alone).
+    With ``ctx["implicit"]`` (integrator: implicit linearises the contact and the tensioner) the
+    band's stretch alone, which stays explicit."""
     from ...compiler.steplimit import design_load
 
     out = []
     arrays = ctx["band"]
+    implicit = ctx.get("implicit", False)
     for si, a in enumerate(gear.sides):
         k, inertia, lever = build.idler_rate(a, gear, si, arrays["band"][si], arrays["band_sag"][si],
-                                             ctx["band_parked"][si])
-        k_contact, _ = contact_stiffness(gear, ctx, si, a.idler.radius, design_load(gear))
-        k += k_contact * lever ** 2 if wheel_active(ROLE_IDLER) else 0.0
+                                             ctx["band_parked"][si], with_tensioner=not implicit)
+        if not implicit and wheel_active(ROLE_IDLER):
+            k += contact_stiffness(gear, ctx, si, a.idler.radius, design_load(gear))[0] * lever ** 2
         if k > 0.0 and inertia > 0.0:
             out.append((stable_omega_dt / math.sqrt(k / inertia),
-                        f"the {SIDES[si]} idler on its tensioner, its ground contact and the band's stretch "
-                        f"({k / lever ** 2:.3g} N/m at the idler)"))
+                        f"the {SIDES[si]} idler on " + ("the band's stretch" if implicit else
+                                                        "its tensioner, its ground contact and the band's stretch")
+                        + f" ({k / lever ** 2:.3g} N/m at the idler)"))
     return out
 
 

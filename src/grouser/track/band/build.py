@@ -103,7 +103,7 @@ def arrays(gear, polygon=False):
     return {"band": band, "band_circle": circles, "band_sag": sag}, parked, [SIDES[si] for si in range(len(gear.sides))]
 
 
-def idler_rate(a, gear, si, band_row, sag_row, parked):
+def idler_rate(a, gear, si, band_row, sag_row, parked, with_tensioner=True):
     """(stiffness, inertia, lever) of the idler's link on the band and its tensioner, joint units,
     parked: dT/dL (dL/dq)^2 with dT/dL = 1 / (L0 / K - dsag/dT), plus the tensioner's rate; the
     lever turns a force at the idler into joint units (1 on a slide)."""
@@ -126,4 +126,4 @@ def idler_rate(a, gear, si, band_row, sag_row, parked):
     else:
         lever = math.hypot(idl.position[0] - mount.pivot[0], idl.position[1] - mount.pivot[1])
         inertia = idl.mass * lever ** 2 + mount.inertia[1] + mount.mass * (lever / 2) ** 2
-    return dtdl * dldq ** 2 + gear.link["k"][j], inertia, lever
+    return dtdl * dldq ** 2 + (gear.link["k"][j] if with_tensioner else 0.0), inertia, lever
