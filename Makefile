@@ -23,7 +23,10 @@ chromium:
 	@if [ ! -x /usr/bin/chromium ] && [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
 		apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium; fi
 
+# The kernels compile into the cache first, two at a time: the test workers and the processes
+# they start then load them, rather than each compiling every kernel at once.
 test: $(STAMP) chromium
+	$(BIN)/python -m grouser.warmup --jobs 2
 	$(BIN)/python -m pytest -q -n 2 tests
 
 # The property-based hostile-input suite at length (tests/fuzz; make test runs its short profile).
