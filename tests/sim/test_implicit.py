@@ -15,11 +15,13 @@ from grouser.sim.run import build, prepare
 from grouser.sim.step import run_steps_entry
 
 STEP = 0.025            # implicit, s: 3.2 times the M113's explicit limit (7.9 ms)
+BAND_STEP = 0.020       # the band's: 3.9 times its explicit limit (5.1 ms); its stretch, explicit, allows 21 ms
 WINDOW = 1.0            # s: statistics after the rolling start's first second
 
 
 def _ride(integrator, step, track_model):
-    sc = grouser.load_scenario("m113_iso_d", duration=6.0, step=step, output_step=STEP, integrator=integrator,
+    out = BAND_STEP if track_model == "band" else STEP
+    sc = grouser.load_scenario("m113_iso_d", duration=6.0, step=step, output_step=out, integrator=integrator,
                                track_model=track_model)
     r = grouser.simulate(sc)
     keep = r.time >= WINDOW
@@ -32,7 +34,8 @@ def rides(request):
     """The wheeled model is the massless kernel without the belt: the same implicit step; the
     band adds its belt's tension, stepped explicitly inside it (its stretch's limit is far above
     the step), and its idler on its own link, whose contact and tensioner are linearised."""
-    return _ride("explicit", 0.001, request.param), _ride("implicit", STEP, request.param)
+    step = BAND_STEP if request.param == "band" else STEP
+    return _ride("explicit", 0.001, request.param), _ride("implicit", step, request.param)
 
 
 def test_the_step_is_three_times_the_explicit_limit():
@@ -51,15 +54,18 @@ def test_ride_matches_the_1ms_explicit_reference(rides):
     assert p == pytest.approx(p_ref, rel=0.02)
 
 
-def test_the_band_takes_five_times_its_explicit_step():
+def test_the_band_takes_nearly_four_times_its_explicit_step():
     # The band's idler rides its own link on the ground (M113: 36 kg): explicit, its contact,
     # tensioner and the band's stretch together hold the step to 5.1 ms; implicit, only the
-    # stretch stays explicit, and the hull's motion sets the step.
+    # stretch stays explicit (21 ms), and the hull's motion would allow more.
     explicit = build(grouser.load_scenario("m113_iso_d", track_model="band"))
-    assert STEP >= 4.5 * explicit.dt_max
-    implicit = build(grouser.load_scenario("m113_iso_d", track_model="band", step=STEP, output_step=STEP,
+    assert BAND_STEP >= 3.5 * explicit.dt_max
+    implicit = build(grouser.load_scenario("m113_iso_d", track_model="band", step=BAND_STEP, output_step=BAND_STEP,
                                            integrator="implicit"))
-    assert implicit.dt == STEP and implicit.dt_max > STEP
+    assert implicit.dt == BAND_STEP and implicit.dt_max > BAND_STEP
+    with pytest.raises(SpecError, match="band's stretch"):
+        build(grouser.load_scenario("m113_iso_d", track_model="band", step=STEP, output_step=STEP,
+                                    integrator="implicit"))
 
 
 def test_explicit_refuses_that_step():

@@ -80,6 +80,10 @@ def bounded(kind, lo=None, hi=None, *, gt=None, lt=None):
 
 
 PositiveLength = bounded(Length, gt=0, hi=MAX_PART_SIZE)
+#: Smallest wheel, m: a smaller one's spin inertia at the track's speed ratio, J (r_eff / r)^2,
+#: is no number a step can hold (the fuzz suite found 1e-300 m).
+MIN_WHEEL_RADIUS = 1e-3
+WheelRadius = bounded(Length, MIN_WHEEL_RADIUS, MAX_PART_SIZE)
 NonNegativeLength = bounded(Length, 0, MAX_PART_SIZE)
 PositiveMass = bounded(Mass, gt=0, hi=MAX_MASS)
 NonNegativeMass = bounded(Mass, 0, MAX_MASS)

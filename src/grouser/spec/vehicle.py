@@ -13,7 +13,7 @@ from typing import Annotated, Literal, Union
 
 from pydantic import Field, field_validator, model_validator
 
-from .base import (At, INERTIA_BOUNDS, MAX_PART_SIZE, WITHIN_VEHICLE, Friction, Inertia3, NonNegativeLength,
+from .base import (At, INERTIA_BOUNDS, MAX_PART_SIZE, WheelRadius, WITHIN_VEHICLE, Friction, Inertia3, NonNegativeLength,
                    NonNegativeMass, PlanePoint, PositiveLength, PositiveMass, Spec, Vector3, bounded)
 from .units import (Damping, Force, Length, Pressure, RotDamping, RotStiffness,
                     Stiffness, Torque)
@@ -71,7 +71,7 @@ class Sprocket(Spec):
 
     position: PlanePoint = Field(
         description=f"axle centre, (x, z) in the track plane (hull frame), m; {WITHIN_VEHICLE}")
-    radius: PositiveLength = Field(
+    radius: WheelRadius = Field(
         description="radius of the circle the track wraps round the sprocket (the pin circle on the library "
                     "vehicles), m: the belt's geometry and the massless ground contact use it; the track's "
                     "speed is pitch x teeth / (2 pi) per rad/s, which must lie within a factor "
@@ -156,7 +156,7 @@ class RoadWheel(Spec):
     position: PlanePoint = Field(
         description=f"wheel centre in the design position, (x, z) in the track plane (hull frame), m; the "
                     f"build settles the vehicle from there to its static ride height; {WITHIN_VEHICLE}")
-    radius: PositiveLength = Field(description="radius of the rim the track (or, wheeled, the ground) runs on, m")
+    radius: WheelRadius = Field(description="radius of the rim the track (or, wheeled, the ground) runs on, m")
     width: PositiveLength = Field(0.2, description="wheel width across the track, m; drawn in pictures and the "
                                                    "console, no force depends on it; default 0.2 m")
     mass: PositiveMass = Field(description="road wheel mass (both halves of a twin wheel), kg")
@@ -292,7 +292,7 @@ class Idler(Spec):
     position: PlanePoint = Field(
         description=f"idler centre in the design position, (x, z) in the track plane (hull frame), m; the "
                     f"massless and wheeled models hold it there; {WITHIN_VEHICLE}")
-    radius: PositiveLength = Field(description="radius of the rim the track wraps, m")
+    radius: WheelRadius = Field(description="radius of the rim the track wraps, m")
     width: PositiveLength = Field(0.2, description="idler width across the track, m; drawn in pictures and the "
                                                    "console, no force depends on it; default 0.2 m")
     mass: PositiveMass = Field(description="idler wheel mass, kg (its carrier or arm adds the mount's)")
@@ -314,7 +314,7 @@ class SupportRoller(Spec):
     position: PlanePoint = Field(
         description=f"roller centre, (x, z) in the track plane (hull frame), m, fixed to the hull; "
                     f"{WITHIN_VEHICLE}")
-    radius: PositiveLength = Field(description="radius the top run of the track rests on, m")
+    radius: WheelRadius = Field(description="radius the top run of the track rests on, m")
     mass: NonNegativeMass = Field(0.0, description="roller mass, kg, carried by the hull; default 0")
 
 
