@@ -201,7 +201,7 @@ def test_the_site_states_a_scalars_bounds_once():
     page = _hooks().without_repeated_bounds(reference_markdown("vehicle"))
     sprocket = page.split("### Sprocket\n", 1)[1].split("\n### ", 1)[0]
     radius = next(line for line in sprocket.splitlines() if line.startswith("| `radius` |"))
-    assert "> 0; ≤ 20.0" in radius and "bounds:" not in radius and "factor 1.5 of it |" in radius
+    assert "≥ 0.001; ≤ 20.0" in radius and "bounds:" not in radius and "factor 1.5 of it |" in radius
     position = next(line for line in sprocket.splitlines() if line.startswith("| `position` |"))
     assert "bounds: each coordinate within 50 m of the hull reference" in position
     # Nothing else on the page changes.

@@ -18,7 +18,7 @@ def test_negative_radius_names_the_field_the_value_and_the_limit():
     e = _error({"vehicle.tracks.left.roadwheels[3].radius": -1})
     assert e.path == "vehicle.tracks.left.roadwheels[3].radius"
     assert e.value == -1
-    assert str(e) == "vehicle.tracks.left.roadwheels[3].radius: got -1; Input should be greater than 0"
+    assert str(e) == "vehicle.tracks.left.roadwheels[3].radius: got -1; Input should be greater than or equal to 0.001"
 
 
 def test_wrong_suspension_type_lists_the_allowed_types():
