@@ -159,3 +159,28 @@ def test_band_on_soft_soil_sinks_as_the_massless_model_and_keeps_its_tension():
     assert band["left.sinkage"][-1] == pytest.approx(massless["left.sinkage"][-1], rel=0.10)
     assert band["left.sinkage"][-1] > 0.01
     assert band["left.track.tension"][-1] == pytest.approx(rigid["left.track.tension"][-1], rel=0.10)
+
+
+def test_the_band_turns_as_the_massless_model_does():
+    # The classic super-element band has no lateral compliance and cannot steer (Madsen et al.
+    # 2010, section 1.1); here the ground's lateral friction acts at the massless patches and the
+    # band carries only the tension along each track, so the M113 on 270 and 135 deg/s at its
+    # sprockets turns at the massless model's yaw rate: within 10 % (the band's idler rides its own
+    # link, its live tension moves a little load between the end wheels), and it does turn
+    # (a yaw rate of at least a tenth of the kinematic one, the sprockets' speed difference over
+    # the track gauge).
+    def yaw_rate(model):
+        sc = grouser.load_scenario({"vehicle": "m113", "track_model": model, "terrain": {"type": "plane"},
+                                    "driver": {"type": "sprocket_speed", "left": "135 deg/s", "right": "270 deg/s",
+                                               "ramp": "0.5 s"},
+                                    "duration": 3.0, "output_step": "10 ms"})
+        r = grouser.simulate(sc)
+        late = r.time > 2.0
+        return float(np.polyfit(r.time[late], np.unwrap(r["chassis.yaw"][late]), 1)[0])
+
+    band, massless = yaw_rate("band"), yaw_rate("massless")
+    a = load_vehicle("m113").tracks
+    r_eff = a.left.track.pitch * a.left.sprocket.teeth / (2 * math.pi)
+    kinematic = math.radians(270 - 135) * r_eff / (a.left.y - a.right.y)
+    assert band == pytest.approx(massless, rel=0.10)
+    assert band > 0.1 * kinematic
