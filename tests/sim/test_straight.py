@@ -1,5 +1,6 @@
 """Straight runs go straight: with equal sprocket speeds on flat ground a mirrored vehicle keeps
-its heading, on every track model (issue 17, item 6). By symmetry its yaw moment is zero; what
+its heading, on every track model, the reduced presets, the band and the partial track included
+(issue 17, item 6). By symmetry its yaw moment is zero; what
 is left is rounding, so the yaw rate bound, 1e-5 rad/s (a 36 m circle's worth of heading error
 per hour, 2e-4 of the hsv50's pivot rate), is loose by many orders on the wheeled and massless
 models (they reach 1e-16 to 1e-11) and holds the segmented chain to its rounding too.
@@ -44,9 +45,14 @@ def _run(vehicle, model, duration, speed):
         output_step=0.01)))
 
 
-@pytest.mark.parametrize("model", ["wheeled", "massless"])
+@pytest.mark.parametrize("model", ["wheeled", "m1", "m2", "m3", "massless", "band", "partial"])
 @pytest.mark.parametrize("vehicle", VEHICLES)
 def test_equal_sprocket_speeds_keep_the_heading(vehicle, model):
+    if model == "m1" and any(w["suspension"]["type"] == "rigid" for w in vehicle_dict(vehicle)["tracks"]["left"]["roadwheels"]):
+        # M1's one wheel stands for the side's suspensions, which rigid wheels have not: refused.
+        with pytest.raises(grouser.SpecError):
+            _run(vehicle, model, 5.0, 2.0)
+        return
     r = _run(vehicle, model, 5.0, 2.0)
     assert r["chassis.vel.x"][-1] > 1.5              # it drives: the test is not of a parked vehicle
     assert np.abs(r["chassis.angvel.z"]).max() < YAW_RATE
