@@ -12,7 +12,7 @@ from grouser.analysis.compare import compare, write
 from grouser.cli import app
 from grouser.report.seed000 import road_profile
 from grouser.spec.io import load_vehicle
-from grouser.track.band import build
+from grouser.track.segmented import build as seg
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +51,7 @@ def test_the_track_adds_its_tensions_lift_to_what_the_road_wheels_carry(hsv50_ri
 
     v = load_vehicle("hsv50")
     a, mp = v.tracks.left, grouser.spec.derived.mass_properties(v)
-    tension, _, static, *_ = build.static_state(a, 9.81 * mp.total_mass, 2, 12, mp.cg[0], 9.81)
+    tension, _, static, *_ = seg.parked(a, 9.81 * mp.total_mass, 2, 12, mp.cg[0], 9.81)
     lift = sum(z for name, (_, z) in pretension_pulls(a, tension, static).items() if name.startswith("roadwheel"))
     wheeled = sum(_row(hsv50_ride, "wheeled")["loads"])
     assert wheeled == pytest.approx(9.81 * mp.total_mass / 2, rel=5e-3)

@@ -13,7 +13,6 @@ import grouser
 from grouser.errors import SpecError
 from grouser.spec.derived import loop_geometry
 from grouser.spec.io import load_vehicle
-from grouser.track.band import build
 from grouser.track.band.forces import _span, _support, _wrap_integral
 from grouser.track.segmented import build as seg
 
@@ -63,7 +62,7 @@ def _closed_form(vehicle, planar=True):
     a = v.tracks.left
     mp = grouser.spec.derived.mass_properties(v)
     n_rw = len(a.roadwheels) * 2
-    return build.static_state(a, 9.81 * mp.total_mass, 2, n_rw, mp.cg[0], 9.81)
+    return seg.parked(a, 9.81 * mp.total_mass, 2, n_rw, mp.cg[0], 9.81)
 
 
 @pytest.mark.parametrize("vehicle", ["hsv50", "m113", "farm40", "crawler46", "robot"])

@@ -53,12 +53,13 @@ def free_spans(res, side="left"):
             and not (c.split(".")[2].startswith("roadwheel") and "_roadwheel" in c)]
 
 
-def _tension(res, side="left"):
-    """Mean track tension, N: the band's own, or the mean over the chain's free spans."""
+def tension(res, side="left"):
+    """(label, track tension over time, N): the band's own, or the mean of the chain's free spans;
+    None where the model has no tension."""
     if f"{side}.track.tension" in res.channels:
-        return float(np.mean(res[f"{side}.track.tension"]))
+        return "", res[f"{side}.track.tension"]
     spans = free_spans(res, side)
-    return float(np.mean([np.mean(res[c]) for c in spans])) if spans else math.nan
+    return (" (free spans' mean)", np.mean([res[c] for c in spans], axis=0)) if spans else None
 
 
 def metrics(res, wheels) -> dict:
@@ -67,11 +68,12 @@ def metrics(res, wheels) -> dict:
     pitch, acc = res["chassis.pitch"][half], res["chassis.acc.z"][half]
     loads = [float(res[f"{w}.force"][0]) for w in wheels]
     s = res.stats
-    ten = "left.tensioner.force"
+    ten = tension(res)
     return {"mean_speed": float(np.mean(res["chassis.vel.x"][half])),
             "rms_pitch": float(np.std(pitch) * 180.0 / math.pi), "rms_acc_z": float(np.std(acc)),
-            "tension": _tension(res) / 1e3,
-            "tensioner": float(np.mean(res[ten])) / 1e3 if ten in res.channels else math.nan,
+            "tension": float(np.mean(ten[1])) / 1e3 if ten is not None else math.nan,
+            "tensioner": (float(np.mean(res["left.tensioner.force"])) / 1e3 if "left.tensioner.force" in res.channels
+                          else math.nan),
             "rtf": float(s.get("rtf", math.nan)), "wall": float(s.get("run_wall_time", math.nan)), "loads": loads}
 
 
@@ -134,12 +136,9 @@ def write(cmp: Comparison, out: Path) -> dict:
     a1.legend(fontsize="small")
     for m, res in cmp.results.items():
         a2.plot(res.time, np.degrees(res["chassis.pitch"]), label=m, lw=0.8)
-        if "left.track.tension" in res.channels:
-            a3.plot(res.time, res["left.track.tension"] / 1e3, label=m, lw=0.8)
-        else:
-            spans = free_spans(res)
-            if spans:
-                a3.plot(res.time, np.mean([res[c] for c in spans], axis=0) / 1e3, label=f"{m} (free spans' mean)", lw=0.8)
+        ten = tension(res)
+        if ten is not None:
+            a3.plot(res.time, ten[1] / 1e3, label=m + ten[0], lw=0.8)
     a2.set_xlabel("time [s]")
     a2.set_ylabel("pitch [deg]")
     a2.set_title("chassis pitch")

@@ -19,11 +19,9 @@ import math
 
 import numpy as np
 
-from ...compiler.bodies import track_ring_inertia
 from ...compiler.gear import SIDES
 from ...model.layout import ROLE_IDLER
 from ...model.segmented import CHAIN_NCOL
-from ...spec.derived import belt_geometry
 from .. import massless
 from ..massless import (body_mass, contact_stiffness, friction, planes, prepare, rolling_resistance,  # noqa: F401
                         settle_mask, soften, soil_bodies, wheel_active)
@@ -40,15 +38,7 @@ POLYGON = False          # the sprocket's and idler's wraps smooth (partial: lin
 def lump(hull, a, y, r_eff) -> float:
     """The sprocket, the rollers and the shoes ride in the hull (the idler is a link); returns the
     spin inertia about the sprocket axle at the track's speed ratio, as the massless model's."""
-    sp, idl, t = a.sprocket, a.idler, a.track
-    hull.add(sp.mass, (sp.position[0], y, sp.position[1]), sp.inertia)
-    for r in a.support_rollers:
-        hull.add(r.mass, (r.position[0], y, r.position[1]))
-    belt = belt_geometry(a)
-    shoes_mass = t.shoes * t.shoe_mass
-    cx, cz = belt["centroid"]
-    hull.add(shoes_mass, (cx, y, cz), track_ring_inertia(shoes_mass, belt["loop"]))
-    return sp.inertia[1] + idl.inertia[1] * (r_eff / idl.radius) ** 2 + shoes_mass * r_eff ** 2
+    return massless.lump_in_hull(hull, a, y, r_eff, idler=False)
 
 
 def parameters(gear, scenario) -> dict:

@@ -26,26 +26,10 @@ SAG_ROWS = 41
 SAG_SPAN = 100.0
 
 
-def static_state(a, weight, nsides, n_roadwheels, cg_x, g):
-    """(T, q, b, kb, cb) of side ``a`` parked: the chain's static tension, its idler's compression
-    and the assembly with its wheels where they settle (static_geometry), and the bushing's
-    stretch stiffness and damping along the chain. Memoised: the closed form costs a second."""
-    key = (a.model_dump_json(exclude={"y"}), weight, nsides, n_roadwheels, cg_x, g)
-    if key not in _STATIC:
-        par = seg.defaults(a, weight, nsides, n_roadwheels)
-        kb, cb = par["kb"][0], par["cb"][0]
-        tension, q, static = seg.static_geometry(a, kb, weight / nsides, cg_x, g)
-        _STATIC[key] = tension, q, static, kb, cb
-    return _STATIC[key]
-
-
-_STATIC: dict = {}
-
-
 def side_rows(a, wheel_rows, weight, nsides, n_roadwheels, cg_x, g, r_eff, polygon):
     """Side ``a``'s (band row, circles, sag table). ``wheel_rows``: {'sprocket': row, ...} of its
     outline's wheels in Model.wheel; ``polygon``: the sprocket's and idler's wraps are links (partial)."""
-    tension, q, static, kb, cb = static_state(a, weight, nsides, n_roadwheels, cg_x, g)
+    tension, q, static, kb, cb = seg.parked(a, weight, nsides, n_roadwheels, cg_x, g)
     p = a.track.pitch
     lo, hi = a.idler.mount.travel
     q0 = seg.tensioned_lift(a)

@@ -124,7 +124,7 @@ def _sag(model, s, u):
 @njit(inline="always")
 def band_tension(model, s, length):
     """The tension T at which side s's band, stretched, fills a loop of ``length`` with its sag:
-    L + sag(T) = L0 (1 + T / K); and dT / dL there."""
+    L + sag(T) = L0 (1 + T / K); dT / dL there, and the sag."""
     row = model.band[s]
     l0, k = row[BAND_REST], row[BAND_K]
     u = row[BAND_LNT_START]
@@ -144,8 +144,8 @@ def band_tension(model, s, length):
         if abs(du) < 1e-10:
             break
     t = math.exp(u)
-    _, dsag = _sag(model, s, u)
-    return t, 1.0 / (l0 / k - dsag / t)
+    sag, dsag = _sag(model, s, u)
+    return t, 1.0 / (l0 / k - dsag / t), sag
 
 
 @njit(inline="always")
@@ -233,8 +233,7 @@ def band_forces(model, ws, x):
                 length += orient * (_wrap_integral(r, npin, pin0, phi + orient * th) - _wrap_integral(r, npin, pin0, phi))
             else:
                 length += circ[i, BANDC_R] * th
-        t, dtdl = band_tension(model, s, length)
-        t_sag, _ = _sag(model, s, math.log(t))
+        t, dtdl, t_sag = band_tension(model, s, length)
         t_damp = row[BAND_TAU] * dtdl * rate
         tension = t + t_damp
         if tension < 0.0:

@@ -42,15 +42,22 @@ def rolling_resistance(contact) -> float:
 def lump(hull, a, y, r_eff) -> float:
     """Lump the sprocket, the held idler with its mount, the rollers and the shoes into the hull;
     returns their spin inertia about the sprocket axle at the track's speed ratio."""
+    return lump_in_hull(hull, a, y, r_eff, idler=True)
+
+
+def lump_in_hull(hull, a, y, r_eff, idler: bool) -> float:
+    """lump's work, the idler and its mount left out where it is a link of its own (``idler``
+    false: the band and partial tracks); the spin inertia is the same either way."""
     sp, idl, t = a.sprocket, a.idler, a.track
     hull.add(sp.mass, (sp.position[0], y, sp.position[1]), sp.inertia)
-    hull.add(idl.mass, (idl.position[0], y, idl.position[1]), idl.inertia)
-    mount = idl.mount
-    if mount.type == "slider":
-        hull.add(mount.carrier_mass, (idl.position[0], y, idl.position[1]))
-    else:
-        hull.add(mount.mass, ((mount.pivot[0] + idl.position[0]) / 2, y,
-                              (mount.pivot[1] + idl.position[1]) / 2), mount.inertia)
+    if idler:
+        hull.add(idl.mass, (idl.position[0], y, idl.position[1]), idl.inertia)
+        mount = idl.mount
+        if mount.type == "slider":
+            hull.add(mount.carrier_mass, (idl.position[0], y, idl.position[1]))
+        else:
+            hull.add(mount.mass, ((mount.pivot[0] + idl.position[0]) / 2, y,
+                                  (mount.pivot[1] + idl.position[1]) / 2), mount.inertia)
     for r in a.support_rollers:
         hull.add(r.mass, (r.position[0], y, r.position[1]))
     belt = belt_geometry(a)
@@ -141,18 +148,9 @@ def pretension(a, weight, nsides, n_roadwheels, cg_x, g=9.81):
     geometry. A closed form: no simulation."""
     if a.track.massless.pretension is not None:
         return a.track.massless.pretension, a
-    key = (a.model_dump_json(exclude={"y"}), weight, nsides, n_roadwheels, cg_x, g)
-    if key not in _STATIC:
-        from ..segmented import build      # lazy: the segmented package imports this one
-        kb = build.defaults(a, weight, nsides, n_roadwheels)["kb"][0]
-        tension, _, static = build.static_geometry(a, kb, weight / nsides, cg_x, g)
-        _STATIC[key] = tension, static
-    return _STATIC[key]
-
-
-#: The closed form costs seconds (the chain wrapped three times over); a process that builds one
-#: vehicle again (studies' nominal runs, the tests, Simulation after simulate) reuses it.
-_STATIC: dict = {}
+    from ..segmented import build      # lazy: the segmented package imports this one
+    tension, _, static, _, _ = build.parked(a, weight, nsides, n_roadwheels, cg_x, g)
+    return tension, static
 
 
 def pretension_pulls(a, tension=None, static=None) -> dict:

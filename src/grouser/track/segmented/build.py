@@ -518,6 +518,25 @@ def static_geometry(a, kb, weight, cg_x, g=9.81, iterations=3):
     return tension, q, b
 
 
+def parked(a, weight, nsides, n_roadwheels, cg_x, g=9.81):
+    """(T, q, b, kb, cb) of side ``a`` parked: static_geometry's tension, idler compression and
+    assembly with the side's share of ``weight`` (the vehicle's, on ``nsides`` sides and
+    ``n_roadwheels`` road wheels, cg at ``cg_x``), and the bushing's stretch stiffness and damping
+    along the chain (defaults) it was computed with. Memoised: the closed form costs a second (the
+    chain wrapped three times over), and a process builds a vehicle again and again (studies'
+    nominal runs, the tests, Simulation after simulate, the massless and band models)."""
+    key = (a.model_dump_json(exclude={"y"}), weight, nsides, n_roadwheels, cg_x, g)
+    if key not in _PARKED:
+        par = defaults(a, weight, nsides, n_roadwheels)
+        kb, cb = par["kb"][0], par["cb"][0]
+        tension, q, static = static_geometry(a, kb, weight / nsides, cg_x, g)
+        _PARKED[key] = tension, q, static, kb, cb
+    return _PARKED[key]
+
+
+_PARKED: dict = {}
+
+
 def chain_pins(a, offset=0.0, samples=20000, lift=0.0):
     """Pin positions (x, z) of the chain wrapped on the belt (Madsen et al. 2010: ATV's automatic
     wrapping), every link the same chord, the chain closing on itself: walk the belt from
