@@ -133,6 +133,11 @@ REALTIME_CASES: dict[str, tuple[dict, float]] = {
 EXTRA_CASES = ("step_overhead", "udp_round_trip")
 
 
+#: The real-time cases run under SCHED_FIFO at this priority where the OS allows it (root or
+#: CAP_SYS_NICE); each row's ``scheduling`` says what it ran under.
+REALTIME_PRIORITY = 80
+
+
 def run_realtime_case(name: str) -> dict:
     """Run a REALTIME_CASES case paced to the wall clock; the row says what was run, the frame
     stats (sim/realtime.py) and the load average before and after."""
@@ -147,7 +152,7 @@ def run_realtime_case(name: str) -> dict:
     sim.advance(1)          # the dispatch warmed up before the clock starts
     sim.peek()
     sim.restore_state(state)
-    stats = run_realtime(sim, period)
+    stats = run_realtime(sim, period, priority=REALTIME_PRIORITY)
     sc = sim.scenario
     return {"case": name, "vehicle": sc.vehicle.name, "track_model": sc.track_model,
             "terrain": sc.terrain.type, "dt": sim.dt, **stats, "load_before": load0}

@@ -693,6 +693,7 @@ def realtime(scenario: Annotated[str, typer.Argument(help="scenario YAML file or
              set_: Annotated[Optional[list[str]], typer.Option("--set", help="override key=value (repeatable)")] = None,
              track_model: Annotated[Optional[str], typer.Option("--track-model", help="wheeled | m1 | m2 | m3 | massless | band | partial | segmented")] = None,
              dt: Annotated[Optional[str], typer.Option("--dt", help="integration step, e.g. '0.1 ms'")] = None,
+             priority: Annotated[Optional[int], typer.Option("--priority", help="run the loop under SCHED_FIFO at this priority (1-99; needs root or CAP_SYS_NICE)")] = None,
              as_json: Annotated[bool, typer.Option("--json", help="last line of stdout: the stats as one JSON object")] = False):
     """Run SCENARIO paced to the wall clock, frame by frame (soft real time, sim/realtime.py);
     optionally exchange UDP packets with hardware or another program each frame. Prints the
@@ -700,9 +701,10 @@ def realtime(scenario: Annotated[str, typer.Argument(help="scenario YAML file or
     (Ctrl-C stops the loop and still writes it)."""
     import grouser
     from .results.io import write_run_dir
-    from .sim.realtime import run_realtime
+    from .sim.realtime import check_priority, run_realtime
     from .spec.io import parse_assignment
 
+    check_priority(priority)
     period_s = _seconds(period, "--period")
     duration_s = _seconds(duration, "--duration")
     if send is not None and udp is None:
@@ -731,7 +733,7 @@ def realtime(scenario: Annotated[str, typer.Argument(help="scenario YAML file or
     live = _RealtimeStatus(spec.duration if duration_s is None else duration_s)
     try:
         with live:
-            stats = run_realtime(sim, period_s, duration_s, link=link, status=live)
+            stats = run_realtime(sim, period_s, duration_s, link=link, status=live, priority=priority)
     finally:
         if link is not None:
             link.close()
@@ -760,6 +762,8 @@ def _realtime_rows(stats: dict) -> list[tuple[str, str]]:
             ("compute p50 / p99 / max", f"{ms(stats['compute_p50'])} / {ms(stats['compute_p99'])} / {ms(stats['compute_max'])}"),
             ("achieved ratio (wall / sim)", f"{stats['rtf']:.4f}"),
             ("load average (1 min)", f"{stats['load_average']:.2f}")]
+    if "scheduling" in stats:
+        rows.append(("scheduling", stats["scheduling"]))
     if "udp" in stats:
         rows.append(("udp", ", ".join(f"{k} {v}" for k, v in stats["udp"].items())))
     if stats.get("interrupted"):

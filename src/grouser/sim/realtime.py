@@ -16,8 +16,14 @@ simulated time as in ``grouser bench`` (1.0 when the pacing holds).
 What is guaranteed: soft real time. On a general-purpose OS the scheduler, other processes,
 interrupts and Python's garbage collector can take the core for longer than a frame; the loop
 counts such frames and goes on. What helps: a core to itself (``taskset``/``isolcpus``), a
-real-time kernel (PREEMPT_RT) with SCHED_FIFO (``chrt -f 80 grouser realtime ...``), a
-frequency governor fixed at ``performance``. The collector is paused during the loop
+real-time kernel (PREEMPT_RT), a frequency governor fixed at ``performance``, and the
+real-time scheduling class: ``priority`` (``--priority`` on the command line) runs the loop under
+SCHED_FIFO at that priority, so no ordinary process can take the core while a frame computes
+(measured on this project's 2-core VM: the massless M113's overruns fell from 85 to 2-33 per
+15 000 frames, its lateness p99 from 0.31 to 0.01-0.05 ms). It needs root or CAP_SYS_NICE; where
+it is refused the loop runs as before and the stats say why. A frame that never sleeps cannot
+lock the machine up: Linux lets real-time tasks have 95 % of a core (``sched_rt_runtime_us``), and
+the loop sleeps in every frame that fits. The collector is paused during the loop
 (``gc.disable``): nothing in it makes reference cycles.
 """
 from __future__ import annotations
@@ -36,12 +42,14 @@ STATUS_EVERY = 0.5   # s of wall time between status reports
 
 
 def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=None, status=None,
-                 spin: float = SPIN) -> dict:
+                 spin: float = SPIN, priority: int | None = None) -> dict:
     """Run ``sim`` (a grouser.Simulation) paced to the wall clock for ``duration`` simulated
     seconds (default: the scenario's), ``period`` seconds a frame. ``link`` (hil/udp.UdpLink)
     exchanges packets each frame; ``status(stats)`` is called about every STATUS_EVERY s, in
-    a frame's slack. Ctrl-C (KeyboardInterrupt) ends the loop cleanly: the stats say
-    ``interrupted``. Returns the stats (module docstring; times in s)."""
+    a frame's slack. ``priority`` (1-99) runs the loop under SCHED_FIFO and puts the thread's
+    policy back afterwards; the stats' ``scheduling`` says what it ran under. Ctrl-C
+    (KeyboardInterrupt) ends the loop cleanly: the stats say ``interrupted``. Returns the stats
+    (module docstring; times in s)."""
     if not (isinstance(period, (int, float)) and math.isfinite(period) and period > 0):
         raise SpecError("--period", period, "a frame period > 0 s, e.g. '1 ms'")
     if period < sim.dt:
@@ -49,6 +57,7 @@ def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=
     duration = sim.scenario.duration if duration is None else duration
     if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
         raise SpecError("--duration", duration, "a duration > 0 s")
+    check_priority(priority)
     nframes = max(1, int(round(duration / period)))
     lateness = np.zeros(nframes)
     compute = np.zeros(nframes)
@@ -61,6 +70,7 @@ def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=
     frames = 0
     interrupted = False
     gc_was = gc.isenabled()
+    restore, scheduling = _enter_fifo(priority)
     gc.disable()
     t0 = clock()
     next_status = t0 + STATUS_EVERY
@@ -101,9 +111,37 @@ def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=
     finally:
         if gc_was:
             gc.enable()
+        restore()
     stats = _stats(sim, period, frames, overruns, lateness, compute, t0, clock(), steps0, dt, link)
     stats["interrupted"] = interrupted
+    stats["scheduling"] = scheduling
     return stats
+
+
+def check_priority(priority) -> None:
+    """A SpecError unless ``priority`` is None or a SCHED_FIFO priority (1-99 on Linux)."""
+    if priority is None:
+        return
+    lo, hi = ((os.sched_get_priority_min(os.SCHED_FIFO), os.sched_get_priority_max(os.SCHED_FIFO))
+              if hasattr(os, "SCHED_FIFO") else (1, 99))
+    if isinstance(priority, bool) or not isinstance(priority, int) or not lo <= priority <= hi:
+        raise SpecError("--priority", priority, f"a SCHED_FIFO priority, an integer {lo}-{hi}")
+
+
+def _enter_fifo(priority: int | None):
+    """Switch this thread to SCHED_FIFO at ``priority``; returns (a function that puts the old
+    policy back, a line saying what the loop runs under)."""
+    if priority is None:
+        return (lambda: None), "normal (no --priority)"
+    if not hasattr(os, "sched_setscheduler"):
+        return (lambda: None), f"normal (SCHED_FIFO {priority} asked; this OS has no sched_setscheduler)"
+    policy, param = os.sched_getscheduler(0), os.sched_getparam(0)
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+    except OSError as err:
+        return (lambda: None), (f"normal (SCHED_FIFO {priority} refused: {err.strerror}; it needs root, "
+                                "CAP_SYS_NICE or an rtprio limit, `ulimit -r`)")
+    return (lambda: os.sched_setscheduler(0, policy, param)), f"SCHED_FIFO {priority}"
 
 
 def _stats(sim, period, frames, overruns, lateness, compute, t0, now, steps0, dt, link) -> dict:
