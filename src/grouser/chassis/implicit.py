@@ -46,7 +46,7 @@ from .suspension import link_rates
 THETA = 0.5
 
 
-@njit(inline="always")
+@njit
 def _wheel_rows(model, ws, k, gx, gz):
     """The generalized rows of wheel k's hull-frame x and z velocities: hull parts into gx, gz
     ((c x e; e) for e = x, z), and (link, its x entry, its z entry), link -1 for a hull wheel."""

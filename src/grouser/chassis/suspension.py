@@ -65,7 +65,7 @@ def link_lever(model, j):
     return math.sqrt(dx * dx + dz * dz)
 
 
-@njit(inline="always")
+@njit
 def adjuster_set_point(model, ws, j, t):
     """Link j's hydraulic adjuster set-point in joint units (force times lever, as the tables
     hold it): the live one of grouser.Simulation (ws.live LIVE_SET + side, N along the adjuster,
@@ -90,7 +90,7 @@ def suspension_forces(model, ws, q_links, qd_links, t):
         wl[j, WS_LINK_TAU] = s * link_force(row, s * q_links[j], s * qd_links[j], adjuster_set_point(model, ws, j, t))
 
 
-@njit(inline="always")
+@njit
 def tensioner_force(model, ws, x, j):
     """The tension adjuster's force along the idler's push, N, for link j (the idler's)."""
     lay = model.layout

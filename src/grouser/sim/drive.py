@@ -40,7 +40,7 @@ def forward_speed(R, V, c):
     return (vwx * hx + vwy * hy) / math.sqrt(hx * hx + hy * hy)
 
 
-@njit(inline="always")
+@njit
 def drive_kind(inputs, ws):
     """The driver kind in force: a live one (Simulation.step) over the scenario's."""
     k = ws.live[LIVE_KIND]
@@ -52,7 +52,7 @@ def drive_kind(inputs, ws):
     return int(k)
 
 
-@njit(inline="always")
+@njit
 def side_value(inputs, ws, kind, s, t):
     """Side s's sprocket speed or torque: the live value, else the scenario's table while the
     kind is the scenario's, else 0 (a kind switched live starts from rest on the side not given)."""
@@ -64,7 +64,7 @@ def side_value(inputs, ws, kind, s, t):
     return 0.0
 
 
-@njit(inline="always")
+@njit
 def speed_target(inputs, ws, t):
     """The speed controller's target: live, else the scenario's table (speed driver), else 0."""
     v = ws.live[LIVE_TARGET]
@@ -75,7 +75,7 @@ def speed_target(inputs, ws, t):
     return 0.0
 
 
-@njit(inline="always")
+@njit
 def feed_yaw_rate(inputs, ws):
     """The yaw rate the driver asks for outright: live, else the scenario's."""
     yaw_rate = ws.live[LIVE_YAW]
@@ -84,7 +84,7 @@ def feed_yaw_rate(inputs, ws):
     return yaw_rate
 
 
-@njit(inline="always")
+@njit
 def heading_error(inputs, x, lay, R):
     """Held heading less the hull's (its x axis on the ground), wrapped to [-pi, pi]."""
     e = inputs.heading + x[lay[LAYOUT_CTRL] + CTRL_TURNED] - math.atan2(R[1, 0], R[0, 0])
@@ -152,7 +152,7 @@ def pursuit_yaw_rate(inputs, x, lay, R, c, v):
     return v * 2.0 * ly / d2 if d2 > 0.0 else 0.0
 
 
-@njit(inline="always")
+@njit
 def drive_speeds(model, inputs, ws, x, settle):
     """Sprocket speeds for this step; track speed v_t = omega * r_eff per side into ws.side."""
     lay = model.layout
@@ -185,7 +185,7 @@ def drive_speeds(model, inputs, ws, x, settle):
         ws.side[s, WS_SIDE_VT] = x[od + 2 + s] * model.side[s, SIDE_REFF]
 
 
-@njit(inline="always")
+@njit
 def drive_torques(model, inputs, ws, x, dt, settle):
     """Sprocket torques; for torque drive, advance the sprocket speed (semi-implicit)."""
     lay = model.layout

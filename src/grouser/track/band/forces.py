@@ -83,7 +83,7 @@ def _support(r, n_pins, pin0, nx, nz):
     return r * math.cos(delta)
 
 
-@njit(inline="always")
+@njit
 def _wrap_integral(r, n_pins, pin0, phi):
     """A primitive in phi of the support radius r cos(delta(phi)) of ``n_pins`` pins (pin0 the
     first one's angle), scaled so that a whole pitch of it is the arc r 2 pi / n rather than the
@@ -96,7 +96,7 @@ def _wrap_integral(r, n_pins, pin0, phi):
     return r * (2.0 * k * half + math.sin(u - k * step) + half) * (0.5 * step / half)
 
 
-@njit(inline="always")
+@njit
 def _sag(model, s, u):
     """(sag, d sag / d ln T) of side s's top run at ln T = u: ln sag linear in ln T on the table,
     and beyond it the shallow chain's sag ~ 1 / T^2."""
@@ -121,7 +121,7 @@ def _sag(model, s, u):
     return sag, sag * slope
 
 
-@njit(inline="always")
+@njit
 def band_tension(model, s, length):
     """The tension T at which side s's band, stretched, fills a loop of ``length`` with its sag:
     L + sag(T) = L0 (1 + T / K); dT / dL there, and the sag."""
@@ -148,7 +148,7 @@ def band_tension(model, s, length):
     return t, 1.0 / (l0 / k - dsag / t), sag
 
 
-@njit(inline="always")
+@njit
 def band_forces(model, ws, x):
     """Each side's band tension (ws.band_side) and its pull on the wheels it wraps (added to
     ws.wheel[:, WS_WHEEL_F]; on the hull at the support rollers), after the ground contact."""

@@ -148,7 +148,7 @@ def _pair_lines(ww, radius, first, count):
 EDGE_RESULTANT = math.cos(math.radians(15.0))
 
 
-@njit(inline="always")
+@njit
 def _wrap_direction(ww, first, count, kk, nx, nz):
     """The ground's force on wheel kk of a side, turned into the arc the belt wraps on it.
 
@@ -190,7 +190,7 @@ def _patch(state, aidx, n_force, nx, nz, px, pz, vx, vy, vz, yp, mu, dt, s0, tau
     return ft
 
 
-@njit(inline="always")
+@njit
 def start_wheel_force(model, ww, k):
     """Wheel k's force for this step starts at its pull from the track's static pre-tension
     (track.massless.pretension, on the wheels the belt wraps); its load channel, the ground's
@@ -204,7 +204,7 @@ def start_wheel_force(model, ww, k):
         ww[k, WS_WHEEL_CN + i] = 0.0
 
 
-@njit(inline="always")
+@njit
 def massless_forces(model, terrain, ws, state, dt):
     """Normal forces on the wheels (ws.wheel[:, WS_WHEEL_F], hull frame) and traction on the hull
     (ws.v6[WS_V6_FHULL]); per side the ground's pull along the track and the total normal load."""

@@ -526,7 +526,7 @@ def sprocket_teeth(model, ws, x):
         ws.side[s, WS_SIDE_PULL] = torque / model.side[s, SIDE_REFF]
 
 
-@njit(inline="always")
+@njit
 def _top_run_level(model, ws, ch):
     """Hull-frame height above which a shoe is on the top run: the highest road-wheel centre.
     The ground cannot reach a shoe up there without reaching the wheels first."""
@@ -637,7 +637,7 @@ def wheel_loads(model, ws):
         ww[k, WS_WHEEL_LOAD] = math.sqrt(fx * fx + fy * fy + fz * fz)
 
 
-@njit(inline="always")
+@njit
 def segmented_forces(model, terrain, ws, x, dt, settle, soil):
     """Every force on and from the shoes; wheel forces into ws.wheel[:, WS_WHEEL_F] (hull axes).
     ``soil`` is a compile-time constant (sim/step.py): the shoes on soft soil, not rigid ground."""
