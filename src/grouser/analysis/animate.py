@@ -30,8 +30,9 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import LineCollection, PolyCollection
 from matplotlib.figure import Figure
+from matplotlib.font_manager import FontProperties, findfont
 from matplotlib.patches import Circle, FancyArrowPatch, Polygon
-from PIL import Image
+from PIL import Image, ImageDraw, ImageFont
 
 from ..errors import SpecError
 from ..results.frames import rotate, to_body, to_world
@@ -99,12 +100,17 @@ def animate(result: Result, out, fps: int = 20, max_frames: int = 300, speed: fl
     fig.set_layout_engine("none")
     background = canvas.copy_from_bbox(fig.bbox)
 
+    clock = _Clock(fig, side)
+
     def frame(k: int) -> Image.Image:
         canvas.restore_region(background)
         for a in _update(art, geo, k, times[k]):
             fig.draw_artist(a)
-        return Image.frombuffer("RGBA", canvas.get_width_height(), bytes(canvas.buffer_rgba()),
-                                "raw", "RGBA", 0, 1).convert("RGB")
+        im = Image.frombuffer("RGBA", canvas.get_width_height(), bytes(canvas.buffer_rgba()),
+                              "raw", "RGBA", 0, 1).convert("RGB")
+        clock.draw(im, f"t = {times[k]:6.2f} s   x = {geo['world_x'][k]:7.2f} m   "
+                       f"yaw = {np.degrees(geo['yaw'][k]):6.1f}°")
+        return im
 
     if out.suffix.lower() == ".mp4":
         return _write_mp4(out, (frame(k) for k in range(len(idx))), 1 / delay, canvas.get_width_height())
@@ -120,6 +126,21 @@ def animate(result: Result, out, fps: int = 20, max_frames: int = 300, speed: fl
         frames[0].save(tmp, format="GIF", save_all=True, append_images=frames[1:],
                        duration=round(1000 * delay), loop=0)
     return out
+
+
+class _Clock:
+    """The frame's clock line in the side view's top-left corner, drawn by Pillow onto the grabbed
+    frame in matplotlib's own monospace font at the size matplotlib would draw it ('small'):
+    laying out and rendering a changing text in matplotlib cost half of every frame."""
+
+    def __init__(self, fig, ax):
+        prop = FontProperties(family="monospace", size="small")
+        self.font = ImageFont.truetype(findfont(prop), round(prop.get_size_in_points() * fig.dpi / 72))
+        x, y = ax.transAxes.transform((0.01, 0.97))
+        self.xy = (x, fig.bbox.height - y)
+
+    def draw(self, im: Image.Image, text: str) -> None:
+        ImageDraw.Draw(im).text(self.xy, text, font=self.font, fill=(0, 0, 0), anchor="la")
 
 
 def _write_mp4(out: Path, frames, fps: float, size) -> Path:
@@ -361,8 +382,6 @@ def _artists(side, top, geo: dict) -> dict:
                                                animated=True)),
         "north_text": top.text(_NORTH[0], _NORTH[1] + 0.1, "world x", transform=top.transAxes, color="C3",
                                fontsize="x-small", ha="center", va="center"),
-        "clock": side.text(0.01, 0.97, "", transform=side.transAxes, va="top", family="monospace",
-                           fontsize="small", animated=True),
     }
 
 
@@ -403,9 +422,8 @@ def _update(art: dict, geo: dict, k: int, t: float) -> list:
     # World x in the turning top view: an arrow in the corner.
     o, r = np.array(_NORTH), 0.05
     art["north"].set_positions(tuple(o - r * np.array([cy, -sy])), tuple(o + r * np.array([cy, -sy])))
-    art["clock"].set_text(f"t = {t:6.2f} s   x = {geo['world_x'][k]:7.2f} m   yaw = {np.degrees(yaw):6.1f}°")
     order = ["grid_side", "ground_fill", "ground", "side_hull", "track_side", "wheels", "spokes", "shoe_side",
-             "grid_top", "path", "top_hull", "tracks", "shoe_top", "north", "clock"]
+             "grid_top", "path", "top_hull", "tracks", "shoe_top", "north"]
     return [a for name in order for a in (art[name] if isinstance(art[name], list) else [art[name]])]
 
 

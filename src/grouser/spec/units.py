@@ -24,7 +24,12 @@ def unit_of(metadata) -> str:
 def _registry():
     import pint
 
-    return pint.UnitRegistry()
+    # pint parses its definitions file on every start (~0.2 s); its own disk cache (the user's
+    # cache folder) cuts that to ~0.07 s. Where that folder cannot be written, parse as before.
+    try:
+        return pint.UnitRegistry(cache_folder=":auto:")
+    except OSError:
+        return pint.UnitRegistry()
 
 
 def to_si(value, unit: str) -> float:
