@@ -16,7 +16,8 @@ from .._jit import njit
 from ..model.arrays import LIVE_SET
 from ..model.layout import (LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LINK_C, LINK_HI, LINK_K, LINK_LO, LINK_PIVOT,
                             LINK_PRELOAD, LINK_SIGN, LINK_STOP_C, LINK_STOP_K, LINK_TABLE, LINK_TABLE_N, LINK_TYPE,
-                            LINK_WHEEL0, WHEEL_LINK, WHEEL_SIDE, WS_LINK_TAU)
+                            LINK_WHEEL0, WHEEL_LINK, WHEEL_SIDE, WS_LINK_TAU, LAYOUT_NLINK, LINK_KIND,
+                            LINK_KIND_IDLER)
 from ..tables import profile_value
 
 
@@ -99,3 +100,13 @@ def tensioner_force(model, ws, x, j):
     t = x[lay[LAYOUT_TIME]]
     return -link_force(row, s * x[lay[LAYOUT_Q] + j], s * x[lay[LAYOUT_QD] + j],
                        adjuster_set_point(model, ws, j, t)) / link_lever(model, j)
+
+
+@njit
+def side_tensioner_force(model, ws, x, s):
+    """The tensioner's force along its push on side s's idler link (0 without one)."""
+    f_ten = 0.0
+    for j in range(model.layout[LAYOUT_NLINK]):
+        if model.link[j, LINK_KIND] == LINK_KIND_IDLER and int(model.wheel[link_wheel(model, j), WHEEL_SIDE]) == s:
+            f_ten = tensioner_force(model, ws, x, j)
+    return f_ten

@@ -1,7 +1,8 @@
 """What is recorded at each output step: the channels of DESIGN.md "Conventions" and body poses.
 
 ``channel_layout`` (Python) and ``record`` (kernel) list the channels in the same order; keep the
-two side by side. Positions are world frame; chassis velocities and accelerations are in the
+two side by side. A track model's own channels are its package's (``track/<model>/channels.py``:
+a list of names and the kernel that fills them, in the same order). Positions are world frame; chassis velocities and accelerations are in the
 heading frame (x forward along the hull's heading, horizontal; y left; z up), which is what ride
 and mobility engineers read. Accelerations are kinematic (gravity not included).
 
@@ -18,14 +19,13 @@ import math
 
 from .._jit import njit
 from ..chassis.rotation import matrix_to_euler
-from ..model.layout import (LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_SHOE, LAYOUT_V, WS_LINK_C, WS_LINK_QDD, WS_LINK_WHEEL, LINK_KIND, LINK_KIND_IDLER, LINK_S, LINK_SIGN, WS_M3_HULL, SIDE_Y, WS_V6_AHULL, WS_V6_T1, WS_V6_T2, WHEEL_SIDE, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_LOAD, WS_SIDE_NORMAL, WS_SIDE_TEETH, WS_SIDE_TORQUE, WS_SIDE_VT)
-from ..model.segmented import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_NSPAN, CHAIN_SPANS, SHOE_NSTATE, WS_SHOE_BUSH, WS_SHOE_GROUND, WS_SHOE_R)
+from ..model.layout import (LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_V, WS_LINK_C, WS_LINK_QDD, WS_LINK_WHEEL, LINK_S, LINK_SIGN, WS_M3_HULL, SIDE_Y, WS_V6_AHULL, WS_V6_T1, WS_V6_T2, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_LOAD, WS_SIDE_NORMAL, WS_SIDE_TORQUE, WS_SIDE_VT)
 from ..model.layout import (KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_WHEEL_SINK, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION)
 from ..model.segmented import WS_SHOE_SINK
-from ..chassis.suspension import link_wheel, tensioner_force
-from ..model.band import BAND_N, WS_BANDSIDE_T
 from ..chassis.drawbar import ground_heading
 from ..model.layout import WB_FORCE, WB_POWER
+from ..track.band.channels import band_channels, record_band
+from ..track.segmented.channels import chain_channels, record_chain
 
 SLIP_MIN_SPEED = 0.1   # m/s of track speed below which slip is reported as 0 (0/0 at rest)
 
@@ -63,15 +63,9 @@ def channel_layout(wheel_names, link_names, chain=None, soil=None, band=None):
     for coord, unit, acc in link_names:
         out += [(coord, unit), (acc, "m/s^2")]
     for side, nshoe, spans in chain or ():
-        out += [(f"{side}.tensioner.force", "N"), (f"{side}.sprocket.teeth.torque", "N m")]
-        out += [(f"{side}.span.{name}.tension", "N") for name in spans]
-        for k in range(1, nshoe + 1):
-            sh = f"{side}.shoe{k}"
-            out += [(f"{sh}.pos.x", "m"), (f"{sh}.pos.y", "m"), (f"{sh}.pos.z", "m"),
-                    (f"{sh}.bushing.fx", "N"), (f"{sh}.bushing.fy", "N"), (f"{sh}.bushing.fz", "N"),
-                    (f"{sh}.bushing.force", "N"), (f"{sh}.ground.force", "N")]
+        out += chain_channels(side, nshoe, spans)
     for side in band or ():
-        out += [(f"{side}.tensioner.force", "N"), (f"{side}.track.tension", "N")]
+        out += band_channels(side)
     if soil is not None:
         for side in SIDES:
             out += [(f"{side}.{n}", u) for n, u in SOIL_SIDE]
@@ -104,9 +98,9 @@ def record(model, terrain, ws, x, row, poses, kind):
     are compiled only into the kinds that have them."""
     i = _record_common(model, terrain, ws, x, row, poses)
     if kind == KIND_SEGMENTED or kind == KIND_SEGMENTED_SOIL:
-        _record_chain(model, ws, x, row, i, poses, 1 + model.wheel.shape[0])
+        record_chain(model, ws, x, row, i, poses, 1 + model.wheel.shape[0])
     else:
-        _record_band(model, ws, x, row, i)
+        record_band(model, ws, x, row, i)
     if kind == KIND_SOIL or kind == KIND_SEGMENTED_SOIL:
         _record_soil(model, ws, row)
 
@@ -229,76 +223,3 @@ def _record_soil(model, ws, row):
             if model.wheel[k, WHEEL_ROLE] == ROLE_ROADWHEEL:
                 row[i] = ws.wheel[k, WS_WHEEL_SINK]
                 i += 1
-
-
-@njit
-def _side_tensioner(model, ws, x, s):
-    """The tensioner's force along its push on side s's idler link (0 without one)."""
-    f_ten = 0.0
-    for j in range(model.layout[LAYOUT_NLINK]):
-        if model.link[j, LINK_KIND] == LINK_KIND_IDLER and int(model.wheel[link_wheel(model, j), WHEEL_SIDE]) == s:
-            f_ten = tensioner_force(model, ws, x, j)
-    return f_ten
-
-
-@njit
-def _record_band(model, ws, x, row, i):
-    """Per side with a band: its tensioner's force and the band's tension."""
-    for s in range(2):
-        if model.band[s, BAND_N] == 0.0:
-            continue
-        row[i] = _side_tensioner(model, ws, x, s)
-        row[i + 1] = ws.band_side[s, WS_BANDSIDE_T]
-        i += 2
-
-
-@njit
-def _record_chain(model, ws, x, row, i, poses, p0):
-    """Tensioner forces, teeth torques, span tensions, shoe positions and bushing forces."""
-    lay = model.layout
-    o0 = lay[LAYOUT_SHOE]
-    R = ws.m3[WS_M3_HULL]
-    zs = ws.shoe
-    for s in range(2):
-        ch = model.chain[s]
-        first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
-        if n == 0:
-            continue
-        row[i] = _side_tensioner(model, ws, x, s)
-        row[i + 1] = ws.side[s, WS_SIDE_TEETH]
-        i += 2
-        for sp in range(int(ch[CHAIN_NSPAN])):
-            mx, mz = ch[CHAIN_SPANS + 2 * sp], ch[CHAIN_SPANS + 2 * sp + 1]
-            best, tension = 1e300, 0.0
-            hp = ch[CHAIN_HALF_PITCH]
-            for k in range(first, first + n):
-                o = o0 + SHOE_NSTATE * k
-                # Front pin, hull frame.
-                ex = x[o] + hp * zs[k, WS_SHOE_R] - x[0]
-                ey = x[o + 1] + hp * zs[k, WS_SHOE_R + 3] - x[1]
-                ez = x[o + 2] + hp * zs[k, WS_SHOE_R + 6] - x[2]
-                hx = R[0, 0] * ex + R[1, 0] * ey + R[2, 0] * ez
-                hz = R[0, 2] * ex + R[1, 2] * ey + R[2, 2] * ez
-                d = (hx - mx) ** 2 + (hz - mz) ** 2
-                if d < best:
-                    best = d
-                    tension = -zs[k, WS_SHOE_BUSH]
-            row[i] = tension
-            i += 1
-        for k in range(first, first + n):
-            o = o0 + SHOE_NSTATE * k
-            row[i] = x[o]
-            row[i + 1] = x[o + 1]
-            row[i + 2] = x[o + 2]
-            fx, fy, fz = zs[k, WS_SHOE_BUSH], zs[k, WS_SHOE_BUSH + 1], zs[k, WS_SHOE_BUSH + 2]
-            row[i + 3] = fx
-            row[i + 4] = fy
-            row[i + 5] = fz
-            row[i + 6] = math.sqrt(fx * fx + fy * fy + fz * fz)
-            row[i + 7] = zs[k, WS_SHOE_GROUND]
-            i += 8
-            pk = p0 + k
-            for m in range(7):
-                poses[pk, m] = x[o + m]
-
-
