@@ -1,5 +1,5 @@
-"""What the console page draws, as plain JSON: the scene once (terrain mesh, hull box, wheels) and
-each frame's poses (hull, wheel centres, shoes, the massless belt's outline per side).
+"""What the console page draws, as plain JSON: the scene once (terrain mesh, hull box, wheels, the
+soil grid's lattice) and each frame's poses (hull, wheel centres, shoes).
 
 The terrain mesh is built from the compiled ground model itself (terrain/model.py), one rule per
 kind, so what the page shows is what the wheels meet:
@@ -8,14 +8,19 @@ kind, so what the page shows is what the wheels meet:
 - profile (profiles, stairs, steps, bumps, ditches): the polyline extruded across the region, so
   a repeated x stays a vertical riser;
 - grid (heightmaps, ISO 8608 roads): the grid itself, every ``stride``-th sample where it is large;
-- mesh: its ground faces as they are.
+- mesh: its ground faces, and a vertical wall under every open edge of them down to the mesh's
+  lowest point. A mesh terrain holds ground faces only (a training scene's OBJ leaves its risers
+  out, and terrain/mesh.py drops faces that do not face up): a jump between two ground faces is
+  a vertical face to the contact (RobSim, section 3.2), so the page draws it as one, and stair
+  risers and curb faces show.
 
-Soil ruts: where the run has a soil grid (Result.soil, build/soil.py soil_map) its cells' rut depth
-z_s becomes a per-vertex shade on a separate overlay of the grid's cells.
+Soil ruts (live): the scene names the soil grid's lattice over the drawn region (``ruts``); the
+rut depth z_s of its cells goes to the page as the cells that changed (RutTracker), which shades
+the ground by it.
 
-The belt's outline is the convex hull of the side's wheel circles in the hull's x-z plane (the
-same rule as the GIF, analysis/animate.py), drawn at the side's mean y: a massless track has no
-shoes to draw, and the outline is where its bottom run lies when it is taut.
+The massless belt's outline is drawn by the page from the wheel centres it is sent (the convex
+hull of the side's wheel circles in the hull's x-z plane, the GIF's rule, analysis/animate.py):
+computing it here cost ~2.5 ms a side a frame, more than a 1 ms real-time frame holds.
 """
 from __future__ import annotations
 
@@ -23,12 +28,9 @@ import math
 
 import numpy as np
 
-from ..analysis.animate import _convex_hull
-from ..results.frames import to_body, to_world
 from ..terrain.model import GRID, MESH, PLANE, PROFILE
 
 MAX_GRID_VERTS = 250_000   # above this a grid is drawn at every stride-th sample
-_CIRCLE = np.linspace(0.0, 2 * np.pi, 20, endpoint=False)
 
 
 def _r(a, nd=4):
@@ -55,7 +57,8 @@ def terrain_mesh(t, region) -> dict:
         ix, iy = np.arange(0, nx, stride), np.arange(0, ny, stride)
         return _grid_mesh(t.grid_x0 + ix * t.grid_dx, t.grid_y0 + iy * t.grid_dy, g[np.ix_(iy, ix)])
     if t.kind == MESH:
-        return {"vertices": _r(t.mesh_vert), "faces": np.asarray(t.mesh_face).ravel().tolist()}
+        vert, face = mesh_with_walls(np.asarray(t.mesh_vert), np.asarray(t.mesh_face))
+        return {"vertices": _r(vert), "faces": face.ravel().tolist()}
     raise ValueError(f"unknown terrain kind {t.kind}")
 
 
@@ -71,34 +74,93 @@ def _grid_mesh(xs, ys, z) -> dict:
     return {"vertices": _r(verts), "faces": faces.tolist()}
 
 
-def soil_overlay(soil) -> dict | None:
-    """The soil grid's cells as a mesh at the rut depth, with the depth per vertex (m) to shade by."""
-    if not soil:
-        return None
-    x, y, zs = np.asarray(soil["x"]), np.asarray(soil["y"]), np.asarray(soil["z_s"])
-    mesh = _grid_mesh(x, y, -zs.T)
-    mesh["depth"] = _r(zs.T, 4)
-    return mesh
+def mesh_with_walls(vert: np.ndarray, face: np.ndarray, tol: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
+    """Ground faces plus a vertical quad (two triangles) under every open edge, an edge of one
+    face only once coincident corners are merged, down to the lowest vertex. Where two levels
+    meet (a stair nose over the tread below) the upper wall is the riser; the lower edge's wall
+    lies under its own ground, unseen."""
+    key = np.round(vert / tol).astype(np.int64)
+    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    vert = vert[first]
+    face = inverse.reshape(-1)[face]
+    edges = np.concatenate([face[:, [0, 1]], face[:, [1, 2]], face[:, [2, 0]]])
+    undirected = np.sort(edges, axis=1)
+    _, idx, counts = np.unique(undirected, axis=0, return_index=True, return_counts=True)
+    open_edges = edges[idx[counts == 1]]
+    base = float(vert[:, 2].min())
+    open_edges = open_edges[(vert[open_edges, 2] > base + tol).any(axis=1)]
+    if len(open_edges) == 0:
+        return vert, face
+    n = len(vert)
+    a, b = open_edges[:, 0], open_edges[:, 1]
+    feet = np.column_stack([vert[:, :2], np.full(n, base)])       # each vertex dropped to the base
+    walls = np.concatenate([np.stack([a, b, b + n], 1), np.stack([a, b + n, a + n], 1)])
+    return np.concatenate([vert, feet]), np.concatenate([face, walls])
 
 
-def scene(bodies: dict, terrain, region, soil=None, title: str = "") -> dict:
-    """The scene message: ground, soil overlay, hull box and wheel sizes, sent once."""
+def rut_lattice(soil_grid, region) -> dict:
+    """The soil grid's cells over ``region`` (x0, x1, y0, y1) as the page's rut texture: the
+    global index of its first cell (i0, j0), its size (nx, ny), the cells' size and the world
+    (x, y) of the first cell's low corner."""
+    from ..model.soil import SOILGRID_DX, SOILGRID_DY, SOILGRID_X0, SOILGRID_Y0
+
+    x0, x1, y0, y1 = region
+    g = np.asarray(soil_grid, dtype=np.float64)
+    dx, dy = float(g[SOILGRID_DX]), float(g[SOILGRID_DY])
+    i0 = int(math.floor((x0 - g[SOILGRID_X0]) / dx))
+    j0 = int(math.floor((y0 - g[SOILGRID_Y0]) / dy))
+    nx = int(math.ceil((x1 - g[SOILGRID_X0]) / dx)) - i0
+    ny = int(math.ceil((y1 - g[SOILGRID_Y0]) / dy)) - j0
+    return {"i0": i0, "j0": j0, "nx": nx, "ny": ny, "dx": dx, "dy": dy,
+            "x0": float(g[SOILGRID_X0] + i0 * dx), "y0": float(g[SOILGRID_Y0] + j0 * dy)}
+
+
+RUT_UNIT = 1e-3        # m: the rut depth goes to the page in whole millimetres
+
+
+class RutTracker:
+    """What the page has been sent of the soil grid's rut depth, per cell of the lattice, and
+    the cells that changed since (``changes``): a moving soil window (soil/grid.py) holds only
+    the cells near the vehicle, the page keeps every cell it was ever sent."""
+
+    def __init__(self, lattice: dict):
+        self.lattice = lattice
+        self.sent = np.zeros((lattice["nx"], lattice["ny"]), dtype=np.int32)
+
+    def changes(self, depth, i_start: int, j_start: int) -> dict | None:
+        """``depth`` (nx, ny) m, its cell [0, 0] at global index (i_start, j_start): the cells
+        whose depth in mm differs from what was sent, as the page's ruts message (None: none)."""
+        L = self.lattice
+        a0, b0 = i_start - L["i0"], j_start - L["j0"]
+        nx, ny = depth.shape
+        ia, ib = max(0, a0), min(L["nx"], a0 + nx)
+        ja, jb = max(0, b0), min(L["ny"], b0 + ny)
+        if ia >= ib or ja >= jb:
+            return None
+        mm = np.rint(depth[ia - a0:ib - a0, ja - b0:jb - b0] / RUT_UNIT).astype(np.int32)
+        old = self.sent[ia:ib, ja:jb]
+        di, dj = np.nonzero(mm != old)
+        if len(di) == 0:
+            return None
+        d = mm[di, dj]
+        old[di, dj] = d
+        return {"type": "ruts", "i": (di + ia).tolist(), "j": (dj + ja).tolist(), "mm": d.tolist()}
+
+    def snapshot(self) -> dict | None:
+        """Every cell sent so far that is not flat (for a page that connects later)."""
+        i, j = np.nonzero(self.sent)
+        if len(i) == 0:
+            return None
+        return {"type": "ruts", "i": i.tolist(), "j": j.tolist(), "mm": self.sent[i, j].tolist()}
+
+
+def scene(bodies: dict, terrain, region, lattice=None, title: str = "") -> dict:
+    """The scene message: ground, hull box and wheel sizes, the soil lattice; sent once."""
     wheels = [{"name": n, "radius": float(b["radius"]), "width": float(b.get("width", 0.1)), "side": b["side"]}
               for n, b in bodies.items() if b.get("kind") == "wheel"]
     return {"type": "scene", "title": title, "terrain": terrain_mesh(terrain, region),
-            "soil": soil_overlay(soil), "hull": {"box": [float(v) for v in bodies["chassis"]["box"]]},
+            "ruts": lattice, "hull": {"box": [float(v) for v in bodies["chassis"]["box"]]},
             "wheels": wheels, "region": [float(v) for v in region]}
-
-
-def belt_outline(hull_pose, wheel_poses, radii) -> list[float]:
-    """One side's belt: convex hull of its wheel circles in the hull's x-z plane, in world
-    coordinates, as a flat [x, y, z, ...] list (closed by the page)."""
-    local = to_body(hull_pose[None, :], wheel_poses[None, :, :3])[0]
-    y = float(local[:, 1].mean())
-    rims = (local[:, None, [0, 2]] + radii[:, None, None] * np.stack([np.cos(_CIRCLE), np.sin(_CIRCLE)], -1))
-    ring = _convex_hull(rims.reshape(-1, 2))
-    pts = np.column_stack([ring[:, 0], np.full(len(ring), y), ring[:, 1]])
-    return _r(to_world(hull_pose[None, :], pts)[0], 3)
 
 
 class FrameEncoder:
@@ -106,22 +168,14 @@ class FrameEncoder:
 
     def __init__(self, bodies: dict, pose_names):
         names = list(pose_names)
-        self.wheels = [n for n in names if bodies.get(n, {}).get("kind") == "wheel"]
-        self.shoes = [n for n in names if ".shoe" in n]
-        self.sides = {}
-        if not self.shoes:
-            for side in ("left", "right"):
-                idx = [n for n in self.wheels if bodies[n]["side"] == side]
-                if idx:
-                    self.sides[side] = (idx, np.array([bodies[n]["radius"] for n in idx]))
+        self.wheels = [i for i, n in enumerate(names) if bodies.get(n, {}).get("kind") == "wheel"]
+        self.shoes = [i for i, n in enumerate(names) if ".shoe" in n]
+        self.hull = names.index("chassis")
 
-    def frame(self, t: float, poses: dict, hud: dict) -> dict:
-        hull = np.asarray(poses["chassis"], dtype=np.float64)
-        msg = {"type": "frame", "t": round(float(t), 4), "hull": _r(hull, 4),
-               "wheels": _r(np.array([poses[n][:3] for n in self.wheels]), 4), "hud": hud}
+    def frame(self, t: float, poses: np.ndarray, hud: dict) -> dict:
+        """``poses`` (nbody, 7) in the order of ``pose_names``."""
+        msg = {"type": "frame", "t": round(float(t), 4), "hull": _r(poses[self.hull], 4),
+               "wheels": _r(poses[self.wheels, :3], 4), "hud": hud}
         if self.shoes:
-            msg["shoes"] = _r(np.array([poses[n] for n in self.shoes]), 4)
-        else:
-            msg["belts"] = [belt_outline(hull, np.array([poses[n] for n in idx]), r)
-                            for idx, r in self.sides.values()]
+            msg["shoes"] = _r(poses[self.shoes], 4)
         return msg

@@ -4,14 +4,21 @@
     GET /api/state     JSON: time and the chassis channels (chassis.pos.x, chassis.yaw, ...)
     GET /api/scenes    JSON: the training scenes the picker lists
     GET /ws            websocket: the scene once (and again after a scene change), then frames
-                       at FRAME_HZ; the page sends its controls back as small JSON messages
+                       at FRAME_HZ and the soil's changed cells at RUT_HZ; the page sends its
+                       controls back as small JSON messages
 
 Why aiohttp: HTTP, static files and websockets in one well-kept asyncio package, with no
 framework around it. The page only draws and sends inputs; the physics stays in this process.
 
-One loop does everything, so the simulation, the sockets and /api/state never race: a tick
-advances the source by the wall time since the last tick (sources.py keeps the pace), then
-sends the frame to every open socket.
+A drive is paced by sim/realtime.py run_realtime, 1 ms frames, the pacer ``grouser realtime``
+uses, so the HUD's overruns are its overruns. Everything else runs in the frames' slack, on the
+same thread (``Console._slack``): each frame, after its steps, the jobs that are due and whose
+last cost fits before the deadline less the pacer's spin run: the page's controls into the
+inputs, a frame (peek, JSON) every 1 / FRAME_HZ, the changed soil cells every 1 / RUT_HZ, and
+one turn of the asyncio loop (sockets, HTTP). One thread, so the simulation, the sockets and
+/api/state never race and nothing waits for the GIL: a server thread beside the pacer would
+hold the GIL up to Python's 5 ms switch interval whenever the pacer wakes. A pause, reset or
+scene change ends the paced run; the server does it and starts another.
 """
 from __future__ import annotations
 
@@ -26,10 +33,20 @@ from aiohttp import WSMsgType, web
 from ..errors import SpecError
 
 FRAME_HZ = 40.0        # frames a second to the page (the issue asks for >= 30)
+RUT_HZ = 5.0           # soil updates a second: ruts deepen over seconds, not frames
+PERIOD = 1e-3          # s, the pacer's frame
+FIFO_PRIORITY = 80     # SCHED_FIFO priority where asked (the lead's measure for grouser realtime)
+SEGMENT = 60.0         # s of simulated time one run_realtime covers (its stats' arrays)
 
 
 def _dumps(msg) -> str:
     return json.dumps(msg, separators=(",", ":"), allow_nan=False, default=_nan_safe)
+
+
+def _frame_text(msg) -> str:
+    """A frame's JSON; NaN and inf (a diverged run) cleaned only where there are any."""
+    text = json.dumps(msg, separators=(",", ":"))
+    return _dumps(_clean(msg)) if ("NaN" in text or "Infinity" in text) else text
 
 
 def _nan_safe(o):
@@ -55,8 +72,13 @@ class Console:
         self.sockets: set = set()
         self.bytes_sent = 0
         self.frames_sent = 0
+        self.rut_bytes = 0
+        self.ruts_sent = 0
+        self.stopping = False
         self._scene = None
-        self._task = None
+        self._loop = None
+        self.cost = {"frame": 2e-4, "ruts": 3e-4, "loop": 1e-4}   # s, each slack job's last cost
+        self.skipped = dict.fromkeys(self.cost, 0)                  # frames a due job waited
 
     def scene_text(self) -> str:
         if self._scene is None:
@@ -71,7 +93,9 @@ class Console:
     async def state(self, request):
         st = self.source.state()
         st.update(bytes_per_frame=(self.bytes_sent / self.frames_sent) if self.frames_sent else None,
-                  frames_sent=self.frames_sent, clients=len(self.sockets))
+                  frames_sent=self.frames_sent, clients=len(self.sockets),
+                  bytes_per_ruts=(self.rut_bytes / self.ruts_sent) if self.ruts_sent else None,
+                  ruts_sent=self.ruts_sent)
         return web.json_response(_clean(st), dumps=_dumps)
 
     async def scenes(self, request):
@@ -81,49 +105,137 @@ class Console:
         ws = web.WebSocketResponse(heartbeat=30.0)
         await ws.prepare(request)
         await ws.send_str(self.scene_text())
+        ruts = self.source.ruts(everything=True)
+        if ruts:
+            await ws.send_str(_dumps(ruts))
         self.sockets.add(ws)
         try:
             async for msg in ws:
                 if msg.type != WSMsgType.TEXT:
                     continue
                 try:
-                    what = self.source.command(json.loads(msg.data))
+                    self.source.command(json.loads(msg.data))
                 except (SpecError, ValueError, TypeError, KeyError) as err:
                     await ws.send_str(_dumps({"type": "error", "message": str(err)}))
-                    continue
-                if what == "scene":
-                    self._scene = None
-                    text = self.scene_text()
-                    for other in list(self.sockets):
-                        await other.send_str(text)
         finally:
             self.sockets.discard(ws)
         return ws
 
-    # -- the loop ----------------------------------------------------------------------------
+    def _broadcast(self, text: str) -> None:
+        """Queue ``text`` to every open socket (sent in the loop's next turn)."""
+        for ws in list(self.sockets):
+            if not ws.closed:
+                self._loop.create_task(ws.send_str(text))
 
-    async def ticker(self):
+    def _send_frame(self) -> None:
+        text = _frame_text(self.source.frame())
+        self._broadcast(text)
+        self.bytes_sent += len(text)
+        self.frames_sent += 1
+
+    def _send_ruts(self) -> None:
+        msg = self.source.ruts()
+        if msg:
+            text = _dumps(msg)
+            self._broadcast(text)
+            self.rut_bytes += len(text)
+            self.ruts_sent += 1
+
+    # -- running -----------------------------------------------------------------------------
+
+    def run(self, loop) -> None:
+        """Serve until ``stopping`` (or Ctrl-C): a drive paced by run_realtime, a replay by
+        the loop's own clock."""
+        self._loop = loop
+        if self.source.mode == "drive":
+            self._drive()
+        else:
+            loop.run_until_complete(self._replay())
+
+    def _drive(self) -> None:
+        from ..sim.realtime import run_realtime
+
+        src, loop = self.source, self._loop
+        while not self.stopping:
+            if src.apply_pending() == "scene":
+                self._scene = None
+                text = self.scene_text()
+                ruts = src.ruts(everything=True)
+                for ws in list(self.sockets):
+                    loop.run_until_complete(ws.send_str(text))
+                    if ruts:
+                        loop.run_until_complete(ws.send_str(_dumps(ruts)))
+            if src.paused:
+                loop.run_until_complete(self._idle())
+                continue
+            sim = src.sim
+            # The history buffer grows here, between runs, not by a copy inside a frame.
+            need = sim._rec + int(SEGMENT / (sim._rec_every * sim.dt)) + 2
+            if sim._record and need > sim._out.shape[0]:
+                sim._grow(need)
+            self._due = {"frame": 0.0, "ruts": 0.0}
+            # 1 ms frames; a scenario whose step is longer (soft soil's 2 ms) a step a frame.
+            stats = run_realtime(sim, period=max(PERIOD, sim.dt), duration=SEGMENT, slack=self._slack)
+            src.add_pacer(stats)
+            if stats["interrupted"]:
+                raise KeyboardInterrupt
+
+    def _slack(self, k: int, deadline: float, overruns: int) -> bool:
+        """run_realtime's hook (see the module docstring); True ends the paced run."""
+        from ..sim.realtime import SPIN
+
+        src = self.source
+        if self.stopping or src.pending is not None or src.paused:
+            return True
+        src.live_overruns = overruns
+        if src.dirty:
+            src.push_inputs()
+        clock = _time.perf_counter
+        for job, every in (("frame", 1.0 / FRAME_HZ), ("ruts", 1.0 / RUT_HZ), ("loop", 0.0)):
+            now = clock()
+            if job != "loop" and now < self._due[job]:
+                continue
+            if deadline - now - SPIN < self.cost[job]:
+                # Waits for a frame with room; a cost once measured high decays, so a stall
+                # (the scheduler took the core mid-job) does not shut the job out for good.
+                self.skipped[job] += 1
+                self.cost[job] *= 0.97
+                continue
+            if job == "frame":
+                src.refresh()          # /api/state reads these values too
+                if self.sockets:
+                    self._send_frame()
+            elif job == "ruts":
+                self._send_ruts()
+            else:
+                self._loop.call_soon(self._loop.stop)
+                self._loop.run_forever()
+            spent = clock() - now
+            self.cost[job] = 0.7 * self.cost[job] + 0.3 * spent
+            if job != "loop":
+                self._due[job] = max(self._due[job] + every, now)
+        return False
+
+    async def _idle(self):
+        """Paused: the page still gets frames (its HUD says PAUSED) until resumed."""
+        src = self.source
+        while not self.stopping and src.paused and src.pending is None:
+            src.refresh()
+            self._send_frame()
+            await asyncio.sleep(1.0 / FRAME_HZ)
+
+    async def _replay(self):
         period = 1.0 / FRAME_HZ
         last = _time.perf_counter()
-        while True:
+        while not self.stopping:
             now = _time.perf_counter()
             self.source.advance(now - last)
             last = now
             if self.sockets:
-                text = _dumps(_clean(self.source.frame()))
-                for ws in list(self.sockets):
-                    if not ws.closed:
-                        await ws.send_str(text)
-                self.bytes_sent += len(text)
-                self.frames_sent += 1
+                self._send_frame()
             await asyncio.sleep(max(0.0, period - (_time.perf_counter() - now)))
 
-    async def _start(self, app):
-        self._task = asyncio.get_running_loop().create_task(self.ticker())
-
-    async def _stop(self, app):
-        if self._task:
-            self._task.cancel()
+    async def shutdown(self):
         for ws in list(self.sockets):
             await ws.close()
         self.source.save()
@@ -135,8 +247,6 @@ class Console:
         app.router.add_get("/api/scenes", self.scenes)
         app.router.add_get("/ws", self.socket)
         app.router.add_static("/static/", str(resources.files("grouser.console") / "static"))
-        app.on_startup.append(self._start)
-        app.on_shutdown.append(self._stop)
         return app
 
 
@@ -144,33 +254,55 @@ def _static(name: str) -> str:
     return (resources.files("grouser.console") / "static" / name).read_text(encoding="utf-8")
 
 
+def _start(console, loop, host, port):
+    """The app's runner and site on ``loop``; returns (runner, url)."""
+    runner = web.AppRunner(console.app(), handle_signals=False)
+    loop.run_until_complete(runner.setup())
+    site = web.TCPSite(runner, host, port)
+    loop.run_until_complete(site.start())
+    bound = site._server.sockets[0].getsockname()
+    return runner, f"http://{host}:{bound[1]}/"
+
+
+def _finish(console, loop, runner):
+    loop.run_until_complete(console.shutdown())
+    loop.run_until_complete(runner.cleanup())
+
+
 def serve(source, host: str = "127.0.0.1", port: int = 8765, open_browser: bool = True, print_fn=print):
-    """Serve the console until interrupted; prints the URL (and opens it unless told not to)."""
+    """Serve the console until interrupted (Ctrl-C); prints the URL (and opens it unless told not to)."""
     console = Console(source)
-    url = f"http://{host}:{port}/"
+    loop = asyncio.new_event_loop()
+    asyncio.set_event_loop(loop)
+    runner, url = _start(console, loop, host, port)
+    print_fn(url)
+    if open_browser:
+        import webbrowser
 
-    async def announce(app):
-        print_fn(url)
-        if open_browser:
-            import webbrowser
-
-            webbrowser.open(url)
-
-    app = console.app()
-    app.on_startup.append(announce)
-    web.run_app(app, host=host, port=port, print=None, handle_signals=True)
+        webbrowser.open(url)
+    try:
+        console.run(loop)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        _finish(console, loop, runner)
+        loop.close()
     return console
 
 
 class Background:
-    """The console served from a thread of its own (tests, scripts): ``url``, ``stop()``."""
+    """The console served from a thread of its own (tests, scripts): ``url``, ``stop()``.
+    ``fifo``: that thread under SCHED_FIFO (Linux, root or CAP_SYS_NICE), so the pacer takes
+    a core from other processes when a frame is due (benchmarks/console_realtime.py)."""
 
-    def __init__(self, source, host: str = "127.0.0.1", port: int = 0):
+    def __init__(self, source, host: str = "127.0.0.1", port: int = 0, fifo: bool = False):
         import threading
 
         self.console = Console(source)
+        self.error = None
         self._ready = threading.Event()
         self._loop = asyncio.new_event_loop()
+        self.fifo = fifo
         self._thread = threading.Thread(target=self._run, args=(host, port), daemon=True)
         self._thread.start()
         if not self._ready.wait(60.0):
@@ -180,22 +312,25 @@ class Background:
 
     def _run(self, host, port):
         asyncio.set_event_loop(self._loop)
-        self.error = None
+        if self.fifo:
+            import os
+
+            try:    # this thread only: pid 0 is the calling thread
+                os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(FIFO_PRIORITY))
+            except (AttributeError, PermissionError, OSError):
+                self.fifo = False
         try:
-            self._runner = web.AppRunner(self.console.app())
-            self._loop.run_until_complete(self._runner.setup())
-            site = web.TCPSite(self._runner, host, port)
-            self._loop.run_until_complete(site.start())
-            sock = site._server.sockets[0].getsockname()
-            self.url = f"http://{host}:{sock[1]}/"
+            runner, self.url = _start(self.console, self._loop, host, port)
         except Exception as exc:  # handed to the starting thread
             self.error = exc
             self._ready.set()
             return
         self._ready.set()
-        self._loop.run_forever()
-        self._loop.run_until_complete(self._runner.cleanup())
+        try:
+            self.console.run(self._loop)
+        finally:
+            _finish(self.console, self._loop, runner)
 
     def stop(self):
-        self._loop.call_soon_threadsafe(self._loop.stop)
+        self.console.stopping = True
         self._thread.join(30.0)

@@ -1,7 +1,9 @@
-"""What the console shows: a live drive (a grouser.Simulation stepped at the wall clock's pace with
-the operator's inputs) or the replay of a saved Result. Both offer the same small interface to
-the server (console/server.py): ``scene()``, ``frame()``, ``state()``, ``command(msg)`` and
-``advance(wall_dt)``, called from the server's one asyncio loop, so nothing here needs a lock.
+"""What the console shows: a live drive (a grouser.Simulation paced frame by frame by
+sim/realtime.py run_realtime, the pacer ``grouser realtime`` uses, with the operator's inputs) or
+the replay of a saved Result. Both offer the same small interface to the server
+(console/server.py): ``scene()``, ``frame()``, ``state()``, ``command(msg)``, ``ruts()``; a drive
+also ``refresh()``, ``push_inputs()`` and ``apply_pending()``. Everything is called from the one
+thread that paces the run and serves the page, so nothing here needs a lock.
 
 The operator's controls become the stepping API's own inputs (sim/simulation.py INPUTS): throttle
 u and steering s in [-1, 1] give the sprocket speeds
@@ -21,11 +23,10 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import SpecError
-from .scene import FrameEncoder, scene
+from .scene import FrameEncoder, RutTracker, rut_lattice, scene
 
 PAD = 10.0            # m of ground drawn beyond the region the run covers
 AHEAD = 40.0          # m of ground drawn ahead of a live run's start
-MAX_CATCH_UP = 0.1    # s of simulated time one tick may run to catch up after a stall
 HUD_CHANNELS = ("chassis.speed", "chassis.pitch", "chassis.roll", "left.slip", "right.slip")
 
 #: Training scenes the scene picker lists (library/scenarios), in RobSim's order of difficulty.
@@ -46,12 +47,20 @@ def _region_of(x, y, pad=PAD):
             float(np.nanmax(y) + pad))
 
 
-def _hud(values: dict, extra: dict) -> dict:
-    out = {k: round(float(values[k]), 4) for k in HUD_CHANNELS if k in values and math.isfinite(values[k])}
+def tension_channels(names) -> dict:
+    """Per side, the chain's bushing force channels (the HUD shows the largest)."""
+    out = {}
     for side in ("left", "right"):
-        tension = [values[k] for k in values if k.startswith(f"{side}.shoe") and k.endswith("bushing.force")]
-        if tension:
-            out[f"{side}.tension"] = round(float(max(tension)), 1)
+        keys = [k for k in names if k.startswith(f"{side}.shoe") and k.endswith("bushing.force")]
+        if keys:
+            out[side] = keys
+    return out
+
+
+def _hud(values: dict, extra: dict, tension: dict) -> dict:
+    out = {k: round(float(values[k]), 4) for k in HUD_CHANNELS if k in values and math.isfinite(values[k])}
+    for side, keys in tension.items():
+        out[f"{side}.tension"] = round(float(max(values[k] for k in keys)), 1)
     out.update(extra)
     return out
 
@@ -64,15 +73,17 @@ def _state(t: float, values: dict) -> dict:
 
 
 class LiveSource:
-    """A scenario driven from the page. ``advance`` steps the simulation by the wall time elapsed
-    (whole engine steps), so simulated time keeps the wall clock's pace."""
+    """A scenario driven from the page; the server's pacer (sim/realtime.py) steps ``sim``."""
 
     mode = "drive"
 
     def __init__(self, scenario, record_dir: Path | None = None):
         self.record_dir = Path(record_dir) if record_dir else None
-        self.overruns = 0
         self.saved = None        # the last Result written (save)
+        #: the pacer's counts over the whole session (server.py adds each run_realtime's)
+        self.pacer = {"frames": 0, "overruns": 0, "lateness_p99": 0.0, "lateness_max": 0.0, "runs": 0}
+        self.live_overruns = 0   # the running segment's overruns, for the HUD
+        self.paused = False
         self.load(scenario)
 
     def load(self, scenario):
@@ -90,36 +101,60 @@ class LiveSource:
         self.terrain = self.sim._b.terrain
         x0, y0 = float(r0["chassis.pos.x"][0]), float(r0["chassis.pos.y"][0])
         self.region = (x0 - PAD, x0 + AHEAD, y0 - PAD - 5.0, y0 + PAD + 5.0)
-        self.soil = r0.soil
+        self.ruts_seen = None
+        if r0.soil:
+            self.ruts_seen = RutTracker(rut_lattice(self.sim._b.model.soil_grid, self.region))
         self.w_max = _top_speed(sc, self.sim)
         self.inputs = {"throttle": 0.0, "steer": 0.0, "brake": False}
-        self.paused = False
+        self.dirty = True
+        self.pending = None
         self.names = self.sim.outputs
+        self.tension = tension_channels(self.names)
         self._yaw = None
         self.values = self.sim.step(0)
-        self.backlog = 0.0
-        self.rtf_wall = 0.0
-        self.rtf_sim = 0.0
 
     # -- the server's calls --------------------------------------------------------------------
 
     def scene(self) -> dict:
-        msg = scene(self.bodies, self.terrain, self.region, self.soil, self.name)
+        msg = scene(self.bodies, self.terrain, self.region,
+                    self.ruts_seen.lattice if self.ruts_seen else None, self.name)
         msg.update(mode=self.mode, scenes=training_scenes(), scenario=self.name)
         return msg
 
+    def refresh(self) -> None:
+        """The channels and poses at the current time (Simulation.peek: one step on a copy)."""
+        self.values = dict(zip(self.names, self.sim.peek().tolist()))
+        self._unwrap_yaw()
+
     def frame(self) -> dict:
-        row = self.sim._pose_row[0]       # the poses of the last peek (advance's, or step(0)'s)
-        poses = {n: row[i] for i, n in enumerate(self.pose_names)}
-        rtf = self.rtf_wall / self.rtf_sim if self.rtf_sim > 0 else float("nan")
-        return self.encoder.frame(self.sim.time, poses, _hud(self.values, {
-            "rtf": round(rtf, 3) if math.isfinite(rtf) else None, "overruns": self.overruns,
-            "paused": self.paused, "throttle": self.inputs["throttle"], "steer": self.inputs["steer"],
-            "brake": self.inputs["brake"]}))
+        """The frame of the last ``refresh``."""
+        sim = self.sim
+        rtf = sim._run_wall / sim.time if sim.time > 0 else float("nan")
+        return self.encoder.frame(sim.time, sim._pose_row[0], _hud(self.values, {
+            "rtf": round(rtf, 3) if math.isfinite(rtf) else None,
+            "overruns": self.pacer["overruns"] + self.live_overruns, "paused": self.paused,
+            "throttle": self.inputs["throttle"], "steer": self.inputs["steer"], "brake": self.inputs["brake"]},
+            self.tension))
+
+    def ruts(self, everything: bool = False) -> dict | None:
+        """The soil cells whose rut depth changed since the last call (``everything``: all the
+        page should hold, for a page that has just connected); None when nothing changed."""
+        if self.ruts_seen is None:
+            return None
+        if everything:
+            return self.ruts_seen.snapshot()
+        from ..model.soil import SOILCELL_ZS, SOILWIN_I0, SOILWIN_J0
+        from ..soil.grid import SoilGrid
+
+        ws = self.sim._b.workspace
+        g = SoilGrid(self.sim._b.model.soil_grid, ws.soil_window, ws.soil_cells)
+        return self.ruts_seen.changes(g._field(SOILCELL_ZS), int(ws.soil_window[SOILWIN_I0]),
+                                      int(ws.soil_window[SOILWIN_J0]))
 
     def state(self) -> dict:
         out = _state(self.sim.time, self.values)
-        out.update(paused=self.paused, overruns=self.overruns, scenario=self.name)
+        out.update(paused=self.paused, overruns=self.pacer["overruns"] + self.live_overruns,
+                   pacer=dict(self.pacer), scenario=self.name)
         return out
 
     def sprocket_inputs(self) -> dict:
@@ -130,29 +165,21 @@ class LiveSource:
         w = self.w_max
         return {"left.sprocket.speed": w * (u - s), "right.sprocket.speed": w * (u + s)}
 
-    def advance(self, wall_dt: float) -> None:
-        """Step by the wall time since the last tick. An overrun is a tick whose steps took longer
-        to compute than the simulated time they cover (the run fell behind the clock); a backlog
-        beyond MAX_CATCH_UP (the process was stalled) is dropped, not made up."""
-        if self.paused:
-            return
-        self.backlog += wall_dt
-        if self.backlog > MAX_CATCH_UP:
-            self.overruns += 1
-            self.backlog = MAX_CATCH_UP
-        n = int(self.backlog / self.sim.dt)
-        if n <= 0:
-            return
-        self.backlog -= n * self.sim.dt
-        t0 = _time.perf_counter()
-        self.sim.advance(n, **_planar(self.sim, self.sprocket_inputs()))
-        self.values = dict(zip(self.names, self.sim.peek().tolist()))
-        self._unwrap_yaw()
-        spent = _time.perf_counter() - t0
-        if spent > n * self.sim.dt:
-            self.overruns += 1
-        self.rtf_wall += spent
-        self.rtf_sim += n * self.sim.dt
+    def push_inputs(self) -> None:
+        """The page's controls into the simulation's live inputs (held until they change)."""
+        self.sim.set_inputs(_planar(self.sim, self.sprocket_inputs()))
+        self.dirty = False
+
+    def add_pacer(self, stats: dict) -> None:
+        """One run_realtime's stats into the session's."""
+        p = self.pacer
+        p["frames"] += stats["frames"]
+        p["overruns"] += stats["overruns"]
+        p["runs"] += 1
+        if stats["frames"]:
+            p["lateness_p99"] = max(p["lateness_p99"], stats["lateness_p99"])
+            p["lateness_max"] = max(p["lateness_max"], stats["lateness_max"])
+        self.live_overruns = 0
 
     def _unwrap_yaw(self):
         """chassis.yaw continuous across +-pi, as a Result has it (sim/run.py unwraps it)."""
@@ -165,6 +192,8 @@ class LiveSource:
         self.values["chassis.yaw"] = y
 
     def command(self, msg: dict):
+        """A message from the page. Inputs and pause act at once; a reset or a scene change
+        waits in ``pending`` for the server to end the paced run (apply_pending)."""
         kind = msg.get("type")
         if kind == "input":
             for k in ("throttle", "steer"):
@@ -172,25 +201,38 @@ class LiveSource:
                     self.inputs[k] = max(-1.0, min(1.0, float(msg[k])))
             if "brake" in msg:
                 self.inputs["brake"] = bool(msg["brake"])
+            self.dirty = True
         elif kind == "pause":
             self.paused = True
         elif kind == "resume":
             self.paused = False
         elif kind == "reset":
-            self.sim.restore_state(self.start)
-            self._yaw = None
-            self.values = self.sim.step(0)
-            self.inputs.update(throttle=0.0, steer=0.0, brake=False)
+            self.pending = ("reset", None)
         elif kind == "scene":
             from ..spec.io import library_names
 
             name = str(msg.get("name"))
             if name not in library_names("scenarios"):
                 raise SpecError("scene", name, ", ".join(training_scenes()))
-            self.save()
-            self.load(name)
-            return "scene"
+            self.pending = ("scene", name)
         return None
+
+    def apply_pending(self):
+        """Do the reset or scene change the page asked for (between paced runs: a scene change
+        builds a Simulation). Returns "scene" when the scene changed."""
+        what, self.pending = self.pending, None
+        if what is None:
+            return None
+        if what[0] == "reset":
+            self.sim.restore_state(self.start)
+            self._yaw = None
+            self.values = self.sim.step(0)
+            self.inputs.update(throttle=0.0, steer=0.0, brake=False)
+            self.dirty = True
+            return None
+        self.save()
+        self.load(what[1])
+        return "scene"
 
     def save(self) -> Path | None:
         """Write what was driven (inputs included: the sprocket speed channels) like grouser run."""
@@ -235,6 +277,18 @@ class ReplaySource:
         self.paused = False
         self.encoder = FrameEncoder(result.bodies, list(result.poses))
         self._terrain = None
+        self.tension = tension_channels(result.data)
+        self._ruts = None
+        soil = result.soil
+        if soil:
+            # The saved map's cell centres give its lattice; the whole map is one ruts message.
+            x, y = np.asarray(soil["x"], float), np.asarray(soil["y"], float)
+            dx = float(x[1] - x[0]) if len(x) > 1 else 1.0
+            dy = float(y[1] - y[0]) if len(y) > 1 else 1.0
+            lattice = {"i0": 0, "j0": 0, "nx": len(x), "ny": len(y), "dx": dx, "dy": dy,
+                       "x0": float(x[0] - dx / 2), "y0": float(y[0] - dy / 2)}
+            self._ruts = RutTracker(lattice)
+            self._ruts.changes(np.asarray(soil["z_s"], float), 0, 0)
 
     def _ground(self):
         """The run's ground model, rebuilt from its scenario; a result whose scenario no longer
@@ -257,7 +311,8 @@ class ReplaySource:
 
     def scene(self) -> dict:
         r = self.result
-        msg = scene(r.bodies, self._ground(), _region_of(r["chassis.pos.x"], r["chassis.pos.y"]), r.soil, self.name)
+        msg = scene(r.bodies, self._ground(), _region_of(r["chassis.pos.x"], r["chassis.pos.y"]),
+                    self._ruts.lattice if self._ruts else None, self.name)
         msg.update(mode=self.mode, scenes=[], scenario=self.name, duration=float(r.time[-1]))
         return msg
 
@@ -267,9 +322,10 @@ class ReplaySource:
 
     def frame(self) -> dict:
         i = self._index()
-        poses = {n: p[i] for n, p in self.result.poses.items()}
+        poses = np.array([p[i] for p in self.result.poses.values()])
         return self.encoder.frame(self.result.time[i], poses, _hud(self.values(), {
-            "paused": self.paused, "speed": self.speed, "duration": float(self.result.time[-1])}))
+            "paused": self.paused, "speed": self.speed, "duration": float(self.result.time[-1])},
+            self.tension))
 
     def state(self) -> dict:
         out = _state(self.result.time[self._index()], self.values())
@@ -296,6 +352,10 @@ class ReplaySource:
         elif kind == "seek":
             self.time = max(float(self.result.time[0]), min(float(self.result.time[-1]), float(msg.get("time", 0.0))))
         return None
+
+    def ruts(self, everything: bool = False) -> dict | None:
+        """The saved rut map, all of it, to a page that has just connected."""
+        return self._ruts.snapshot() if (everything and self._ruts) else None
 
     def save(self):
         return None

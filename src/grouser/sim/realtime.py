@@ -36,11 +36,14 @@ STATUS_EVERY = 0.5   # s of wall time between status reports
 
 
 def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=None, status=None,
-                 spin: float = SPIN) -> dict:
+                 spin: float = SPIN, slack=None) -> dict:
     """Run ``sim`` (a grouser.Simulation) paced to the wall clock for ``duration`` simulated
     seconds (default: the scenario's), ``period`` seconds a frame. ``link`` (hil/udp.UdpLink)
     exchanges packets each frame; ``status(stats)`` is called about every STATUS_EVERY s, in
-    a frame's slack. Ctrl-C (KeyboardInterrupt) ends the loop cleanly: the stats say
+    a frame's slack. ``slack(k, deadline, overruns)`` (the console, console/server.py) is called
+    every frame after its steps, to do its own work before ``deadline - spin``; that work counts
+    in the frame's compute time and overruns, and a true return ends the loop (the stats say
+    ``stopped``). Ctrl-C (KeyboardInterrupt) ends the loop cleanly: the stats say
     ``interrupted``. Returns the stats (module docstring; times in s)."""
     if not (isinstance(period, (int, float)) and math.isfinite(period) and period > 0):
         raise SpecError("--period", period, "a frame period > 0 s, e.g. '1 ms'")
@@ -59,7 +62,7 @@ def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=
     sleep = _time.sleep
     overruns = 0
     frames = 0
-    interrupted = False
+    interrupted = stopped = False
     gc_was = gc.isenabled()
     gc.disable()
     t0 = clock()
@@ -76,6 +79,9 @@ def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=
             n = steps0 + target - sim._steps
             if n > 0:
                 sim.advance(n)
+            if slack is not None and slack(k, deadline, overruns):
+                stopped = True
+                break
             done = clock()
             compute[k] = done - start
             if done > deadline:
@@ -103,6 +109,7 @@ def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=
             gc.enable()
     stats = _stats(sim, period, frames, overruns, lateness, compute, t0, clock(), steps0, dt, link)
     stats["interrupted"] = interrupted
+    stats["stopped"] = stopped
     return stats
 
 

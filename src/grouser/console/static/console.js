@@ -28,7 +28,8 @@ const world = new THREE.Group();   // everything the scene message builds
 scene3.add(world);
 
 const state = { scene: null, frame: null, hull: null, wheels: [], belts: [], shoes: null,
-                fps: 0, frames: 0, bytes: 0, messages: 0, errors: 0 };
+                fps: 0, frames: 0, bytes: 0, messages: 0, errors: 0, ruts: 0, rutMessages: 0,
+                rutBytes: 0, frameMessages: 0, frameBytes: 0 };
 window.__console = state;          // read by the browser tests
 
 // -- scene ------------------------------------------------------------------------------------
@@ -57,23 +58,62 @@ function meshOf(m, material) {
   return new THREE.Mesh(flat, material);
 }
 
+// Soil ruts: one texel per soil cell of the scene's lattice, the rut depth in mm (RUT_FULL mm
+// and deeper: the darkest shade), multiplied into the ground's colour where its world x-y falls.
+const RUT_FULL = 100, RUT_COUNTED = 5;
+function rutTexture(L) {
+  const t = new THREE.DataTexture(new Uint8Array(L.nx * L.ny), L.nx, L.ny, THREE.RedFormat, THREE.UnsignedByteType);
+  t.magFilter = t.minFilter = THREE.LinearFilter;
+  t.needsUpdate = true;
+  t.userData.mm = new Int32Array(L.nx * L.ny);
+  return t;
+}
+
+function groundMaterial(s) {
+  const mat = new THREE.MeshLambertMaterial({ map: checker(), side: THREE.DoubleSide });
+  if (!s.ruts) return mat;
+  const L = s.ruts, tex = rutTexture(L);
+  state.rutTexture = tex;
+  mat.onBeforeCompile = (sh) => {
+    sh.uniforms.rutMap = { value: tex };
+    sh.uniforms.rutOrigin = { value: new THREE.Vector2(L.x0, L.y0) };
+    sh.uniforms.rutSize = { value: new THREE.Vector2(L.nx * L.dx, L.ny * L.dy) };
+    sh.vertexShader = sh.vertexShader.replace("#include <common>", "#include <common>\nvarying vec2 vGround;")
+      .replace("#include <begin_vertex>", "#include <begin_vertex>\nvGround = (modelMatrix * vec4(position, 1.0)).xy;");
+    sh.fragmentShader = sh.fragmentShader
+      .replace("#include <common>", "#include <common>\nvarying vec2 vGround;\nuniform sampler2D rutMap;\nuniform vec2 rutOrigin, rutSize;")
+      .replace("#include <map_fragment>", `#include <map_fragment>
+        vec2 rutUv = (vGround - rutOrigin) / rutSize;
+        if (all(greaterThanEqual(rutUv, vec2(0.0))) && all(lessThanEqual(rutUv, vec2(1.0)))) {
+          float rut = texture2D(rutMap, rutUv).r;
+          diffuseColor.rgb = mix(diffuseColor.rgb, vec3(0.22, 0.17, 0.11), 0.75 * rut);
+        }`);
+  };
+  return mat;
+}
+
+function applyRuts(m) {
+  const tex = state.rutTexture;
+  if (!tex) return;
+  const L = state.scene.ruts, data = tex.image.data, mm = tex.userData.mm;
+  for (let k = 0; k < m.i.length; k++) {
+    const i = m.i[k], j = m.j[k];
+    if (i < 0 || j < 0 || i >= L.nx || j >= L.ny) continue;
+    const at = j * L.nx + i;
+    state.ruts += (m.mm[k] >= RUT_COUNTED) - (mm[at] >= RUT_COUNTED);
+    mm[at] = m.mm[k];
+    data[at] = Math.max(0, Math.min(255, Math.round((255 * m.mm[k]) / RUT_FULL)));
+  }
+  tex.needsUpdate = true;
+  state.rutMessages++;
+}
+
 function buildScene(s) {
   world.clear();
   state.scene = s;
-  world.add(meshOf(s.terrain, new THREE.MeshLambertMaterial({ map: checker(), side: THREE.DoubleSide })));
-  if (s.soil) {
-    const soil = meshOf(s.soil, new THREE.MeshLambertMaterial({ vertexColors: true }));
-    const d = s.soil.depth, max = Math.max(1e-3, ...d);
-    const col = new Float32Array(soil.geometry.attributes.position.count * 3);
-    const idx = s.soil.faces;             // non-indexed: colour by the source vertex
-    for (let i = 0; i < idx.length; i++) {
-      const k = Math.min(1, d[idx[i]] / max);
-      col.set([0.62 - 0.35 * k, 0.52 - 0.3 * k, 0.36 - 0.2 * k], 3 * i);
-    }
-    soil.geometry.setAttribute("color", new THREE.BufferAttribute(col, 3));
-    soil.position.z = 0.002;
-    world.add(soil);
-  }
+  state.rutTexture = null;
+  state.ruts = 0;
+  world.add(meshOf(s.terrain, groundMaterial(s)));
   const [x0, x1, y0, y1, z0, z1] = s.hull.box;
   const hull = new THREE.Group();
   // The box spans the wheel centres across; drawn between the tracks so the wheels show.
@@ -122,6 +162,47 @@ function ribbon(n) {
   return m;
 }
 
+// The massless belt's outline per side: the convex hull (Andrew's monotone chain) of the side's
+// wheel circles in the hull's x-z plane, at the side's mean y (the GIF's rule, analysis/animate.py).
+const CIRCLE = 20, inv = new THREE.Quaternion(), pw = new THREE.Vector3();
+function belts(f) {
+  inv.copy(qHull).invert();
+  const h = f.hull, out = [];
+  for (const side of ["left", "right"]) {
+    const pts = [];
+    let ySum = 0, n = 0;
+    state.scene.wheels.forEach((w, k) => {
+      if (w.side !== side) return;
+      pw.set(f.wheels[3 * k] - h[0], f.wheels[3 * k + 1] - h[1], f.wheels[3 * k + 2] - h[2]).applyQuaternion(inv);
+      ySum += pw.y; n++;
+      for (let c = 0; c < CIRCLE; c++) {
+        const a = (2 * Math.PI * c) / CIRCLE;
+        pts.push([pw.x + w.radius * Math.cos(a), pw.z + w.radius * Math.sin(a)]);
+      }
+    });
+    if (!n) continue;
+    pts.sort((a, b) => a[0] - b[0] || a[1] - b[1]);
+    const cross = (o, a, b) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    const half = (seq) => {
+      const r = [];
+      for (const p of seq) {
+        while (r.length >= 2 && cross(r[r.length - 2], r[r.length - 1], p) <= 0) r.pop();
+        r.push(p);
+      }
+      r.pop();
+      return r;
+    };
+    const ring = half(pts).concat(half(pts.slice().reverse()));
+    const y = ySum / n, flat = [];
+    for (const [x, z] of ring) {
+      pw.set(x, y, z).applyQuaternion(qHull);
+      flat.push(pw.x + h[0], pw.y + h[1], pw.z + h[2]);
+    }
+    out.push(flat);
+  }
+  return out;
+}
+
 function applyFrame(f) {
   state.frame = f;
   const h = f.hull;
@@ -133,7 +214,7 @@ function applyFrame(f) {
     state.wheels[k].quaternion.copy(qHull);
   }
   const lateral = new THREE.Vector3(0, 1, 0).applyQuaternion(qHull);
-  (f.belts || []).forEach((pts, s) => {
+  if (!f.shoes) belts(f).forEach((pts, s) => {
     const n = pts.length / 3;
     if (!state.belts[s] || state.belts[s].userData.n !== n) {
       if (state.belts[s]) world.remove(state.belts[s]);
@@ -208,8 +289,10 @@ function placeCameras() {
   cams.chase.position.lerp(back, cams.chase.userData.placed ? 0.2 : 1.0);
   cams.chase.userData.placed = true;
   cams.chase.lookAt(centre);
-  // Orbit: the operator turns it; it follows the hull.
-  if (lastCentre.lengthSq() > 0) {
+  // Orbit: the operator turns it; it follows the hull (unless set still by __look).
+  if (state.frozen) {
+    // stays where __look put it
+  } else if (lastCentre.lengthSq() > 0) {
     const d = centre.clone().sub(lastCentre);
     cams.orbit.position.add(d);
     orbit.target.add(d);
@@ -223,6 +306,7 @@ function placeCameras() {
 
 function setCamera(name) {
   camera = name;
+  state.frozen = false;
   orbit.enabled = name === "orbit";
   for (const b of document.querySelectorAll("[data-cam]")) b.classList.toggle("on", b.dataset.cam === name);
   $("pipframe").style.display = name === "onboard" ? "none" : "block";
@@ -267,7 +351,11 @@ function connect() {
     state.messages++;
     const m = JSON.parse(ev.data);
     if (m.type === "scene") buildScene(m);
-    else if (m.type === "frame" && state.scene) applyFrame(m);
+    else if (m.type === "frame" && state.scene) {
+      state.frameMessages++; state.frameBytes += ev.data.length;
+      applyFrame(m);
+    }
+    else if (m.type === "ruts" && state.scene) { state.rutBytes += ev.data.length; applyRuts(m); }
     else if (m.type === "error") { $("msg").textContent = m.message; $("msg").style.display = "block";
                                    setTimeout(() => ($("msg").style.display = "none"), 4000); }
   };
@@ -323,6 +411,14 @@ $("scene").addEventListener("change", (e) => send({ type: "scene", name: e.targe
 $("timeline").addEventListener("input", (e) => send({ type: "seek", time: Number(e.target.value) }));
 $("speed").addEventListener("change", (e) => send({ type: "speed", value: Number(e.target.value) }));
 window.__setCamera = setCamera;
+// Tests and screenshots: the orbit camera at a world position, looking at a point.
+window.__look = (pos, target) => {
+  setCamera("orbit");
+  state.frozen = true;
+  cams.orbit.position.set(...pos);
+  orbit.target.set(...target);
+  orbit.update();
+};
 
 setCamera("chase");
 connect();
