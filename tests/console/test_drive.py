@@ -75,6 +75,23 @@ def test_left_turn_turns_left(drive):
     assert math.hypot(s1["chassis.pos.x"] - s0["chassis.pos.x"], s1["chassis.pos.y"] - s0["chassis.pos.y"]) < 0.1
 
 
+def test_the_drive_is_paced_by_run_realtime(drive):
+    _, url, page = drive
+    runs = state(url)["pacer"]["runs"]
+    page.keyboard.press("KeyP")          # pause: the paced run ends and reports its stats
+    assert wait_for(lambda: state(url)["pacer"]["runs"] > runs, timeout=30.0)
+    s = state(url)
+    p = s["pacer"]
+    # Every simulated millisecond was a 1 ms frame of sim/realtime.py (the robot steps 1 ms): the
+    # frames released cover the simulated time but for the one the pause stopped.
+    assert abs(p["frames"] * 1e-3 - s["time"]) <= 1e-3 + 1e-9, (p, s["time"])
+    # The HUD's overruns are the pacer's (the page shows what /api/state says).
+    assert s["overruns"] == p["overruns"]
+    page.wait_for_function("__console.frame.hud.paused", timeout=30_000)
+    page.keyboard.press("KeyP")
+    assert wait_for(lambda: not state(url)["paused"], timeout=30.0)
+
+
 def test_onboard_camera_changes_the_picture(drive):
     _, _, page = drive
     page.click("#cam-chase")

@@ -39,7 +39,8 @@ def _r(a, nd=4):
 
 def terrain_mesh(t, region) -> dict:
     """Triangles of the ground model ``t`` over ``region`` (x0, x1, y0, y1): {"vertices": flat
-    [x, y, z, ...], "faces": flat [i, j, k, ...]}, counter-clockwise seen from above."""
+    [x, y, z, ...], "faces": flat [i, j, k, ...]}, counter-clockwise seen from above; a mesh's
+    also "ground", the number of its faces before the walls (mesh_with_walls)."""
     x0, x1, y0, y1 = region
     if t.kind == PLANE:
         xs, ys = np.array([x0, x1]), np.array([y0, y1])
@@ -58,7 +59,8 @@ def terrain_mesh(t, region) -> dict:
         return _grid_mesh(t.grid_x0 + ix * t.grid_dx, t.grid_y0 + iy * t.grid_dy, g[np.ix_(iy, ix)])
     if t.kind == MESH:
         vert, face = mesh_with_walls(np.asarray(t.mesh_vert), np.asarray(t.mesh_face))
-        return {"vertices": _r(vert), "faces": face.ravel().tolist()}
+        # "ground": how many of the faces are the mesh's own; the rest are the walls.
+        return {"vertices": _r(vert), "faces": face.ravel().tolist(), "ground": len(np.asarray(t.mesh_face))}
     raise ValueError(f"unknown terrain kind {t.kind}")
 
 
@@ -95,7 +97,11 @@ def mesh_with_walls(vert: np.ndarray, face: np.ndarray, tol: float = 1e-6) -> tu
     a, b = open_edges[:, 0], open_edges[:, 1]
     feet = np.column_stack([vert[:, :2], np.full(n, base)])       # each vertex dropped to the base
     walls = np.concatenate([np.stack([a, b, b + n], 1), np.stack([a, b + n, a + n], 1)])
-    return np.concatenate([vert, feet]), np.concatenate([face, walls])
+    out = np.concatenate([vert, feet])
+    # A corner already at the base makes one of its edge's two triangles a sliver of no area.
+    w = out[walls]
+    walls = walls[np.linalg.norm(np.cross(w[:, 1] - w[:, 0], w[:, 2] - w[:, 0]), axis=1) > tol * tol]
+    return out, np.concatenate([face, walls])
 
 
 def rut_lattice(soil_grid, region) -> dict:

@@ -45,12 +45,15 @@ function checker() {
   return t;
 }
 
-function meshOf(m, material) {
+function meshOf(m, material, walls = false) {
   const g = new THREE.BufferGeometry();
   const v = new Float32Array(m.vertices);
   g.setAttribute("position", new THREE.BufferAttribute(v, 3));
-  const uv = new Float32Array((v.length / 3) * 2);   // 1 m checker squares in x-y
-  for (let i = 0, j = 0; i < v.length; i += 3, j += 2) { uv[j] = v[i]; uv[j + 1] = v[i + 1]; }
+  // 1 m checker squares in x-y on the ground; on walls along them and up.
+  const uv = new Float32Array((v.length / 3) * 2);
+  for (let i = 0, j = 0; i < v.length; i += 3, j += 2) {
+    uv[j] = walls ? v[i] + v[i + 1] : v[i]; uv[j + 1] = walls ? v[i + 2] : v[i + 1];
+  }
   g.setAttribute("uv", new THREE.BufferAttribute(uv, 2));
   g.setIndex(m.faces);
   const flat = g.toNonIndexed();
@@ -60,7 +63,7 @@ function meshOf(m, material) {
 
 // Soil ruts: one texel per soil cell of the scene's lattice, the rut depth in mm (RUT_FULL mm
 // and deeper: the darkest shade), multiplied into the ground's colour where its world x-y falls.
-const RUT_FULL = 100, RUT_COUNTED = 5;
+const RUT_FULL = 60, RUT_COUNTED = 5, rutStrength = { value: 0.75 };
 function rutTexture(L) {
   const t = new THREE.DataTexture(new Uint8Array(L.nx * L.ny), L.nx, L.ny, THREE.RedFormat, THREE.UnsignedByteType);
   t.magFilter = t.minFilter = THREE.LinearFilter;
@@ -76,17 +79,18 @@ function groundMaterial(s) {
   state.rutTexture = tex;
   mat.onBeforeCompile = (sh) => {
     sh.uniforms.rutMap = { value: tex };
+    sh.uniforms.rutStrength = rutStrength;
     sh.uniforms.rutOrigin = { value: new THREE.Vector2(L.x0, L.y0) };
     sh.uniforms.rutSize = { value: new THREE.Vector2(L.nx * L.dx, L.ny * L.dy) };
     sh.vertexShader = sh.vertexShader.replace("#include <common>", "#include <common>\nvarying vec2 vGround;")
       .replace("#include <begin_vertex>", "#include <begin_vertex>\nvGround = (modelMatrix * vec4(position, 1.0)).xy;");
     sh.fragmentShader = sh.fragmentShader
-      .replace("#include <common>", "#include <common>\nvarying vec2 vGround;\nuniform sampler2D rutMap;\nuniform vec2 rutOrigin, rutSize;")
+      .replace("#include <common>", "#include <common>\nvarying vec2 vGround;\nuniform sampler2D rutMap;\nuniform vec2 rutOrigin, rutSize;\nuniform float rutStrength;")
       .replace("#include <map_fragment>", `#include <map_fragment>
         vec2 rutUv = (vGround - rutOrigin) / rutSize;
         if (all(greaterThanEqual(rutUv, vec2(0.0))) && all(lessThanEqual(rutUv, vec2(1.0)))) {
           float rut = texture2D(rutMap, rutUv).r;
-          diffuseColor.rgb = mix(diffuseColor.rgb, vec3(0.22, 0.17, 0.11), 0.75 * rut);
+          diffuseColor.rgb = mix(diffuseColor.rgb, vec3(0.22, 0.17, 0.11), rutStrength * rut);
         }`);
   };
   return mat;
@@ -113,7 +117,15 @@ function buildScene(s) {
   state.scene = s;
   state.rutTexture = null;
   state.ruts = 0;
-  world.add(meshOf(s.terrain, groundMaterial(s)));
+  const T = s.terrain, nGround = T.ground === undefined ? T.faces.length / 3 : T.ground;
+  const ground = groundMaterial(s);
+  world.add(meshOf({ vertices: T.vertices, faces: T.faces.slice(0, 3 * nGround) }, ground));
+  // A mesh's walls (scene.py mesh_with_walls): its risers and curb faces, lit by their normals.
+  state.walls = null;
+  if (3 * nGround < T.faces.length) {
+    state.walls = meshOf({ vertices: T.vertices, faces: T.faces.slice(3 * nGround) }, ground, true);
+    world.add(state.walls);
+  }
   const [x0, x1, y0, y1, z0, z1] = s.hull.box;
   const hull = new THREE.Group();
   // The box spans the wheel centres across; drawn between the tracks so the wheels show.
@@ -411,6 +423,12 @@ $("scene").addEventListener("change", (e) => send({ type: "scene", name: e.targe
 $("timeline").addEventListener("input", (e) => send({ type: "seek", time: Number(e.target.value) }));
 $("speed").addEventListener("change", (e) => send({ type: "speed", value: Number(e.target.value) }));
 window.__setCamera = setCamera;
+// Tests: the rut shading's strength (0 draws the ground as if untouched), a world point's pixel.
+window.__rutShade = (k) => { rutStrength.value = k; };
+window.__project = (p) => {
+  const q = new THREE.Vector3(...p).project(cams[camera]);
+  return [((q.x + 1) / 2) * canvas.clientWidth, ((1 - q.y) / 2) * canvas.clientHeight];
+};
 // Tests and screenshots: the orbit camera at a world position, looking at a point.
 window.__look = (pos, target) => {
   setCamera("orbit");
