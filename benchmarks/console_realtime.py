@@ -7,11 +7,14 @@ tests/console/_browser.py), the forward key held for ``--seconds``. Measured:
   whole session from the server's start: page load and driving);
 - the updates the page received a second (frames; the issue asks for >= 30) and the page's own
   frame rate (requestAnimationFrame renders a second, SwiftShader: no GPU);
-- bytes per frame update and per soil update (ruts, on a soil scenario), as the page counted them.
+- bytes per frame update and per soil update (ruts, on a soil scenario), as the page counted them;
+- the console's slack jobs that ended past their frame's deadline (overruns of its own making)
+  and the frames a due job waited for room.
 
     .venv/bin/python benchmarks/console_realtime.py                      # the M113 massless drive
     .venv/bin/python benchmarks/console_realtime.py --fifo               # the server under SCHED_FIFO
     .venv/bin/python benchmarks/console_realtime.py --scenario m113_soft_soil --seconds 10
+    .venv/bin/python benchmarks/console_realtime.py --fifo --threaded    # the loop in a thread
 
 ``--fifo`` (root or CAP_SYS_NICE) puts the server's process under SCHED_FIFO 80, as the lead
 measured for ``grouser realtime``: on a shared machine the scheduler alone costs overruns.
@@ -32,14 +35,15 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _serve(scenario: str, port: int, fifo: bool) -> None:
+def _serve(scenario: str, port: int, fifo: bool, threaded: bool) -> None:
     """The child: the console's server as grouser drive runs it."""
     if fifo:
         os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(80))
     from grouser.console.server import serve
     from grouser.console.sources import LiveSource
 
-    serve(LiveSource(scenario), port=port, open_browser=False, print_fn=lambda u: print(u, flush=True))
+    serve(LiveSource(scenario), port=port, open_browser=False, print_fn=lambda u: print(u, flush=True),
+          threaded=threaded)
 
 
 def _state(url: str) -> dict:
@@ -57,13 +61,14 @@ COUNTERS = "[performance.now(), __console.frames, __console.frameMessages, __con
            "__console.rutMessages, __console.rutBytes, __console.ruts]"
 
 
-def measure(scenario: str = "m113_flat", seconds: float = 15.0, fifo: bool = False) -> dict:
+def measure(scenario: str = "m113_flat", seconds: float = 15.0, fifo: bool = False, threaded: bool = False) -> dict:
     sys.path.insert(0, str(ROOT))
     from tests.console._browser import Browser
 
     port = _free_port()
     env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
-    child = subprocess.Popen([sys.executable, __file__, "--serve", scenario, str(port)] + (["--fifo"] if fifo else []),
+    flags = (["--fifo"] if fifo else []) + (["--threaded"] if threaded else [])
+    child = subprocess.Popen([sys.executable, __file__, "--serve", scenario, str(port)] + flags,
                              stdout=subprocess.PIPE, text=True, env=env)
     try:
         url = child.stdout.readline().strip()      # after the scenario is built (and compiled)
@@ -91,14 +96,14 @@ def measure(scenario: str = "m113_flat", seconds: float = 15.0, fifo: bool = Fal
         child.wait(30)
     wall = (c1[0] - c0[0]) / 1000.0
     p = st["pacer"]
-    out = {"scenario": scenario, "fifo": fifo, "seconds": round(wall, 2), "sim_time": st["time"],
+    out = {"scenario": scenario, "fifo": fifo, "threaded": threaded, "seconds": round(wall, 2), "sim_time": st["time"],
            "chassis.pos.x": st["chassis.pos.x"], "pacer_frames": p["frames"], "overruns": p["overruns"],
            "lateness_p99_ms": 1e3 * p["lateness_p99"], "lateness_max_ms": 1e3 * p["lateness_max"],
            "updates_per_s": (c1[2] - c0[2]) / wall, "page_fps": (c1[1] - c0[1]) / wall,
            "bytes_per_update": (c1[3] - c0[3]) / max(1, c1[2] - c0[2]),
            "rut_updates_per_s": (c1[4] - c0[4]) / wall,
            "bytes_per_rut_update": (c1[5] - c0[5]) / max(1, c1[4] - c0[4]) if c1[4] > c0[4] else None,
-           "rut_cells": c1[6], "page_errors": errors, "load_average": [round(load0, 2), round(os.getloadavg()[0], 2)]}
+           "rut_cells": c1[6], "slack_jobs_late": st["slack"]["late"], "slack_jobs_deferred": st["slack"]["skipped"], "page_errors": errors, "load_average": [round(load0, 2), round(os.getloadavg()[0], 2)]}
     return out
 
 
@@ -108,11 +113,13 @@ def main() -> None:
     ap.add_argument("--scenario", default="m113_flat")
     ap.add_argument("--seconds", type=float, default=15.0)
     ap.add_argument("--fifo", action="store_true", help="the server under SCHED_FIFO 80 (root)")
+    ap.add_argument("--threaded", action="store_true",
+                    help="the server's asyncio loop in a thread beside the pacer, not in its frames' slack")
     a = ap.parse_args()
     if a.serve:
-        _serve(a.serve[0], int(a.serve[1]), a.fifo)
+        _serve(a.serve[0], int(a.serve[1]), a.fifo, a.threaded)
         return
-    print(json.dumps(measure(a.scenario, a.seconds, a.fifo), indent=1))
+    print(json.dumps(measure(a.scenario, a.seconds, a.fifo, a.threaded), indent=1))
 
 
 if __name__ == "__main__":

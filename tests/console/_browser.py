@@ -75,6 +75,15 @@ def frames_drawn(pg, n: int, timeout: float = 120.0):
     pg.wait_for_function(f"__console.frames >= {start + n}", timeout=timeout * 1000)
 
 
+def shot(pg, js: str | None = None, frames: int = 3) -> np.ndarray:
+    """The canvas after running ``js`` in the page (a camera, a feature switched) and letting it
+    draw ``frames`` frames."""
+    if js:
+        pg.evaluate(js)
+    frames_drawn(pg, frames)
+    return pixels(pg)
+
+
 def wait_for(pred, timeout: float = 60.0, every: float = 0.2):
     end = time.monotonic() + timeout
     while time.monotonic() < end:

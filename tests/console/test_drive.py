@@ -14,7 +14,7 @@ import grouser
 from grouser.console.server import Background
 from grouser.console.sources import LiveSource
 
-from ._browser import Browser, frames_drawn, need_browser, pixels, state, wait_for
+from ._browser import Browser, need_browser, pixels, shot, state, wait_for
 
 SCENARIO = {"name": "robot_plane", "description": "robot on level ground (console test)", "vehicle": "robot",
             "track_model": "massless", "terrain": {"type": "plane"}, "duration": 60.0, "step": 0.001,
@@ -94,12 +94,8 @@ def test_the_drive_is_paced_by_run_realtime(drive):
 
 def test_onboard_camera_changes_the_picture(drive):
     _, _, page = drive
-    page.click("#cam-chase")
-    frames_drawn(page, 2)
-    chase = pixels(page)
-    page.click("#cam-onboard")
-    frames_drawn(page, 2)
-    onboard = pixels(page)
+    chase = shot(page, "document.getElementById('cam-chase').click()")
+    onboard = shot(page, "document.getElementById('cam-onboard').click()")
     assert page.evaluate("document.getElementById('cam-onboard').classList.contains('on')")
     # Mean change per pixel and channel, of 255: the views share little but the sky.
     assert np.abs(onboard - chase).mean() > 8.0

@@ -9,7 +9,7 @@ import grouser
 from grouser.console.server import Background
 from grouser.console.sources import LiveSource
 
-from ._browser import Browser, frames_drawn, need_browser, pixels, state, wait_for
+from ._browser import Browser, need_browser, shot, state, wait_for
 
 
 @pytest.fixture(scope="module")
@@ -36,12 +36,8 @@ def test_the_urban_course_shows_its_stair_risers(browser):
         assert page.errors == []
         # From the course's start, looking up the 4 stairs (robot_urban_course.obj: from x = 3.5,
         # rise 0.17 m, run 0.28 m), then the same view with the mesh's walls hidden.
-        page.evaluate("__look([2.4, -1.2, 0.6], [4.2, 0, 0.35])")
-        frames_drawn(page, 3)
-        shown = pixels(page)
-        page.evaluate("__console.walls.visible = false")
-        frames_drawn(page, 3)
-        culled = pixels(page)
+        shown = shot(page, "__look([2.4, -1.2, 0.6], [4.2, 0, 0.35])")
+        culled = shot(page, "__console.walls.visible = false")
         page.evaluate("__console.walls.visible = true")
         for k in range(4):
             centre = page.evaluate(f"__project([{3.5 + 0.28 * k}, 0.0, {0.17 * k + 0.085}])")
@@ -69,12 +65,8 @@ def test_soil_ruts_darken_where_the_tracks_ran(browser):
         assert x - (-2.0) > 1.5, s
         assert wait_for(lambda: page.evaluate("__console.ruts") > before + 100, timeout=30.0), \
             (before, page.evaluate("__console.ruts"))
-        page.evaluate(f"__look([{x - 7}, -4, 6], [{x - 2.5}, 0, 0])")
-        frames_drawn(page, 3)
-        shaded = pixels(page)
-        page.evaluate("__rutShade(0)")
-        frames_drawn(page, 3)
-        plain = pixels(page)
+        shaded = shot(page, f"__look([{x - 7}, -4, 6], [{x - 2.5}, 0, 0])")
+        plain = shot(page, "__rutShade(0)")
         page.evaluate("__rutShade(0.75)")
         wheels = np.array(page.evaluate("__console.frame.wheels")).reshape(-1, 3)
         sides = [w["side"] for w in page.evaluate("__console.scene.wheels")]

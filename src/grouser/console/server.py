@@ -25,6 +25,7 @@ from __future__ import annotations
 import asyncio
 import json
 import math
+import threading
 import time as _time
 from importlib import resources
 
@@ -35,7 +36,7 @@ from ..errors import SpecError
 FRAME_HZ = 40.0        # frames a second to the page (the issue asks for >= 30)
 RUT_HZ = 5.0           # soil updates a second: ruts deepen over seconds, not frames
 PERIOD = 1e-3          # s, the pacer's frame
-FIFO_PRIORITY = 80     # SCHED_FIFO priority where asked (the lead's measure for grouser realtime)
+MARGIN = 2.0           # a slack job runs where twice its last cost fits: its cost varies
 SEGMENT = 60.0         # s of simulated time one run_realtime covers (its stats' arrays)
 
 
@@ -67,8 +68,11 @@ def _clean(obj):
 class Console:
     """The server around one source (sources.LiveSource or ReplaySource)."""
 
-    def __init__(self, source):
+    def __init__(self, source, threaded: bool = False):
         self.source = source
+        #: the asyncio loop in a thread of its own beside the pacer (measured against the
+        #: default, the loop turned in the frames' slack: benchmarks/console_realtime.py)
+        self.threaded = threaded
         self.sockets: set = set()
         self.bytes_sent = 0
         self.frames_sent = 0
@@ -77,8 +81,10 @@ class Console:
         self.stopping = False
         self._scene = None
         self._loop = None
+        self._loop_thread = None
         self.cost = {"frame": 2e-4, "ruts": 3e-4, "loop": 1e-4}   # s, each slack job's last cost
         self.skipped = dict.fromkeys(self.cost, 0)                  # frames a due job waited
+        self.late = dict.fromkeys(self.cost, 0)                     # jobs that ended past the deadline
 
     def scene_text(self) -> str:
         if self._scene is None:
@@ -95,7 +101,7 @@ class Console:
         st.update(bytes_per_frame=(self.bytes_sent / self.frames_sent) if self.frames_sent else None,
                   frames_sent=self.frames_sent, clients=len(self.sockets),
                   bytes_per_ruts=(self.rut_bytes / self.ruts_sent) if self.ruts_sent else None,
-                  ruts_sent=self.ruts_sent)
+                  ruts_sent=self.ruts_sent, slack={"skipped": self.skipped, "late": self.late})
         return web.json_response(_clean(st), dumps=_dumps)
 
     async def scenes(self, request):
@@ -123,6 +129,12 @@ class Console:
 
     def _broadcast(self, text: str) -> None:
         """Queue ``text`` to every open socket (sent in the loop's next turn)."""
+        if self.threaded and threading.current_thread() is not self._loop_thread:
+            self._loop.call_soon_threadsafe(self._queue, text)
+        else:
+            self._queue(text)
+
+    def _queue(self, text: str) -> None:
         for ws in list(self.sockets):
             if not ws.closed:
                 self._loop.create_task(ws.send_str(text))
@@ -147,26 +159,40 @@ class Console:
         """Serve until ``stopping`` (or Ctrl-C): a drive paced by run_realtime, a replay by
         the loop's own clock."""
         self._loop = loop
-        if self.source.mode == "drive":
+        if self.source.mode != "drive":
+            loop.run_until_complete(self._replay())
+        elif not self.threaded:
             self._drive()
         else:
-            loop.run_until_complete(self._replay())
+            self._loop_thread = threading.Thread(target=loop.run_forever, daemon=True)
+            self._loop_thread.start()
+            try:
+                self._drive()
+            finally:
+                loop.call_soon_threadsafe(loop.stop)
+                self._loop_thread.join(30.0)
+
+    def _await(self, coro):
+        """Run ``coro`` on the loop, from the pacer's thread, and wait for it."""
+        if self.threaded:
+            return asyncio.run_coroutine_threadsafe(coro, self._loop).result()
+        return self._loop.run_until_complete(coro)
 
     def _drive(self) -> None:
         from ..sim.realtime import run_realtime
 
-        src, loop = self.source, self._loop
+        src = self.source
         while not self.stopping:
             if src.apply_pending() == "scene":
                 self._scene = None
                 text = self.scene_text()
                 ruts = src.ruts(everything=True)
                 for ws in list(self.sockets):
-                    loop.run_until_complete(ws.send_str(text))
+                    self._await(ws.send_str(text))
                     if ruts:
-                        loop.run_until_complete(ws.send_str(_dumps(ruts)))
+                        self._await(ws.send_str(_dumps(ruts)))
             if src.paused:
-                loop.run_until_complete(self._idle())
+                self._await(self._idle())
                 continue
             sim = src.sim
             # The history buffer grows here, between runs, not by a copy inside a frame.
@@ -195,7 +221,9 @@ class Console:
             now = clock()
             if job != "loop" and now < self._due[job]:
                 continue
-            if deadline - now - SPIN < self.cost[job]:
+            if job == "loop" and self.threaded:
+                continue
+            if deadline - now - SPIN < MARGIN * self.cost[job]:
                 # Waits for a frame with room; a cost once measured high decays, so a stall
                 # (the scheduler took the core mid-job) does not shut the job out for good.
                 self.skipped[job] += 1
@@ -210,7 +238,10 @@ class Console:
             else:
                 self._loop.call_soon(self._loop.stop)
                 self._loop.run_forever()
-            spent = clock() - now
+            end = clock()
+            spent = end - now
+            if end > deadline:
+                self.late[job] += 1
             self.cost[job] = 0.7 * self.cost[job] + 0.3 * spent
             if job != "loop":
                 self._due[job] = max(self._due[job] + every, now)
@@ -269,9 +300,10 @@ def _finish(console, loop, runner):
     loop.run_until_complete(runner.cleanup())
 
 
-def serve(source, host: str = "127.0.0.1", port: int = 8765, open_browser: bool = True, print_fn=print):
+def serve(source, host: str = "127.0.0.1", port: int = 8765, open_browser: bool = True, print_fn=print,
+          threaded: bool = False):
     """Serve the console until interrupted (Ctrl-C); prints the URL (and opens it unless told not to)."""
-    console = Console(source)
+    console = Console(source, threaded)
     loop = asyncio.new_event_loop()
     asyncio.set_event_loop(loop)
     runner, url = _start(console, loop, host, port)
@@ -291,18 +323,13 @@ def serve(source, host: str = "127.0.0.1", port: int = 8765, open_browser: bool 
 
 
 class Background:
-    """The console served from a thread of its own (tests, scripts): ``url``, ``stop()``.
-    ``fifo``: that thread under SCHED_FIFO (Linux, root or CAP_SYS_NICE), so the pacer takes
-    a core from other processes when a frame is due (benchmarks/console_realtime.py)."""
+    """The console served from a thread of its own (tests, scripts): ``url``, ``stop()``."""
 
-    def __init__(self, source, host: str = "127.0.0.1", port: int = 0, fifo: bool = False):
-        import threading
-
+    def __init__(self, source, host: str = "127.0.0.1", port: int = 0):
         self.console = Console(source)
         self.error = None
         self._ready = threading.Event()
         self._loop = asyncio.new_event_loop()
-        self.fifo = fifo
         self._thread = threading.Thread(target=self._run, args=(host, port), daemon=True)
         self._thread.start()
         if not self._ready.wait(60.0):
@@ -312,13 +339,6 @@ class Background:
 
     def _run(self, host, port):
         asyncio.set_event_loop(self._loop)
-        if self.fifo:
-            import os
-
-            try:    # this thread only: pid 0 is the calling thread
-                os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(FIFO_PRIORITY))
-            except (AttributeError, PermissionError, OSError):
-                self.fifo = False
         try:
             runner, self.url = _start(self.console, self._loop, host, port)
         except Exception as exc:  # handed to the starting thread
