@@ -14,7 +14,7 @@ import grouser
 from grouser.console.server import Background
 from grouser.console.sources import LiveSource
 
-from ._browser import Browser, frames_drawn, need_browser, pixels, state, wait_for
+from ._browser import Browser, need_browser, pixels, shot, state, wait_for
 
 SCENARIO = {"name": "robot_plane", "description": "robot on level ground (console test)", "vehicle": "robot",
             "track_model": "massless", "terrain": {"type": "plane"}, "duration": 60.0, "step": 0.001,
@@ -75,14 +75,27 @@ def test_left_turn_turns_left(drive):
     assert math.hypot(s1["chassis.pos.x"] - s0["chassis.pos.x"], s1["chassis.pos.y"] - s0["chassis.pos.y"]) < 0.1
 
 
+def test_the_drive_is_paced_by_run_realtime(drive):
+    _, url, page = drive
+    runs = state(url)["pacer"]["runs"]
+    page.keyboard.press("KeyP")          # pause: the paced run ends and reports its stats
+    assert wait_for(lambda: state(url)["pacer"]["runs"] > runs, timeout=30.0)
+    s = state(url)
+    p = s["pacer"]
+    # Every simulated millisecond was a 1 ms frame of sim/realtime.py (the robot steps 1 ms): the
+    # frames released cover the simulated time but for the one the pause stopped.
+    assert abs(p["frames"] * 1e-3 - s["time"]) <= 1e-3 + 1e-9, (p, s["time"])
+    # The HUD's overruns are the pacer's (the page shows what /api/state says).
+    assert s["overruns"] == p["overruns"]
+    page.wait_for_function("__console.frame.hud.paused", timeout=30_000)
+    page.keyboard.press("KeyP")
+    assert wait_for(lambda: not state(url)["paused"], timeout=30.0)
+
+
 def test_onboard_camera_changes_the_picture(drive):
     _, _, page = drive
-    page.click("#cam-chase")
-    frames_drawn(page, 2)
-    chase = pixels(page)
-    page.click("#cam-onboard")
-    frames_drawn(page, 2)
-    onboard = pixels(page)
+    chase = shot(page, "document.getElementById('cam-chase').click()")
+    onboard = shot(page, "document.getElementById('cam-onboard').click()")
     assert page.evaluate("document.getElementById('cam-onboard').classList.contains('on')")
     # Mean change per pixel and channel, of 255: the views share little but the sky.
     assert np.abs(onboard - chase).mean() > 8.0
