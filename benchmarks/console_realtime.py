@@ -16,8 +16,8 @@ tests/console/_browser.py), the forward key held for ``--seconds``. Measured:
     .venv/bin/python benchmarks/console_realtime.py --scenario m113_soft_soil --seconds 10
     .venv/bin/python benchmarks/console_realtime.py --fifo --threaded    # the loop in a thread
 
-``--fifo`` (root or CAP_SYS_NICE) puts the server's process under SCHED_FIFO 80, as the lead
-measured for ``grouser realtime``: on a shared machine the scheduler alone costs overruns.
+``--fifo`` (root or CAP_SYS_NICE) paces the drive under SCHED_FIFO 80, as ``grouser drive
+--priority 80`` does: on a shared machine the scheduler alone costs overruns.
 Not a test: the numbers depend on the machine and its load (printed with them).
 """
 from __future__ import annotations
@@ -37,13 +37,12 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def _serve(scenario: str, port: int, fifo: bool, threaded: bool) -> None:
     """The child: the console's server as grouser drive runs it."""
-    if fifo:
-        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(80))
     from grouser.console.server import serve
     from grouser.console.sources import LiveSource
 
+    # As `grouser drive --priority 80` runs it: the pacer under SCHED_FIFO 80.
     serve(LiveSource(scenario), port=port, open_browser=False, print_fn=lambda u: print(u, flush=True),
-          threaded=threaded)
+          threaded=threaded, priority=80 if fifo else None)
 
 
 def _state(url: str) -> dict:

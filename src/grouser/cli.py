@@ -633,14 +633,18 @@ def drive(scenario: Annotated[str, typer.Argument(help="scenario YAML file or li
           host: Annotated[str, typer.Option(help="address to serve on (loopback by default)")] = "127.0.0.1",
           port: Annotated[int, typer.Option(min=1, max=65535, help="port to serve on")] = 8765,
           no_open: Annotated[bool, typer.Option("--no-open", help="do not open a browser")] = False,
-          out: Annotated[Path, typer.Option("-o", "--out", help="directory the drive's Result is saved in")] = Path("out/drive")):
+          out: Annotated[Path, typer.Option("-o", "--out", help="directory the drive's Result is saved in")] = Path("out/drive"),
+          priority: Annotated[Optional[int], typer.Option("--priority", help="pace the drive under SCHED_FIFO at this priority (1-99; needs root or CAP_SYS_NICE)")] = None):
     """Drive SCENARIO in real time from a browser: the operator's console (3-D view, cameras, controls)."""
     import grouser
     from .console.server import serve
     from .console.sources import LiveSource
+    from .sim.realtime import check_priority
 
+    check_priority(priority)
     source = LiveSource(grouser.load_scenario(scenario), record_dir=out)
-    serve(source, host=host, port=port, open_browser=not no_open, print_fn=lambda u: console.print(f"console: {u}"))
+    serve(source, host=host, port=port, open_browser=not no_open, print_fn=lambda u: console.print(f"console: {u}"),
+          priority=priority)
     if source.saved:
         console.print(f"wrote {source.saved}")
 

@@ -68,8 +68,10 @@ def _clean(obj):
 class Console:
     """The server around one source (sources.LiveSource or ReplaySource)."""
 
-    def __init__(self, source, threaded: bool = False):
+    def __init__(self, source, threaded: bool = False, priority: int | None = None):
         self.source = source
+        #: the pacer's SCHED_FIFO priority (sim/realtime.py; None: the normal scheduler)
+        self.priority = priority
         #: the asyncio loop in a thread of its own beside the pacer (measured against the
         #: default, the loop turned in the frames' slack: benchmarks/console_realtime.py)
         self.threaded = threaded
@@ -201,7 +203,8 @@ class Console:
                 sim._grow(need)
             self._due = {"frame": 0.0, "ruts": 0.0}
             # 1 ms frames; a scenario whose step is longer (soft soil's 2 ms) a step a frame.
-            stats = run_realtime(sim, period=max(PERIOD, sim.dt), duration=SEGMENT, slack=self._slack)
+            stats = run_realtime(sim, period=max(PERIOD, sim.dt), duration=SEGMENT, slack=self._slack,
+                                 priority=self.priority)
             src.add_pacer(stats)
             if stats["interrupted"]:
                 raise KeyboardInterrupt
@@ -301,9 +304,10 @@ def _finish(console, loop, runner):
 
 
 def serve(source, host: str = "127.0.0.1", port: int = 8765, open_browser: bool = True, print_fn=print,
-          threaded: bool = False):
-    """Serve the console until interrupted (Ctrl-C); prints the URL (and opens it unless told not to)."""
-    console = Console(source, threaded)
+          threaded: bool = False, priority: int | None = None):
+    """Serve the console until interrupted (Ctrl-C); prints the URL (and opens it unless told not to).
+    ``priority``: run the drive's pacer under SCHED_FIFO (sim/realtime.py)."""
+    console = Console(source, threaded, priority)
     loop = asyncio.new_event_loop()
     asyncio.set_event_loop(loop)
     runner, url = _start(console, loop, host, port)
