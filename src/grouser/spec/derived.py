@@ -16,6 +16,7 @@ wheels 1..n.
 """
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -111,6 +112,35 @@ def track_loop(assembly) -> list[Circle]:
     return [c for _, c in _wrap(assembly)]
 
 
+def _normals(loop: list[Circle]) -> list[tuple[float, float]]:
+    """Outward unit normal of each tangent span of a clockwise ``loop``, span i from loop[i] to
+    loop[i+1]."""
+    n = len(loop)
+    out = []
+    for i in range(n):
+        nrm = _outward_normal(loop[i], loop[(i + 1) % n], -1.0)     # clockwise: outside on the left
+        if nrm is None:
+            raise ValueError(f"circle {i} and circle {(i + 1) % n} of the loop overlap one inside the other")
+        out.append(nrm)
+    return out
+
+
+def _span(a: Circle, b: Circle, nrm) -> tuple[tuple[float, float], tuple[float, float], float]:
+    """The tangent span from ``a`` to ``b`` of outward normal ``nrm``: its ends and length."""
+    nx, nz = nrm
+    p = (a.x + a.r * nx, a.z + a.r * nz)
+    q = (b.x + b.r * nx, b.z + b.r * nz)
+    return p, q, math.hypot(q[0] - p[0], q[1] - p[1])
+
+
+def _wrap_angle(nrm, nrm2) -> float:
+    """Angle the belt wraps on a circle, rad: from the arriving span's normal ``nrm`` to the
+    leaving one's ``nrm2``, turning clockwise."""
+    (nx, nz), (nx2, nz2) = nrm, nrm2
+    ang = math.atan2(-(nx * nz2 - nz * nx2), nx * nx2 + nz * nz2)
+    return ang + 2.0 * math.pi if ang < -_TOL else max(ang, 0.0)
+
+
 def loop_geometry(loop: list[Circle] | list[tuple[float, float, float]]) -> dict:
     """Length and centroid of a belt round ``loop``, circles (x, z, r) in wrap order (clockwise).
 
@@ -126,30 +156,20 @@ def loop_geometry(loop: list[Circle] | list[tuple[float, float, float]]) -> dict
         c = loop[0]
         return {"length": 2.0 * math.pi * c.r, "centroid": (c.x, c.z), "spans": [], "directions": [],
                 "wrap": [2.0 * math.pi]}
-    side = -1.0                      # clockwise: outside on the left of travel
-    normals = []
-    for i in range(n):
-        nrm = _outward_normal(loop[i], loop[(i + 1) % n], side)
-        if nrm is None:
-            raise ValueError(f"circle {i} and circle {(i + 1) % n} of the loop overlap one inside the other")
-        normals.append(nrm)
+    normals = _normals(loop)
     length = mx = mz = 0.0
     spans, dirs, wraps = [], [], []
     for i in range(n):
         a, b, (nx, nz) = loop[i], loop[(i + 1) % n], normals[i]
         # Tangent span from a to b: a straight piece with its centroid at the middle.
-        p = (a.x + a.r * nx, a.z + a.r * nz)
-        q = (b.x + b.r * nx, b.z + b.r * nz)
-        span = math.hypot(q[0] - p[0], q[1] - p[1])
+        p, q, span = _span(a, b, normals[i])
         spans.append(span)
         dirs.append(((q[0] - p[0]) / span, (q[1] - p[1]) / span) if span > 0.0 else (nz, -nx))
         length += span
         mx += span * 0.5 * (p[0] + q[0])
         mz += span * 0.5 * (p[1] + q[1])
         # Arc on b from this span's normal to the next one's, turning clockwise.
-        nx2, nz2 = normals[(i + 1) % n]
-        ang = math.atan2(-(nx * nz2 - nz * nx2), nx * nx2 + nz * nz2)
-        ang = ang + 2.0 * math.pi if ang < -_TOL else max(ang, 0.0)
+        ang = _wrap_angle(normals[i], normals[(i + 1) % n])
         wraps.append(ang)
         arc = b.r * ang
         if arc > 0.0:
@@ -165,18 +185,53 @@ def loop_geometry(loop: list[Circle] | list[tuple[float, float, float]]) -> dict
             "wrap": wraps, "normals": normals}
 
 
-def belt_points(loop, s) -> list[tuple[float, float]]:
-    """Points (x, z) at arc lengths ``s`` (m, from the start of the first span) along the belt
-    round ``loop`` (circles in wrap order, as :func:`track_loop`); ``s`` wraps round the length.
+def loop_length_moving(loop, k: int):
+    """A function ``length(x, z)``: the length (m) of the belt round ``loop`` (circles in wrap
+    order, as :func:`loop_geometry`) with circle ``k``'s centre moved to (x, z), equal to the bit
+    to :func:`loop_geometry`'s. Only the two spans and three arcs that touch circle k change;
+    the others are found once, and the pieces are summed in loop_geometry's order, so a root
+    find's finite difference of the length (track/segmented/build.py static_tension) sees the
+    same rounding at a tenth of the cost."""
+    loop = [Circle(*c) for c in loop]
+    n = len(loop)
+    if n < 3:
+        return lambda x, z: loop_geometry(loop[:k] + [Circle(x, z, loop[k].r)] + loop[k + 1:])["length"]
+    normals = _normals(loop)
+    # pieces[2 i] is span i, pieces[2 i + 1] the arc on loop[i + 1] after it.
+    pieces = []
+    for i in range(n):
+        pieces += [_span(loop[i], loop[(i + 1) % n], normals[i])[2],
+                   loop[(i + 1) % n].r * _wrap_angle(normals[i], normals[(i + 1) % n])]
+    before, after = (k - 1) % n, (k + 1) % n
+    arcs = [((i + 1) % n, i % n, (i + 1) % n) for i in (k - 2, k - 1, k)]   # (circle, normal in, normal out)
 
-    The path is :func:`loop_geometry`'s: span i runs from loop[i] to loop[i+1] along their
-    external tangent, then the belt wraps clockwise round loop[i+1]. This is the automatic
-    chain wrapping of Madsen et al. 2010 (ATV): shoes placed by arc length on the belt.
-    """
+    def length(x, z):
+        moved = Circle(x, z, loop[k].r)
+        nrm = {before: _outward_normal(loop[before], moved, -1.0), k: _outward_normal(moved, loop[after], -1.0)}
+        if None in nrm.values():
+            raise ValueError(f"circle {k} of the loop overlaps a neighbour one inside the other")
+        p = pieces.copy()
+        p[2 * before] = _span(loop[before], moved, nrm[before])[2]
+        p[2 * k] = _span(moved, loop[after], nrm[k])[2]
+        for c, i, j in arcs:
+            p[2 * i + 1] = loop[c].r * _wrap_angle(nrm.get(i, normals[i]), nrm.get(j, normals[j]))
+        total = 0.0
+        for piece in p:          # in order, as loop_geometry adds them (not sum(): rounding)
+            total += piece
+        return total
+
+    return length
+
+
+def belt_pieces(loop) -> tuple[list[tuple], list[float], int, float]:
+    """The belt round ``loop`` (circles in wrap order) as :func:`belt_points` walks it: the
+    pieces in order, each (start s, length, "span", ((x, z) where it starts, unit direction)) or
+    (start s, length, "arc", (circle, angle of its start from the centre)), the arc lengths where
+    they end, the piece a point past the last end falls in (rounding), and the belt's length."""
     loop = [Circle(*c) for c in loop]
     g = loop_geometry(loop)
     n = len(loop)
-    pieces = []            # (start s, length, kind, data)
+    pieces = []
     acc = 0.0
     for i in range(n):
         a, b = loop[i], loop[(i + 1) % n]
@@ -187,21 +242,39 @@ def belt_points(loop, s) -> list[tuple[float, float]]:
         ang = g["wrap"][(i + 1) % n]
         pieces.append((acc, b.r * ang, "arc", (b, math.atan2(nz, nx))))
         acc += b.r * ang
+    ends = [start + length for start, length, _, _ in pieces]
+    last = next(i for i, piece in enumerate(pieces) if piece[:2] == pieces[-1][:2])
+    return pieces, ends, last, g["length"]
+
+
+def belt_points(loop, s) -> list[tuple[float, float]]:
+    """Points (x, z) at arc lengths ``s`` (m, from the start of the first span) along the belt
+    round ``loop`` (circles in wrap order, as :func:`track_loop`); ``s`` wraps round the length.
+
+    The path is :func:`loop_geometry`'s: span i runs from loop[i] to loop[i+1] along their
+    external tangent, then the belt wraps clockwise round loop[i+1]. This is the automatic
+    chain wrapping of Madsen et al. 2010 (ATV): shoes placed by arc length on the belt.
+    """
+    pieces, ends, last, length = belt_pieces(loop)
     out = []
     for si in s:
-        si = si % g["length"]
-        for start, length, kind, data in pieces:
-            if si <= start + length or (start, length) == pieces[-1][:2]:
-                t = si - start
-                if kind == "span":
-                    (px, pz), (dx, dz) = data
-                    out.append((px + t * dx, pz + t * dz))
-                else:
-                    c, a0 = data
-                    a = a0 - t / c.r            # clockwise
-                    out.append((c.x + c.r * math.cos(a), c.z + c.r * math.sin(a)))
-                break
+        si = si % length
+        # The first piece that ends at or past si.
+        start, _, kind, data = pieces[min(bisect.bisect_left(ends, si), last)]
+        t = si - start
+        if kind == "span":
+            (px, pz), (dx, dz) = data
+            out.append((px + t * dx, pz + t * dz))
+        else:
+            out.append(arc_point(data, t))
     return out
+
+
+def arc_point(arc, t) -> tuple[float, float]:
+    """The point (x, z) ``t`` m along an arc piece of :func:`belt_pieces` (its data ``arc``)."""
+    c, a0 = arc
+    a = a0 - t / c.r            # clockwise
+    return c.x + c.r * math.cos(a), c.z + c.r * math.sin(a)
 
 
 def chain_wrap(assembly) -> dict:

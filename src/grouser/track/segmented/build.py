@@ -14,11 +14,12 @@ which the massless model takes its pre-tension from (docs/tension.md).
 """
 from __future__ import annotations
 
+import bisect
 import math
 
 import numpy as np
 
-from ...spec.derived import belt_geometry, belt_points, loop_geometry
+from ...spec.derived import arc_point, belt_geometry, belt_pieces, loop_geometry, loop_length_moving
 from ...model import layout as L, segmented as LS
 from ...compiler.bodies import Lump
 from .hull import upper_hull
@@ -269,19 +270,69 @@ def _wrap_loop(a, lift=0.0):
     """The circles the pins wrap, in wrap order: the sprocket's pin circle, and every other wheel
     grown to sqrt(r^2 + (p/2)^2) so that the chords of pins on it rest on the wheel (a polygon
     round a circle) instead of cutting into it; the idler moved by ``lift`` of its tensioner."""
-    g = belt_geometry(a)
-    p = a.track.pitch
-    out = []
-    for name, c in zip(g["names"], g["loop"]):
-        r = pitch_radius(a) if name == "sprocket" else math.sqrt(c.r ** 2 + 0.25 * p * p)
-        cx, cz = idler_at(a, lift) if name == "idler" else (c.x, c.z)
-        out.append((cx, cz, r))
-    return out
+    return _PinLoop(a).loop(lift)
 
 
-def idler_at(a, lift):
+class _PinLoop:
+    """_wrap_loop of assembly ``a`` at any lift of the idler, with what the lift leaves alone found
+    once: the wrap order (a hull of circles, spec/derived.py), the grown radii, the arm's sense,
+    the belt's length less the idler's pieces. The root finds below ask it for hundreds of lifts,
+    and each answer is the one _wrap_loop and loop_geometry give, to the bit (static_tension's
+    finite difference of the length sees their rounding)."""
+
+    def __init__(self, a):
+        g = belt_geometry(a)
+        p = a.track.pitch
+        self.a, self.names = a, g["names"]
+        self.circles = [(c.x, c.z, pitch_radius(a) if name == "sprocket" else math.sqrt(c.r ** 2 + 0.25 * p * p))
+                        for name, c in zip(g["names"], g["loop"])]
+        self.k = self.names.index("idler") if "idler" in self.names else None
+        self.sign = _arm_sign(a, g["centroid"]) if a.idler.mount.type != "slider" else None
+        self._length = None if self.k is None else loop_length_moving(self.circles, self.k)
+        self._tops = {}
+
+    def loop(self, lift):
+        out = list(self.circles)
+        if self.k is not None:
+            out[self.k] = (*idler_at(self.a, lift, self.sign), self.circles[self.k][2])
+        return out
+
+    def length(self, lift):
+        """The belt's length round the circles, m, the idler at ``lift``."""
+        if self.k is None:
+            return loop_geometry(self.circles)["length"]
+        return self._length(*idler_at(self.a, lift, self.sign))
+
+    def top_run(self, lift, samples):
+        """(x, g, taut, dx, x2): ``samples`` points x from the sprocket's top to the idler's, the
+        circles' tops g(x) there (-inf under none), the top run's length pulled taut over them
+        (their upper hull), the idler at ``lift`` (top_run_sag); x's steps and (x - x[0])^2."""
+        key = (lift, samples)
+        if key not in self._tops:
+            loop = self.loop(lift)
+            (sx, sz, sr), (ix, iz, ir) = loop[self.names.index("sprocket")], loop[self.k]
+            x = np.linspace(min(sx, ix), max(sx, ix), samples)
+            cx, cz, r = (np.array(loop)[:, i:i + 1] for i in range(3))
+            # Every circle's top over x at once; the highest where several reach.
+            d = x - cx
+            tops = cz + np.sqrt(np.maximum(r * r - d ** 2, 0.0))
+            top = np.maximum.reduce(np.where(np.abs(d) <= r, tops, -np.inf), axis=0)
+            top[0] = (sz + sr) if sx < ix else (iz + ir)
+            top[-1] = (iz + ir) if sx < ix else (sz + sr)
+            dx = np.diff(x)
+            self._tops[key] = x, top, _run_length(dx, upper_hull(x, top)), dx, (x - x[0]) ** 2
+        return self._tops[key]
+
+
+def _run_length(dx, z):
+    """Length of the polyline through the points (x, z), m, of steps ``dx`` in x."""
+    return float(np.hypot(dx, np.diff(z)).sum())
+
+
+def idler_at(a, lift, sign=None):
     """Idler centre (x, z) with its tensioner compressed by ``lift`` (m on a slide, rad on an
-    arm; negative: pushed out), as the link of idler_link moves it."""
+    arm; negative: pushed out), as the link of idler_link moves it (``sign``: _arm_sign's, found
+    when not given)."""
     idl, mount = a.idler, a.idler.mount
     x0, z0 = idl.position
     if mount.type == "slider":
@@ -289,18 +340,19 @@ def idler_at(a, lift):
         n = math.hypot(dx, dz)
         return x0 - lift * dx / n, z0 - lift * dz / n
     px, pz = mount.pivot
-    sign = _arm_sign(a)
+    sign = _arm_sign(a) if sign is None else sign
     q = lift / sign
     rx, rz = x0 - px, z0 - pz
     c, s = math.cos(q), math.sin(q)
     return px + c * rx + s * rz, pz - s * rx + c * rz
 
 
-def _arm_sign(a):
-    """+1 if a positive rotation of the idler arm about +y compresses the tensioner."""
+def _arm_sign(a, centroid=None):
+    """+1 if a positive rotation of the idler arm about +y compresses the tensioner (``centroid``:
+    the belt's, belt_geometry's, found when not given)."""
     idl, mount = a.idler, a.idler.mount
     rx, rz = idl.position[0] - mount.pivot[0], idl.position[1] - mount.pivot[1]
-    cx, cz = belt_geometry(a)["centroid"]
+    cx, cz = belt_geometry(a)["centroid"] if centroid is None else centroid
     # A positive rotation moves the idler along (r_z, -r_x); the tensioner pushes it away from
     # the belt's centroid.
     return -1.0 if rz * (idl.position[0] - cx) - rx * (idl.position[1] - cz) > 0 else 1.0
@@ -311,7 +363,7 @@ def tensioned_lift(a):
     round the belt: where ATV's automatic wrapping puts the idler before the preload acts."""
     p = a.track.pitch
     lo, hi = a.idler.mount.travel
-    length = lambda lift: loop_geometry(_wrap_loop(a, lift))["length"]
+    length = _PinLoop(a).length
     _, c = chain_pins(a)
     target = length(0.0) * p / c
     l0, l1 = 0.0, 0.01 * (hi - lo)
@@ -344,7 +396,7 @@ def tensioner_push(a, lift):
     return f0 + k * lever * lift
 
 
-def top_run_sag(a, lift, tension, g=9.81, samples=801):
+def top_run_sag(a, lift, tension, g=9.81, samples=801, wrap=None):
     """How much longer the chain's top run is, m, sagging under its own weight at tension
     ``tension`` onto the circles below it (support rollers, road wheels' tops, the sprocket and
     idler), than the straight spans of _wrap_loop with the idler at ``lift``.
@@ -355,20 +407,12 @@ def top_run_sag(a, lift, tension, g=9.81, samples=801):
     the chain hangs free and concave where it rests, the least concave majorant of
     g - w x^2 / (2 H) (an upper hull). With no road wheels reaching up and rollers close
     together this is a parabola's w^2 S^3 / (24 H^2) per span; on the M113, which has no return
-    rollers, the top run lies on road wheels 3 and 4."""
-    loop = _wrap_loop(a, lift)
-    names = belt_geometry(a)["names"]
-    (sx, sz, sr), (ix, iz, ir) = loop[names.index("sprocket")], loop[names.index("idler")]
-    x = np.linspace(min(sx, ix), max(sx, ix), samples)
-    top = np.full(samples, -np.inf)
-    for cx, cz, r in loop:
-        inside = np.abs(x - cx) <= r
-        top[inside] = np.maximum(top[inside], cz + np.sqrt(np.maximum(r * r - (x[inside] - cx) ** 2, 0.0)))
-    top[0] = (sz + sr) if sx < ix else (iz + ir)
-    top[-1] = (iz + ir) if sx < ix else (sz + sr)
-    bow = a.track.shoe_mass * g / a.track.pitch / (2.0 * tension) * (x - x[0]) ** 2
-    length = lambda z: float(np.hypot(np.diff(x), np.diff(z)).sum())
-    return length(upper_hull(x, top - bow) + bow) - length(upper_hull(x, top))
+    rollers, the top run lies on road wheels 3 and 4. ``wrap``: a's _PinLoop, where the caller
+    holds one."""
+    wrap = _PinLoop(a) if wrap is None else wrap
+    x, top, taut, dx, x2 = wrap.top_run(lift, samples)
+    bow = a.track.shoe_mass * g / a.track.pitch / (2.0 * tension) * x2
+    return _run_length(dx, upper_hull(x, top - bow) + bow) - taut
 
 
 def static_tension(a, kb, g=9.81, loop_of=None, q0=None):
@@ -391,9 +435,10 @@ def static_tension(a, kb, g=9.81, loop_of=None, q0=None):
     q_lo, q_hi = -hi, -lo                          # compression limits of the link
     q0 = tensioned_lift(a) if q0 is None else q0
     c0 = a.track.pitch if q_lo < q0 < q_hi else chain_pins(a, lift=q0)[1]
-    l0 = loop_geometry(_wrap_loop(a, q0))["length"]
+    l0 = _PinLoop(a).length(q0)
     b = a if loop_of is None else loop_of
-    length = lambda q: loop_geometry(_wrap_loop(b, q))["length"]
+    wrap = _PinLoop(b)
+    length = wrap.length
     h = 1e-6 * (hi - lo)
     mount = a.idler.mount
     lever = 1.0 if mount.type == "slider" else math.hypot(a.idler.position[0] - mount.pivot[0],
@@ -401,7 +446,7 @@ def static_tension(a, kb, g=9.81, loop_of=None, q0=None):
 
     def gap(q, t):
         """Loop with its sag less the stretched chain, m: > 0 where the chain is too short."""
-        return length(q) + top_run_sag(b, q, t, g) - l0 * (1.0 + t / (kb * c0))
+        return length(q) + top_run_sag(b, q, t, g, wrap=wrap) - l0 * (1.0 + t / (kb * c0))
 
     def tension_at(q):
         return tensioner_push(a, q) * lever / -((length(q + h) - length(q - h)) / (2 * h))
@@ -522,9 +567,10 @@ def parked(a, weight, nsides, n_roadwheels, cg_x, g=9.81):
     """(T, q, b, kb, cb) of side ``a`` parked: static_geometry's tension, idler compression and
     assembly with the side's share of ``weight`` (the vehicle's, on ``nsides`` sides and
     ``n_roadwheels`` road wheels, cg at ``cg_x``), and the bushing's stretch stiffness and damping
-    along the chain (defaults) it was computed with. Memoised: the closed form costs a second (the
-    chain wrapped three times over), and a process builds a vehicle again and again (studies'
-    nominal runs, the tests, Simulation after simulate, the massless and band models)."""
+    along the chain (defaults) it was computed with. Memoised: the closed form costs some 50 ms a
+    side (a pin walk and three root finds of a hundred belt lengths and top-run sags each), and a
+    process builds a vehicle again and again (studies' nominal runs, the tests, Simulation after
+    simulate, the massless and band models)."""
     key = (a.model_dump_json(exclude={"y"}), weight, nsides, n_roadwheels, cg_x, g)
     if key not in _PARKED:
         par = defaults(a, weight, nsides, n_roadwheels)
@@ -546,39 +592,112 @@ def chain_pins(a, offset=0.0, samples=20000, lift=0.0):
     length = loop_geometry(loop)["length"]
     n = a.track.shoes
     s = np.linspace(0.0, length, samples + 1)
-    pts = np.array(belt_points(loop, list(s)))
-    # Contiguous columns: np.interp would copy a strided column on every call.
-    px_, pz_ = np.ascontiguousarray(pts[:, 0]), np.ascontiguousarray(pts[:, 1])
-
-    def at(si):
-        si = si % length
-        return np.interp(si, s, px_), np.interp(si, s, pz_)
+    belt = _SampledBelt(s, _belt_points(loop, s), length)
 
     def walk(c):
         si = [offset]
-        p0 = at(offset)
         for _ in range(n):
-            lo, hi = si[-1] + 0.5 * c, si[-1] + 1.5 * c
-            px, pz = at(si[-1])
-            for _ in range(40):
-                mid = 0.5 * (lo + hi)
-                qx, qz = at(mid)
-                if math.hypot(qx - px, qz - pz) < c:
-                    lo = mid
-                else:
-                    hi = mid
-            si.append(0.5 * (lo + hi))
-        return si, p0
+            si.append(belt.next_pin(si[-1], c))
+        return si
 
     c0, c1 = length / n * 0.99, length / n
-    f0 = walk(c0)[0][-1] - offset - length
+    f0 = walk(c0)[-1] - offset - length
     for _ in range(30):
-        f1 = walk(c1)[0][-1] - offset - length
+        si = walk(c1)
+        f1 = si[-1] - offset - length
         if abs(f1) < 1e-9 or f1 == f0:
             break
         c0, c1, f0 = c1, c1 - f1 * (c1 - c0) / (f1 - f0), f1
-    si, _ = walk(c1)
-    return [at(v) for v in si[:n]], c1
+    else:
+        si = walk(c1)
+    return [belt.at(v) for v in si[:n]], c1
+
+
+def _belt_points(loop, s):
+    """spec/derived.py belt_points(loop, s) as an array (len(s), 2), to the bit: the spans'
+    points in numpy (the same products and sums), the arcs' with math's cosine and sine."""
+    pieces, ends, last, length = belt_pieces(loop)
+    s = s % length
+    k = np.minimum(np.searchsorted(np.array(ends), s, side="left"), last)
+    t = s - np.array([p[0] for p in pieces])[k]
+    span = [(*p0, *d) if kind == "span" else (0.0, 0.0, 0.0, 0.0) for _, _, kind, (p0, d) in pieces]
+    px, pz, dx, dz = np.array(span)[k].T
+    out = np.stack([px + t * dx, pz + t * dz], axis=1)
+    on_arc = np.array([p[2] == "arc" for p in pieces])[k]
+    if on_arc.any():
+        out[on_arc] = [arc_point(pieces[j][3], u) for j, u in zip(k[on_arc].tolist(), t[on_arc].tolist())]
+    return out
+
+
+class _SampledBelt:
+    """The belt sampled at arc lengths ``s`` (increasing, from 0 to ``length``) in the points
+    ``pts`` (len(s), 2) and read between the samples as np.interp reads each column, to the bit
+    (the same slopes, products and sums), in plain Python floats: chain_pins' walk asks for one
+    point at a time, and np.interp on a scalar costs ten times as much."""
+
+    GUARD = 1e-12      # m: a bisection point this close to the crossing is decided by evaluation
+
+    def __init__(self, s, pts, length):
+        self.s, self.x, self.z = s.tolist(), pts[:, 0].tolist(), pts[:, 1].tolist()
+        ds = np.diff(s)
+        self.kx, self.kz = (np.diff(pts[:, 0]) / ds).tolist(), (np.diff(pts[:, 1]) / ds).tolist()
+        self.length, self.last, self.ds = length, len(self.s) - 1, float(ds.min())
+
+    def segment(self, si):
+        """(sample interval j, si wrapped round the belt)."""
+        si = si % self.length
+        return bisect.bisect_right(self.s, si) - 1, si
+
+    def at(self, si):
+        """The point (x, z) at arc length ``si`` (m, wrapping round the belt)."""
+        si = si % self.length
+        j = bisect.bisect_right(self.s, si) - 1
+        if j >= self.last or self.s[j] == si:       # np.interp takes a sample's own value there
+            j = min(j, self.last)
+            return self.x[j], self.z[j]
+        d = si - self.s[j]
+        return self.kx[j] * d + self.x[j], self.kz[j] * d + self.z[j]
+
+    def next_pin(self, s0, c):
+        """Arc length of the next pin, a chord ``c`` on from the pin at ``s0``: 40 halvings of
+        [s0 + c/2, s0 + 3c/2] keeping the points nearer than c below. Once both ends are points
+        it measured on one sampled segment, the crossing r there is a quadratic's root, and a
+        point further than GUARD from r (rounding moves it ~1e-16 m) is below it exactly when
+        nearer than c: the same halvings at a third of the evaluations."""
+        at, guard = self.at, self.GUARD
+        px, pz = at(s0)
+        lo, hi = s0 + 0.5 * c, s0 + 1.5 * c
+        measured, r = [False, False], None
+        for _ in range(40):
+            mid = 0.5 * (lo + hi)
+            if r is not None and abs(mid - r) > guard:
+                below = mid < r
+            else:
+                qx, qz = at(mid)
+                below = math.hypot(qx - px, qz - pz) < c
+                measured[not below] = True
+            if below:
+                lo = mid
+            else:
+                hi = mid
+            if r is None and hi - lo < self.ds and measured[0] and measured[1]:
+                r = self._crossing(lo, hi, px, pz, c)
+        return 0.5 * (lo + hi)
+
+    def _crossing(self, lo, hi, px, pz, c):
+        """Where the segment holding ``lo`` and ``hi`` leaves the circle of radius ``c`` round
+        (px, pz), as an arc length on lo's turn of the belt; None unless they share a segment."""
+        (j, wrapped), (j_hi, _) = self.segment(lo), self.segment(hi)
+        if j != j_hi or j >= self.last:
+            return None
+        # |X(s_j) + k d - P|^2 = c^2 in d = s - s_j: A d^2 + 2 B d + C = 0, the larger root.
+        ax, az, kx, kz = self.x[j] - px, self.z[j] - pz, self.kx[j], self.kz[j]
+        A, B, C = kx * kx + kz * kz, ax * kx + az * kz, ax * ax + az * az - c * c
+        disc = B * B - A * C
+        if disc < 0.0:
+            return None
+        r = lo + (self.s[j] + (math.sqrt(disc) - B) / A - wrapped)
+        return r if lo <= r <= hi else None
 
 
 def ground_depth(a):
