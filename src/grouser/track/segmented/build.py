@@ -288,10 +288,10 @@ class _PinLoop:
                         for name, c in zip(g["names"], g["loop"])]
         self.k = self.names.index("idler") if "idler" in self.names else None
         self.sign = _arm_sign(a, g["centroid"]) if a.idler.mount.type != "slider" else None
-        self._length = None if self.k is None else loop_length_moving(self.circles, self.k)
-        self._tops = {}
+        self._length, self._tops = None, {}
 
     def loop(self, lift):
+        """The circles (x, z, r), m, in wrap order, the idler at ``lift``."""
         out = list(self.circles)
         if self.k is not None:
             out[self.k] = (*idler_at(self.a, lift, self.sign), self.circles[self.k][2])
@@ -301,6 +301,8 @@ class _PinLoop:
         """The belt's length round the circles, m, the idler at ``lift``."""
         if self.k is None:
             return loop_geometry(self.circles)["length"]
+        if self._length is None:
+            self._length = loop_length_moving(self.circles, self.k)
         return self._length(*idler_at(self.a, lift, self.sign))
 
     def top_run(self, lift, samples):
