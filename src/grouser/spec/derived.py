@@ -266,15 +266,10 @@ def belt_points(loop, s) -> list[tuple[float, float]]:
             (px, pz), (dx, dz) = data
             out.append((px + t * dx, pz + t * dz))
         else:
-            out.append(arc_point(data, t))
+            c, a0 = data
+            a = a0 - t / c.r            # clockwise
+            out.append((c.x + c.r * math.cos(a), c.z + c.r * math.sin(a)))
     return out
-
-
-def arc_point(arc, t) -> tuple[float, float]:
-    """The point (x, z) ``t`` m along an arc piece of :func:`belt_pieces` (its data ``arc``)."""
-    c, a0 = arc
-    a = a0 - t / c.r            # clockwise
-    return c.x + c.r * math.cos(a), c.z + c.r * math.sin(a)
 
 
 def chain_wrap(assembly) -> dict:

@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from ...spec.derived import arc_point, belt_geometry, belt_pieces, loop_geometry, loop_length_moving
+from ...spec.derived import belt_geometry, belt_pieces, loop_geometry, loop_length_moving
 from ...model import layout as L, segmented as LS
 from ...compiler.bodies import Lump
 from .hull import upper_hull
@@ -616,18 +616,22 @@ def chain_pins(a, offset=0.0, samples=20000, lift=0.0):
 
 
 def _belt_points(loop, s):
-    """spec/derived.py belt_points(loop, s) as an array (len(s), 2), to the bit: the spans'
-    points in numpy (the same products and sums), the arcs' with math's cosine and sine."""
+    """spec/derived.py belt_points(loop, s) as an array (len(s), 2), to the bit: the same
+    products and sums per point, and numpy's cosine and sine, which are the C library's, as
+    math's are (test_fast_wrap.py holds them to it)."""
     pieces, ends, last, length = belt_pieces(loop)
     s = s % length
     k = np.minimum(np.searchsorted(np.array(ends), s, side="left"), last)
     t = s - np.array([p[0] for p in pieces])[k]
+    # Per piece: a span's start and direction, or an arc's centre, radius and starting angle.
     span = [(*p0, *d) if kind == "span" else (0.0, 0.0, 0.0, 0.0) for _, _, kind, (p0, d) in pieces]
+    arc = [(c.x, c.z, c.r, a0) if kind == "arc" else (0.0, 0.0, 1.0, 0.0) for _, _, kind, (c, a0) in pieces]
     px, pz, dx, dz = np.array(span)[k].T
     out = np.stack([px + t * dx, pz + t * dz], axis=1)
     on_arc = np.array([p[2] == "arc" for p in pieces])[k]
-    if on_arc.any():
-        out[on_arc] = [arc_point(pieces[j][3], u) for j, u in zip(k[on_arc].tolist(), t[on_arc].tolist())]
+    cx, cz, r, a0 = np.array(arc)[k[on_arc]].T
+    a = a0 - t[on_arc] / r            # clockwise
+    out[on_arc] = np.stack([cx + r * np.cos(a), cz + r * np.sin(a)], axis=1)
     return out
 
 
