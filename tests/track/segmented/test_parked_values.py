@@ -3,10 +3,10 @@ tensioned_lift, chain_pins) gives the numbers it gave before it was made fast (i
 library vehicle, both sides, the planar half-vehicle and tensioners on either stop, against
 parked_values.json (recorded by parked_values.py, whose docstring says how to regenerate it).
 
-The tolerance is the brief's: 1e-9 relative, or 1e-9 m and 1e-6 N absolute. The two codes
-take the same root finds (bisection on the same functions) and differ only in rounding and in
-where the pin walk's chord search stops (40 halvings then, an exact crossing of the sampled
-belt now: ~1e-13 m), far inside it."""
+The tolerance is issue 11's: 1e-9 relative, or 1e-9 m and 1e-6 N absolute. The fast code
+gives the recorded numbers to the bit (it takes the same bisections on the same arithmetic);
+it has to: T is a finite difference of the belt's length over 2e-6 of the travel, where one unit
+in the last place of a length moves T by ~5e-9 of itself (test_fast_wrap.py)."""
 import json
 
 import pytest
