@@ -92,9 +92,24 @@ def _hull_ccw(circles: list[Circle]) -> list[int]:
     raise RuntimeError("gift wrapping did not close; circles are degenerate")
 
 
+_HULLS: dict = {}
+
+
+def _hull_of(circles: tuple[Circle, ...]) -> tuple[int, ...]:
+    """_hull_ccw of ``circles``, remembered per set of circles (at most 256 sets): a build asks
+    for the same wheels' hull again and again (every belt_geometry), and the wrapping is pure
+    Python."""
+    ccw = _HULLS.get(circles)
+    if ccw is None:
+        if len(_HULLS) >= 256:
+            _HULLS.clear()
+        ccw = _HULLS[circles] = tuple(_hull_ccw(list(circles)))
+    return ccw
+
+
 def _wrap(assembly) -> list[tuple[str, Circle]]:
     named = _circles(assembly)
-    ccw = _hull_ccw([c for _, c in named])
+    ccw = list(_hull_of(tuple(c for _, c in named)))
     cw = ccw[::-1]
     if 0 not in cw:
         raise ValueError("the sprocket lies inside the loop of the other wheels; the track cannot reach it")

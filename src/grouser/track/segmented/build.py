@@ -314,7 +314,8 @@ class _PinLoop:
             loop = self.loop(lift)
             (sx, sz, sr), (ix, iz, ir) = loop[self.names.index("sprocket")], loop[self.k]
             x = np.linspace(min(sx, ix), max(sx, ix), samples)
-            cx, cz, r = (np.array(loop)[:, i:i + 1] for i in range(3))
+            c = np.array(loop)
+            cx, cz, r = c[:, 0:1], c[:, 1:2], c[:, 2:3]
             # Every circle's top over x at once; the highest where several reach.
             d = x - cx
             tops = cz + np.sqrt(np.maximum(r * r - d ** 2, 0.0))
