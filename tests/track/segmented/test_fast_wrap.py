@@ -29,7 +29,9 @@ def test_belt_samples_and_their_interpolation_are_belt_points_and_np_interp(name
     a = load_vehicle(name).tracks.right
     loop, length, s = _sampled(a, 0.3 * a.idler.mount.travel[1])
     pts = seg._belt_points(loop, s)
-    assert np.array_equal(pts, np.array(belt_points(loop, s.tolist())))
+    # Bit for bit where numpy's cosine and sine are the C library's (this machine's); a numpy
+    # with its own vectorised ones may differ in the last place, 1e-16 of a metre.
+    np.testing.assert_allclose(pts, np.array(belt_points(loop, s.tolist())), rtol=0, atol=1e-13)
     belt = seg._SampledBelt(s, pts, length)
     rng = np.random.default_rng(1)
     # Arbitrary arc lengths, past the end (they wrap), and the samples themselves.
