@@ -11,7 +11,7 @@ from typing import Annotated, Literal, Union
 
 from pydantic import Field, field_validator, model_validator
 
-from .base import MAX_WORLD, Spec, bounded
+from .base import MAX_WORLD, At, Spec, bounded
 from .units import Angle, AngularSpeed, Length, Speed, Time, Torque
 
 #: Sanity bounds of driver inputs: a tank's sprocket turns at ~50 rad/s and takes ~1e5 N m.
@@ -184,8 +184,9 @@ class PathFollow(Spec):
         pts = self.path + ([self.path[0]] if self.closed else [])
         for i, (a, b) in enumerate(zip(pts, pts[1:])):
             if a == b:
-                raise ValueError(f"path points {i} and {(i + 1) % len(self.path)} are both {list(a)}: "
-                                 f"a segment needs two distinct points")
+                j = (i + 1) % len(self.path)
+                raise At(f"path[{j}]", f"path points {i} and {j} are both {list(a)}: a segment needs two "
+                                       f"distinct points")
         return self
 
 

@@ -275,28 +275,44 @@ def validation_to_spec_error(exc: ValidationError, root: str = "", data: Any = N
 
 
 def _user_loc(loc, data: Any) -> list:
-    # Walk the input alongside the location: a step that is a key the user wrote is kept (a field
-    # may share its name with a union tag: `step`, `initial.speed`); one that is not, and is a tag
-    # or validator name pydantic inserted, is dropped. Without the input, only the names decide.
-    out, node, known = [], data, data is not None
+    # Walk the input alongside the location. At a mapping the user wrote with a `type`, the step
+    # equal to that type is the discriminator tag pydantic inserts before the member's fields,
+    # once, even where a field shares its name (`driver: {type: path, path: [...]}` gives
+    # driver.path.path[1] for a bad point, driver.path.look_ahead for a bad look-ahead); a step
+    # that is a key the user wrote is kept (`step`, `initial.speed`); any other step at a
+    # mapping is a missing field, unless it is a type or validator name pydantic inserted (or,
+    # at a mapping without a `type`, a union tag). Without the input, only the names decide.
+    out, node, known, tagged = [], data, data is not None, False
     for p in loc:
         if isinstance(p, int):
             out.append(p)
             node = node[p] if isinstance(node, list) and p < len(node) else None
-        elif known and isinstance(node, dict) and p in node:
-            out.append(p)
-            node = node[p]
-        elif _is_union_tag(p):
-            continue
-        else:
+            tagged = False
+        elif known and isinstance(node, dict):
+            tag = node.get("type")
+            if not tagged and isinstance(tag, str) and p == tag:
+                tagged = True
+            elif p in node:
+                out.append(p)
+                node = node[p]
+                tagged = False
+            elif not (_is_type_name(p) or (not isinstance(tag, str) and _is_union_tag(p))):
+                out.append(p)
+                node = None
+        elif not (_is_type_name(p) or _is_union_tag(p)):
             out.append(p)
             node = None
     return out
 
 
+def _is_type_name(p: str) -> bool:
+    # The names pydantic gives a plain union's members and a validator's wrapper in locations.
+    return p in {"float", "Table", "function-before[<lambda>(), float]", "tagged-union[Table,float]"} \
+        or p.startswith(("function-", "literal[", "tagged-union["))
+
+
 def _is_union_tag(p: str) -> bool:
-    # pydantic inserts discriminator tags and type names into locations; users never wrote them.
+    # The discriminator tags of the spec's unions (spec/vehicle.py, driver.py, terrain.py).
     return p in {"plane", "profile", "heightmap", "mesh", "stairs", "step", "bump", "ditch", "iso8608",
-                 "torsion_arm", "linear", "rigid", "spring", "constant_force", "slider", "arm",
-                 "sprocket_speed", "sprocket_torque", "speed", "none", "float", "Table",
-                 "function-before[<lambda>(), float]", "tagged-union[Table,float]"} or p.startswith(("function-", "literal["))
+                 "torsion_arm", "linear", "rigid", "spring", "constant_force", "hydraulic", "slider", "arm",
+                 "sprocket_speed", "sprocket_torque", "speed", "path", "none"} or _is_type_name(p)
