@@ -5,11 +5,17 @@ is left is rounding, so the yaw rate bound, 1e-5 rad/s (a 36 m circle's worth of
 per hour, 2e-4 of the hsv50's pivot rate), is loose by many orders on the wheeled and massless
 models (they reach 1e-16 to 1e-11) and holds the segmented chain to its rounding too.
 
-The segmented runs are 1.5 s: the hsv50's steel chain rattles on its rollers and sprocket, and
-that motion is chaotic, so a difference between the chains grows ten-fold every ~0.1 s at any
-step; from the 1e-14 m that rounding leaves after settling it reaches the hull's yaw (2e-9
-rad/s) at 1.5 s and saturates, at 1e-4 rad/s, past 2 s (docs/how-to/drivers.md, "Why the M113
-drifts"). The mirrored farm40's rubber band and the others' chains hold 1e-13."""
+The segmented chain is held tighter. Its steel shoes rattle on the rollers and the sprocket, and
+that motion is chaotic: a difference between the two chains grows ten-fold every ~0.1 s, so the
+1e-14 m that one running sum over both sides left after settling reached the hull's yaw at 1.5 s
+and saturated, at 1e-4 rad/s, past 2 s. The kernels now sum each side apart and add the two last
+(sim/step.py running_gear_forces, chassis/dynamics.py articulated_accelerations) and take the
+right shoes' ground points in the mirror order of the left's (segmented/forces.py), so a mirrored
+state's forces cancel exactly in the lateral force, roll and yaw, and the state stays its own
+mirror image bit for bit: the hull's lateral offset, roll and yaw are 0.0 for the whole run. The
+bound, 1e-12 rad/s, holds that: any rounding asymmetry, grown 1e50-fold over the 5 s, would
+reach 1e-4.
+"""
 import numpy as np
 import pytest
 
@@ -62,7 +68,26 @@ def test_equal_sprocket_speeds_keep_the_heading(vehicle, model):
 
 @pytest.mark.parametrize("vehicle", VEHICLES)
 def test_equal_sprocket_speeds_keep_the_segmented_chain_s_heading(vehicle):
-    # 10 km/h, as issue 17 drove the hsv50.
-    r = _run(vehicle, "segmented", 1.5, 10 / 3.6)
+    # 10 km/h, as issue 17 drove the hsv50, for as long as the other models.
+    r = _run(vehicle, "segmented", 5.0, 10 / 3.6)
     assert r["chassis.vel.x"][-1] > 2.0
-    assert np.abs(r["chassis.angvel.z"]).max() < YAW_RATE
+    assert np.abs(r["chassis.angvel.z"]).max() < 1e-12
+    assert np.abs(r["chassis.angvel.x"]).max() < 1e-12
+    assert np.abs(r["chassis.pos.y"]).max() < 1e-12
+
+
+def test_the_mirrored_m113_s_chain_keeps_its_heading_on_the_speed_driver():
+    # The M113 made mirrored (its right side the left's image, not staggered), driven as
+    # docs/how-to/drivers.md drives it: 15 km/h on the speed driver from a rolling start. Its
+    # shoes roll on the ground at every point across them, where the hsv50's sit flat; the right
+    # side's ground points are summed in the mirror order of the left's (track/segmented/forces.py
+    # ground_contacts), without which this turned by 1e-16 a step, and 0.024 rad in 10 s.
+    v = vehicle_dict("m113")
+    v["tracks"]["right"] = "mirror"
+    r = grouser.simulate(grouser.load_scenario(dict(
+        vehicle=v, track_model="segmented", terrain={"type": "plane"},
+        driver={"type": "speed", "target": "15 km/h"}, initial={"speed": "15 km/h"}, duration=5.0,
+        output_step=0.01)))
+    assert r["chassis.vel.x"][-1] > 4.0
+    assert np.abs(r["chassis.angvel.z"]).max() < 1e-12
+    assert np.abs(r["chassis.pos.y"]).max() < 1e-12

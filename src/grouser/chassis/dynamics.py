@@ -108,41 +108,61 @@ def articulated_accelerations(hull_I, link, link_I, wl, m6, v6, i6, V, qd, mask)
     for i in range(6):
         pA[i] = bias[i] - f_hull[i]
 
-    for j in range(link.shape[0]):
-        S = link[j, LINK_S:LINK_S + 6]
-        I = link_I[j]
-        w = wl[j]
-        # c_j = V x (S qd): the joint axis is fixed in the hull, so this is its only bias term.
+    # Each side's links are summed apart and the two sums added last: a mirrored vehicle's
+    # left and right terms are then exact negatives in the odd entries (roll, yaw, lateral) and
+    # cancel to 0.0, where one running sum over both sides kept a rounding residue that the
+    # segmented chain's rattle grew into a yaw (issue 17). The hull's own odd entries are 0.0
+    # there, so adding a side's sum to them is exact. Scratch: L and Y, which the solve below
+    # only writes before it reads.
+    IA_side = m6[WS_M6_L]
+    pA_side = v6[WS_V6_Y]
+    for side in range(2):
         for i in range(6):
-            tmp[i] = S[i] * qd[j]
-        crm(V, tmp, w[WS_LINK_C:WS_LINK_C + 6])
-        for i in range(6):
-            tmp[i] += V[i]
-        matvec6(I, tmp, Iv)
-        crf(tmp, Iv, bias)
-        # U = I S over S's non-zero entries only (three for an arm, one for a slide).
-        for i in range(6):
-            w[WS_LINK_U + i] = 0.0
-        for k in range(6):
-            sk = S[k]
-            if sk != 0.0:
-                for i in range(6):
-                    w[WS_LINK_U + i] += I[i, k] * sk
-        D = 0.0
-        for i in range(6):
-            D += S[i] * w[WS_LINK_U + i]
-        uj = w[WS_LINK_TAU]
-        for i in range(6):
-            uj -= S[i] * (bias[i] - w[WS_LINK_F + i])
-        w[WS_LINK_D] = D
-        w[K_u] = uj
-        for i in range(6):
-            s = 0.0
+            pA_side[i] = 0.0
             for k in range(6):
-                ia = I[i, k] - w[WS_LINK_U + i] * w[WS_LINK_U + k] / D
-                IA[i, k] += ia
-                s += ia * w[WS_LINK_C + k]
-            pA[i] += bias[i] - w[WS_LINK_F + i] + s + w[WS_LINK_U + i] * uj / D
+                IA_side[i, k] = 0.0
+        for j in range(link.shape[0]):
+            # The side by the wheel's lateral position: left (y >= 0) first.
+            if (link[j, LINK_WHEEL0 + 1] < 0.0) != (side == 1):
+                continue
+            S = link[j, LINK_S:LINK_S + 6]
+            I = link_I[j]
+            w = wl[j]
+            # c_j = V x (S qd): the joint axis is fixed in the hull, so this is its only bias term.
+            for i in range(6):
+                tmp[i] = S[i] * qd[j]
+            crm(V, tmp, w[WS_LINK_C:WS_LINK_C + 6])
+            for i in range(6):
+                tmp[i] += V[i]
+            matvec6(I, tmp, Iv)
+            crf(tmp, Iv, bias)
+            # U = I S over S's non-zero entries only (three for an arm, one for a slide).
+            for i in range(6):
+                w[WS_LINK_U + i] = 0.0
+            for k in range(6):
+                sk = S[k]
+                if sk != 0.0:
+                    for i in range(6):
+                        w[WS_LINK_U + i] += I[i, k] * sk
+            D = 0.0
+            for i in range(6):
+                D += S[i] * w[WS_LINK_U + i]
+            uj = w[WS_LINK_TAU]
+            for i in range(6):
+                uj -= S[i] * (bias[i] - w[WS_LINK_F + i])
+            w[WS_LINK_D] = D
+            w[K_u] = uj
+            for i in range(6):
+                s = 0.0
+                for k in range(6):
+                    ia = I[i, k] - w[WS_LINK_U + i] * w[WS_LINK_U + k] / D
+                    IA_side[i, k] += ia
+                    s += ia * w[WS_LINK_C + k]
+                pA_side[i] += bias[i] - w[WS_LINK_F + i] + s + w[WS_LINK_U + i] * uj / D
+        for i in range(6):
+            pA[i] += pA_side[i]
+            for k in range(6):
+                IA[i, k] += IA_side[i, k]
 
     for i in range(6):
         tmp[i] = -pA[i]

@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 
 from .._jit import njit
-from ..model.layout import (KIND_RIGID, KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, DOF_DAMP, LAYOUT_IMPLICIT, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F, WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WHEEL_C0, WHEEL_LINK, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING,
+from ..model.layout import (KIND_RIGID, KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, DOF_DAMP, LAYOUT_IMPLICIT, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F, WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WS_V6_T1, WHEEL_C0, WHEEL_LINK, WHEEL_SIDE, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING,
                             DRIVE_MARGIN, LIMIT_CAP, LIMIT_E0, LIMIT_HULL_SPEED, LIMIT_LINK_RATE, LIMIT_MASS_RATIO, LIMIT_POS0,
                             LIMIT_SLACK, LIMIT_SPIN, LIMIT_TORQUE, LIMIT_TRACK_SPEED, LIMIT_UNDRIVEN, SIDE_REFF,
                             WS_SIDE_FED, WS_SIDE_TORQUE, RUNAWAY_ENERGY, RUNAWAY_HULL_SPEED, RUNAWAY_LINK,
@@ -105,14 +105,25 @@ def running_gear_forces(model, ws, x, settle):
         m = model.link[j, LINK_MASS]
         add_point_force(f, wl[j, WS_LINK_COM], wl[j, WS_LINK_COM + 1], wl[j, WS_LINK_COM + 2], m * gbx, m * gby, m * gbz)
     ww = ws.wheel
-    for k in range(model.wheel.shape[0]):
-        j = int(model.wheel[k, WHEEL_LINK])
-        cx, cy, cz = ww[k, WS_WHEEL_C], ww[k, WS_WHEEL_C + 1], ww[k, WS_WHEEL_C + 2]
-        fx, fy, fz = ww[k, WS_WHEEL_F], ww[k, WS_WHEEL_F + 1], ww[k, WS_WHEEL_F + 2]
-        if j >= 0:
-            add_point_force(wl[j, WS_LINK_F:WS_LINK_F + 6], cx, cy, cz, fx, fy, fz)
-        else:
-            add_point_force(f_hull, cx, cy, cz, fx, fy, fz)
+    # The hull-mounted wheels' forces summed per side, the sides added last, so that a mirrored
+    # vehicle's cancel exactly in the lateral force, roll and yaw moments (issue 17; as the links'
+    # in articulated_accelerations). Scratch: T1, which that reads only after writing.
+    f_side = ws.v6[WS_V6_T1]
+    for s in range(2):
+        for i in range(6):
+            f_side[i] = 0.0
+        for k in range(model.wheel.shape[0]):
+            if model.wheel[k, WHEEL_SIDE] != s:
+                continue
+            j = int(model.wheel[k, WHEEL_LINK])
+            cx, cy, cz = ww[k, WS_WHEEL_C], ww[k, WS_WHEEL_C + 1], ww[k, WS_WHEEL_C + 2]
+            fx, fy, fz = ww[k, WS_WHEEL_F], ww[k, WS_WHEEL_F + 1], ww[k, WS_WHEEL_F + 2]
+            if j >= 0:
+                add_point_force(wl[j, WS_LINK_F:WS_LINK_F + 6], cx, cy, cz, fx, fy, fz)
+            else:
+                add_point_force(f_side, cx, cy, cz, fx, fy, fz)
+        for i in range(6):
+            f_hull[i] += f_side[i]
     q = x[lay[LAYOUT_Q]:lay[LAYOUT_Q] + nl]
     qd = x[lay[LAYOUT_QD]:lay[LAYOUT_QD] + nl]
     suspension_forces(model, ws, q, qd, x[lay[LAYOUT_TIME]])

@@ -560,6 +560,16 @@ def ground_contacts(model, terrain, ws, x, dt):
         ch = model.chain[s]
         first, n = int(ch[CHAIN_FIRST]), int(ch[CHAIN_N])
         npt = int(ch[CHAIN_NPT])
+        # The points are rows across the shoe, ``across`` to a row (build.py ground_points). The
+        # right side takes each row's points in reverse: its sums into a shoe then run in the
+        # mirror order of the left's, and a mirrored vehicle's stay exact mirror images (issue
+        # 17; in the left's order, the ground's moment on a rolling shoe went off by a rounding).
+        across = 1
+        while across < npt and ch[CHAIN_PTS + 3 * across] == ch[CHAIN_PTS]:
+            across += 1
+        if npt % across != 0:
+            across = 1          # not rows: each point a row of its own, in the build's order
+        rev = s == 1
         z_cut = _top_run_level(model, ws, ch)
         m = 0
         for i in range(first, first + n):
@@ -567,12 +577,14 @@ def ground_contacts(model, terrain, ws, x, dt):
             if _above(R, x, o, z_cut):
                 continue
             R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
-            for p in range(npt):
-                lx, ly, lz = ch[CHAIN_PTS + 3 * p], ch[CHAIN_PTS + 3 * p + 1], ch[CHAIN_PTS + 3 * p + 2]
-                qx[m] = x[o] + R9[0] * lx + R9[1] * ly + R9[2] * lz
-                qy[m] = x[o + 1] + R9[3] * lx + R9[4] * ly + R9[5] * lz
-                qz[m] = x[o + 2] + R9[6] * lx + R9[7] * ly + R9[8] * lz
-                m += 1
+            for row in range(0, npt, across):
+                for c in range(across):
+                    p = row + (across - 1 - c if rev else c)
+                    lx, ly, lz = ch[CHAIN_PTS + 3 * p], ch[CHAIN_PTS + 3 * p + 1], ch[CHAIN_PTS + 3 * p + 2]
+                    qx[m] = x[o] + R9[0] * lx + R9[1] * ly + R9[2] * lz
+                    qy[m] = x[o + 1] + R9[3] * lx + R9[4] * ly + R9[5] * lz
+                    qz[m] = x[o + 2] + R9[6] * lx + R9[7] * ly + R9[8] * lz
+                    m += 1
         heights_slopes(terrain, qx, qy, qz, m, qh, qgx, qgy)
         k_g, cmax, dmax = ch[CHAIN_KG], ch[CHAIN_CG], ch[CHAIN_DMAX]
         mu, kt, ct = ch[CHAIN_MU], ch[CHAIN_KT], ch[CHAIN_CT]
@@ -586,41 +598,43 @@ def ground_contacts(model, terrain, ws, x, dt):
                     x[oa + 2 * (npt * i + p) + 1] = 0.0
                 continue
             R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
-            for p in range(npt):
-                aidx = oa + 2 * (npt * i + p)
-                inv = 1.0 / math.sqrt(1.0 + qgx[m] * qgx[m] + qgy[m] * qgy[m])
-                nx, ny, nz = -qgx[m] * inv, -qgy[m] * inv, inv
-                depth = (qh[m] - qz[m]) * nz
-                if depth <= 0.0:
-                    x[aidx] = 0.0
-                    x[aidx + 1] = 0.0
+            for row in range(0, npt, across):
+                for c in range(across):
+                    p = row + (across - 1 - c if rev else c)
+                    aidx = oa + 2 * (npt * i + p)
+                    inv = 1.0 / math.sqrt(1.0 + qgx[m] * qgx[m] + qgy[m] * qgy[m])
+                    nx, ny, nz = -qgx[m] * inv, -qgy[m] * inv, inv
+                    depth = (qh[m] - qz[m]) * nz
+                    if depth <= 0.0:
+                        x[aidx] = 0.0
+                        x[aidx + 1] = 0.0
+                        m += 1
+                        continue
+                    px, py, pz = qx[m] - x[o], qy[m] - x[o + 1], qz[m] - x[o + 2]
+                    vx, vy, vz = point_velocity(x, o, zs, i, px, py, pz)
+                    vn = vx * nx + vy * ny + vz * nz
+                    f, cn = penalty(k_g, cmax, dmax, depth, -vn)
+                    zs[i, WS_SHOE_CL] += cn + ct
+                    zs[i, WS_SHOE_CR] += (cn + ct) * (px * px + py * py + pz * pz)
+                    # Tangent axes: the shoe's x projected on the ground, and n x t1.
+                    sx, sy, sz = R9[0], R9[3], R9[6]
+                    d = sx * nx + sy * ny + sz * nz
+                    t1x, t1y, t1z = sx - d * nx, sy - d * ny, sz - d * nz
+                    tl = math.sqrt(t1x * t1x + t1y * t1y + t1z * t1z)
+                    t1x, t1y, t1z = t1x / tl, t1y / tl, t1z / tl
+                    t2x, t2y, t2z = ny * t1z - nz * t1y, nz * t1x - nx * t1z, nx * t1y - ny * t1x
+                    v1 = vx * t1x + vy * t1y + vz * t1z
+                    v2 = vx * t2x + vy * t2y + vz * t2z
+                    f1, f2 = elastic_plastic_friction(x, aidx, mu * f, v1, v2, dt, kt, ct)
+                    if ws.mu_scale[1] == 0.0:
+                        # Settling's first phase: free along the chain, damped only.
+                        x[aidx] = 0.0
+                        f1 = -ct * v1
+                    add_force(zs, i, px, py, pz, f * nx + f1 * t1x + f2 * t2x,
+                               f * ny + f1 * t1y + f2 * t2y, f * nz + f1 * t1z + f2 * t2z)
+                    normal_sum += f
+                    zs[i, WS_SHOE_GROUND] += f
                     m += 1
-                    continue
-                px, py, pz = qx[m] - x[o], qy[m] - x[o + 1], qz[m] - x[o + 2]
-                vx, vy, vz = point_velocity(x, o, zs, i, px, py, pz)
-                vn = vx * nx + vy * ny + vz * nz
-                f, cn = penalty(k_g, cmax, dmax, depth, -vn)
-                zs[i, WS_SHOE_CL] += cn + ct
-                zs[i, WS_SHOE_CR] += (cn + ct) * (px * px + py * py + pz * pz)
-                # Tangent axes: the shoe's x projected on the ground, and n x t1.
-                sx, sy, sz = R9[0], R9[3], R9[6]
-                d = sx * nx + sy * ny + sz * nz
-                t1x, t1y, t1z = sx - d * nx, sy - d * ny, sz - d * nz
-                tl = math.sqrt(t1x * t1x + t1y * t1y + t1z * t1z)
-                t1x, t1y, t1z = t1x / tl, t1y / tl, t1z / tl
-                t2x, t2y, t2z = ny * t1z - nz * t1y, nz * t1x - nx * t1z, nx * t1y - ny * t1x
-                v1 = vx * t1x + vy * t1y + vz * t1z
-                v2 = vx * t2x + vy * t2y + vz * t2z
-                f1, f2 = elastic_plastic_friction(x, aidx, mu * f, v1, v2, dt, kt, ct)
-                if ws.mu_scale[1] == 0.0:
-                    # Settling's first phase: free along the chain, damped only.
-                    x[aidx] = 0.0
-                    f1 = -ct * v1
-                add_force(zs, i, px, py, pz, f * nx + f1 * t1x + f2 * t2x,
-                           f * ny + f1 * t1y + f2 * t2y, f * nz + f1 * t1z + f2 * t2z)
-                normal_sum += f
-                zs[i, WS_SHOE_GROUND] += f
-                m += 1
         ws.side[s, WS_SIDE_NORMAL] = normal_sum
 
 
