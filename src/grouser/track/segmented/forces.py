@@ -569,7 +569,7 @@ def ground_contacts(model, terrain, ws, x, dt):
             across += 1
         if npt % across != 0:
             across = 1          # not rows: each point a row of its own, in the build's order
-        rev = s == 1
+        rows, rev = npt // across, s == 1
         z_cut = _top_run_level(model, ws, ch)
         m = 0
         for i in range(first, first + n):
@@ -577,9 +577,9 @@ def ground_contacts(model, terrain, ws, x, dt):
             if _above(R, x, o, z_cut):
                 continue
             R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
-            for row in range(0, npt, across):
+            for r in range(rows):
                 for c in range(across):
-                    p = row + (across - 1 - c if rev else c)
+                    p = r * across + (across - 1 - c if rev else c)
                     lx, ly, lz = ch[CHAIN_PTS + 3 * p], ch[CHAIN_PTS + 3 * p + 1], ch[CHAIN_PTS + 3 * p + 2]
                     qx[m] = x[o] + R9[0] * lx + R9[1] * ly + R9[2] * lz
                     qy[m] = x[o + 1] + R9[3] * lx + R9[4] * ly + R9[5] * lz
@@ -598,9 +598,9 @@ def ground_contacts(model, terrain, ws, x, dt):
                     x[oa + 2 * (npt * i + p) + 1] = 0.0
                 continue
             R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
-            for row in range(0, npt, across):
+            for r in range(rows):
                 for c in range(across):
-                    p = row + (across - 1 - c if rev else c)
+                    p = r * across + (across - 1 - c if rev else c)
                     aidx = oa + 2 * (npt * i + p)
                     inv = 1.0 / math.sqrt(1.0 + qgx[m] * qgx[m] + qgy[m] * qgy[m])
                     nx, ny, nz = -qgx[m] * inv, -qgy[m] * inv, inv
