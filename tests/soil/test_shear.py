@@ -88,3 +88,50 @@ def test_rate_form_unloads_stiffer_and_yields_when_the_load_falls():
     # ... and a strength above it leaves the force where it was (no spring following the load).
     kept, _ = shear_force_step(tau, 0.0, 2 * tmax, 0.0, 0.0, K)
     assert kept == tau
+
+
+def test_a_shoe_dragged_at_a_fixed_slip_over_sand_follows_janosi_hanamoto_under_any_load():
+    # One M113 shoe's face (0.154 m x 0.379 m) pressed into dry sand on the soil grid and
+    # dragged back at a fixed slip, its sinkage rising and falling as it passes under a road
+    # wheel, off it and under the next (soil/shoe.py's law, soil/shear.py shoe_shear, at the
+    # shoe's stiffness: 3 tau_max / K at the mean load, critically damped for 18 kg). The
+    # shear force is Janosi-Hanamoto's (c A + F tan(phi)) (1 - exp(-j / K)) at that step's
+    # normal force F with j the distance dragged since first contact (Wong's j), to rounding,
+    # wherever the load is falling or steady; where it rises the spring catches up within a
+    # slip of K / 3 or so, and over the whole drag the force's mean is within 1 % of eq. 4.3's.
+    # (The force carried and capped at the falling strength, soil/shear.py shear_force_step,
+    # the shoes' first law, gives 0.31 to 1.03 times eq. 4.3 past j = 3 K on this path and 0.63
+    # of it on the mean: it forgets j where the load falls.)
+    from grouser.soil.grid import fixed_grid
+    from grouser.soil.params import soil_params
+    from grouser.soil.shear import shoe_shear
+
+    s = load_soil("dry_sand")
+    params = soil_params(s)
+    c, tp, K = _shear("dry_sand")
+    L, W, dt, v = 0.154, 0.379, 1e-4, -0.2                 # 20 % slip at 1 m/s
+    g = fixed_grid((-2.0, 1.0), (-0.5, 0.5), L / 3)
+    F_mean = g.plate_force(params, (0.9, 0.0), (1.0, 0.0), L, W, 0.0, -0.02)[0]
+    k = 3.0 * (c * L * W + F_mean * tp) / K
+    state = np.zeros(3)
+    x = 0.5
+    on = falling = 0
+    sums = np.zeros(2)
+    for step in range(8000):
+        t = step * dt
+        z = 0.02 + 0.015 * math.cos(2 * math.pi * t / 0.3)      # a wheel every 0.3 s
+        F, _, area, _ = g.plate_force(params, (x, 0.0), (1.0, 0.0), L, W, 0.0, -z, commit=True)
+        x += v * dt
+        if F <= 0.0:
+            continue              # off the soil on its rebound: the shoe's law holds the state
+        tmax = c * area + F * tp
+        f1, f2 = shoe_shear(state, 0, tmax, v, 0.0, dt, K, k, 2.0 * math.sqrt(k * 18.0))
+        jh = tmax * -math.expm1(-state[2] / K)
+        assert f2 == 0.0 and 0.0 <= f1 <= jh * (1 + 1e-12)        # forward, never past eq. 4.3
+        on += 1
+        sums += (f1, jh)
+        if math.sin(2 * math.pi * t / 0.3) > 0.05:              # sinkage falling
+            falling += 1
+            assert f1 == pytest.approx(jh, rel=1e-9)
+    assert on > 4000 and falling > 1000
+    assert sums[0] == pytest.approx(sums[1], rel=0.01)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..model.segmented import SHOE_NSTATE
+from ..model.segmented import SHOE_NSTATE, SHOE_SOIL_NSTATE
 from .gear import MAX_PLANES
 
 HULL_POSE = 7          # position (3) and orientation quaternion (4)
@@ -54,7 +54,8 @@ def state_layout(gear, nshoe: int, ground_points: int, soil, soil_nodes: int) ->
     size = ganchor + 2 * ground_points * nshoe
     soil_j = size
     if soil is not None:
-        # Shear displacements: 2 per node of each track plane (massless), 2 per shoe (segmented).
-        size += 2 * (nshoe if nshoe else 2 * MAX_PLANES * soil_nodes)
+        # Shear displacements: 2 per node of each track plane (massless); the shear state of
+        # each shoe (segmented, model/segmented.py SHOE_SOIL_NSTATE).
+        size += SHOE_SOIL_NSTATE * nshoe if nshoe else 2 * 2 * MAX_PLANES * soil_nodes
     return StateLayout(q, V, qd, drive, ctrl, time, anchor, shoe, ganchor, soil_j, size, nshoe,
                        max_patches, soil_nodes)

@@ -6,6 +6,10 @@ SHOE_QUAT = 3           # 4 (w, x, y, z)
 SHOE_VEL = 7            # 3 world
 SHOE_W = 10             # 3 body-frame angular velocity
 SHOE_NSTATE = 13
+# Shoe soil state from Model.layout[LAYOUT_SOIL_J], SHOE_SOIL_NSTATE per shoe (soil/shoe.py): the
+# shear spring's stretch along the shoe's heading and across it (m), the slip since first contact
+# (m).
+SHOE_SOIL_NSTATE = 3
 
 # Model.chain (2, CHAIN_NCOL): the segmented track of each side.
 CHAIN_FIRST = 0           # first shoe

@@ -10,8 +10,10 @@ deformation modulus (m). tau resists the displacement: it carries the sign of j 
 a caller passes the signed displacement of the soil under the shoe and gets a signed stress.
 
 ``shear_force_step`` is eq. 4.3 in rate form for a body that carries its shear force as state
-(a segmented track's shoe): over a slip (dx, dy) of length dl, d tau = (tau_max dj - tau dl) / K,
-integrated exactly over the step for a straight slip,
+(the segmented track's shoes carried it so until soil/shoe.py's envelope law replaced it: capped
+at a falling tau_max it forgets the slip, so a shoe between two road wheels lost its j): over a
+slip (dx, dy) of length dl, d tau = (tau_max dj - tau dl) / K, integrated exactly over the step
+for a straight slip,
 
     tau <- tau + (tau_max dj / dl - tau) (1 - exp(-dl / K)),
 
@@ -21,13 +23,20 @@ eq. 4.3 step by step to rounding; a reversed slip unloads along the stiffer (tau
 below the carried tau caps it (the soil yields), so a varying normal load cannot pump work into
 the body through the shear.
 
-Scalar kernels: callable from other kernels and, holding no arrays, from Python.
+``shoe_shear`` is the segmented track's shoe law (soil/shoe.py): a tangential spring of fixed
+stiffness that slides on Janosi-Hanamoto's envelope tau_max (1 - exp(-j/K)), j the slip since
+first contact, carried with the spring's stretch; slipping steadily it is eq. 4.3 with Wong's j
+at the strength of the moment, whatever the load did before.
+
+Scalar kernels (``shoe_shear`` takes its state array): callable from other kernels and from
+Python.
 """
 from __future__ import annotations
 
 import math
 
 from .._jit import njit
+from ..contact.friction import elastic_plastic_friction
 
 
 @njit
@@ -59,3 +68,15 @@ def shear_force_step(tx, ty, tmax, dx, dy, K):
         tx *= scale
         ty *= scale
     return tx, ty
+
+
+@njit
+def shoe_shear(state, k, tmax, v1, v2, dt, K, k_spring, c_spring):
+    """Shear force (f1, f2) (N) on a shoe slipping at (v1, v2) (m/s, its face over the ground)
+    over dt under strength tmax (N), on soil of shear modulus K (m): state[k:k+2] the spring's
+    stretch, state[k+2] the slip since first contact j (m), both advanced; the spring's stiffness
+    k_spring (N/m) and damping c_spring (N s/m). Opposes the slip, at most the envelope
+    tmax (1 - exp(-j/K))."""
+    j = state[k + 2] + math.sqrt(v1 * v1 + v2 * v2) * dt
+    state[k + 2] = j
+    return elastic_plastic_friction(state, k, -tmax * math.expm1(-j / K), v1, v2, dt, k_spring, c_spring)

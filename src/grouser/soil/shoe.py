@@ -5,37 +5,52 @@ ATV applies them to its shoes (section 8.1.7). Called by track/segmented.py's ``
 in place of the rigid ground when the scenario has soil.
 
 A shoe's face (at the grouser tips) is one plate of the shoe's pitch by the track's width,
-heading along the shoe's x axis on the ground, at the lowest elevation of the face along its
-length (a shoe tilted on the run's incline presses with its lower end), under the undisturbed
-surface z_ref, the rigid terrain's height under its centre. (Two plates a shoe, each at its own
-lowest point, follow a tilted shoe better but cost twice: ~2 us a plate_force.)
-``plate_force_b`` gives the vertical pressure force over the horizontal area and the centroid's
-offset along the heading; the force acts along the face's inward normal with that vertical part
-(on a tilted shoe its horizontal part is compaction resistance), at the centroid. Bekker's b is
-the track's width: the contact patch is the track, of which a shoe is a piece. The memory is
-committed every step but while settling (which finds the static sinkage on the virgin curve).
+heading along the shoe's x axis on the ground, under the undisturbed surface z_ref, the rigid
+terrain's height under its centre; a face pitched against the ground (on the run's incline)
+presses with its lower end, a face lying on a slope level with it (its tilt is taken from the
+ground's normal, not the vertical). (Two plates a shoe, each at its own lowest point, follow a
+tilted shoe better but cost twice: ~2 us a plate_force.) ``plate_force_b`` gives the vertical
+pressure force over the horizontal area and the centroid's offset along the heading; the force
+acts along the face's inward normal with that vertical part (on a tilted shoe its horizontal
+part is compaction resistance), at the centroid. Bekker's b is the track's width: the contact
+patch is the track, of which a shoe is a piece. The memory is committed every step but while
+settling (which finds the static sinkage on the virgin curve).
 
-Shear: each shoe carries the horizontal shear force tau of the soil under its face (world x
-and y, N) in the state (layout LAYOUT_SOIL_J, 2 per shoe), advanced by the face's slip each step in
-the rate form of Janosi-Hanamoto (soil/shear.py ``shear_force_step``, eq. 4.3 with tau_max =
-c A + F tan(phi), eq. 4.2); the force on the shoe is -tau. Written as tau_max(F) (1 - exp(-j/K))
-of a stored displacement j instead, the force at a fixed j followed the normal load, a spring
-whose stiffness the wheels modulate: it pumped energy into the bottom run's sideways motion
-until the chain left its guides. tau is held while the shoe is lifted on the bottom run and
-reset when the shoe leaves the run (its face turned up, on the wheels or the top run).
+Shear (eqs. 4.2-4.3) in the ground's tangent plane, against the face's slip over the ground,
+with Mohr-Coulomb's strength tau_max = c A + N tan(phi) on the face's own area A and its normal
+force N (the stress normal to the face, so on a slope it scales with cos(slope), as in Wong's
+uniform-load form and the massless track). Each shoe carries SHOE_SOIL_NSTATE numbers in the
+state (layout LAYOUT_SOIL_J): the stretch of a tangential spring (along the shoe's heading and
+across it) and j, the length of its slip since its first contact. The shear force is the
+spring's, capped at Janosi-Hanamoto's envelope tau_max (1 - exp(-j/K)) of the moment (eq. 4.3
+with Wong's j, what the closed forms integrate), the rigid ground's elastic-plastic friction
+(contact/friction.py) with that envelope for mu N (soil/shear.py ``shoe_shear``). Slipping
+steadily a shoe rides the envelope, so it keeps its j from one road wheel to the next, and its
+shear follows its load. The spring's stiffness is STICK_STIFFNESS times the envelope's initial
+slope at the side's mean pressure, one for every shoe of the side, and critically damped for a
+shoe.
+
+Two laws this replaces, each measured on the M113 on dry sand: a force carried as state and
+capped at the falling strength (soil/shear.py shear_force_step) forgot j between the wheels, and
+the chain slipped 16 % on 10 deg where the closed form gives 0.3 %, and slid back on 20 deg; the
+fraction tau / tau_max carried instead (exact Janosi-Hanamoto, a stiffness that follows each
+shoe's load) coupled the shoes' normal and tangential motion, as contact/friction.py notes of
+the rigid ground, and on 10 and 20 deg the bottom run was thrown off its guides within 4-5 s.
+The shear is held while the shoe is lifted on the bottom run and reset when the shoe leaves the
+run (its face turned up, on the wheels or the top run).
 """
 from __future__ import annotations
 
 import math
 
 from .._jit import njit
-from ..model.layout import (LAYOUT_SHOE, LAYOUT_SOIL_J, WS_M3_HULL, WS_SIDE_AREA, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION)
+from ..model.layout import (LAYOUT_SHOE, LAYOUT_SOIL_J, WS_M3_HULL, WS_SIDE_AREA, WS_SIDE_NORMAL, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION)
 from ..model.massless import (WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ)
-from ..model.segmented import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_N, CHAIN_PTS, CHAIN_WIDTH, SHOE_NSTATE, SHOE_VEL, WS_SHOE_GROUND, WS_SHOE_R, WS_SHOE_SINK, WS_SHOE_T, WS_SHOE_WW)
-from ..contact.shoe_point import add_force
+from ..model.segmented import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_MASS, CHAIN_N, CHAIN_PTS, CHAIN_WIDTH, SHOE_NSTATE, SHOE_SOIL_NSTATE, SHOE_VEL, WS_SHOE_CL, WS_SHOE_CR, WS_SHOE_GROUND, WS_SHOE_R, WS_SHOE_SINK, WS_SHOE_T, WS_SHOE_WW)
+from ..contact.shoe_point import add_force, ground_axes
 from ..terrain.query import heights_slopes
 from .grid import plate_force_b
-from .shear import shear_force_step
+from .shear import shoe_shear
 from .params import SOIL_C, SOIL_K, SOIL_N, SOIL_TANPHI
 
 #: A face whose inward normal is flatter than this from the vertical (cos 72 deg) presses no
@@ -47,6 +62,18 @@ MIN_NORMAL_Z = 0.3
 MAX_TAN = 1.0
 #: Plates along a shoe (module docstring).
 PLATES = 1
+#: The shear spring's stiffness over Janosi-Hanamoto's initial stiffness at the side's mean
+#: pressure (module docstring): a shoe coming from the span between two road wheels (next to no
+#: load) under the next (3-4 times the mean) is back on the envelope after a slip of K / 5. At 3
+#: (K: a third of the slip under a wheel at 17 %) the M113 climbed 20 deg at 17 % slip. About
+#: 1.5 times the rigid ground's friction spring of a shoe (track/segmented/build.py: 2.3 MN/m).
+STICK_STIFFNESS = 20.0
+#: Hunt-Crossley damping of the soil's pressure on a face, s/m: F = F_soil (1 - HUNT_CROSSLEY v_n),
+#: v_n the face's speed out of the ground (as the massless track's on soil, track/massless/soil.py,
+#: whose default is 0.5 s/m). The unload-reload line is elastic: undamped, a shoe between two road
+#: wheels bounces on it at ~10 Hz (100 N to 4 kN), and its bounce, through the shear at its face,
+#: rocks and walks the bottom run; about 0.4 of critical for an 18 kg shoe on its unload line.
+HUNT_CROSSLEY = 2.0
 #: The roll stiffness's sinkage is at least this (m): a shoe just touching is not infinitely stiff.
 ROLL_MIN_SINKAGE = 0.005
 
@@ -70,6 +97,14 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
     face = ch[CHAIN_PTS + 2]
     seg = 2.0 * ch[CHAIN_HALF_PITCH] / ncol
     commit = ws.mu_scale[0] > 0.0
+    # The shear spring's stiffness: STICK_STIFFNESS times Janosi-Hanamoto's initial stiffness
+    # tau_max / K of a face at the side's mean pressure of the last step (its normal force over
+    # its area), and critical damping for a shoe on it: one stiffness for every shoe of the side,
+    # whatever its own load (module docstring).
+    a_prev = ws.side[s, WS_SIDE_AREA]
+    p_mean = ws.side[s, WS_SIDE_NORMAL] / a_prev if a_prev > 0.0 else 0.0
+    k_spring = STICK_STIFFNESS * (c_soil + p_mean * tan_phi) * seg * width / k_shear
+    c_spring = 2.0 * math.sqrt(k_spring * ch[CHAIN_MASS])
     R = ws.m3[WS_M3_HULL]
     hx, hy = R[0, 0], R[1, 0]
     hn = math.sqrt(hx * hx + hy * hy)
@@ -94,56 +129,32 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
     for i in range(first, first + n):
         o = o0 + SHOE_NSTATE * i
         R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
-        ji = oj + 2 * i
+        ji = oj + SHOE_SOIL_NSTATE * i
         nzi = -R9[8]
         if nzi < MIN_NORMAL_Z:
             x[ji] = 0.0
             x[ji + 1] = 0.0
+            x[ji + 2] = 0.0
             continue
         # Heading: the shoe's x on the ground; the plates' horizontal length along it.
         sx, sy = R9[0], R9[3]
         sl = math.sqrt(sx * sx + sy * sy)
         ux, uy = sx / sl, sy / sl
-        drop = abs(R9[6]) * 0.5 * seg
-        # The face's horizontal slip over the ground (the plates share it): shoe centre velocity
-        # plus omega x (face centre offset).
+        # The ground's normal under the shoe (its centre plate's query), and the face's tilt
+        # from the ground along the heading: a face lying on a slope presses level with it; only
+        # a face pitched against the ground (on the run's incline) presses with its lower end.
+        gnz = 1.0 / math.sqrt(1.0 + qgx[m] * qgx[m] + qgy[m] * qgy[m])
+        gnx, gny = -qgx[m] * gnz, -qgy[m] * gnz
+        drop = abs(R9[0] * gnx + R9[3] * gny + R9[6] * gnz) * 0.5 * seg
+        # The face's slip over the ground, in the ground's tangent plane: shoe centre velocity
+        # plus omega x (face centre offset), less its part along the ground's normal.
         rx, ry, rz = R9[2] * face, R9[5] * face, R9[8] * face
         wx, wy, wz = zs[i, WS_SHOE_WW], zs[i, WS_SHOE_WW + 1], zs[i, WS_SHOE_WW + 2]
         vx = x[o + SHOE_VEL] + wy * rz - wz * ry
         vy = x[o + SHOE_VEL + 1] + wz * rx - wx * rz
-        m0 = m
-        touching = False
-        for a in range(ncol):
-            z = qh[m] - (qz[m] - drop)
-            f, off, area, _ = plate_force_b(params, grid, window, cells, qx[m], qy[m], ux, uy, seg * sl, width,
-                                            width, qh[m], qz[m] - drop, commit)
-            # The slopes' rows hold each plate's force, area, centroid offset and sinkage from
-            # here on.
-            qgx[m] = f
-            qgy[m] = area
-            qz[m] = off
-            qh[m] = z
-            if f > 0.0:
-                touching = True
-                zs[i, WS_SHOE_SINK] = max(zs[i, WS_SHOE_SINK], z)
-                area_sum += area
-                sink_sum += area * z
-            m += 1
-        if not touching:
-            # The shear force is kept (and frozen) while the shoe is off the soil on the bottom
-            # run: a lightly loaded shoe between the wheels that lifts for a step and lands
-            # where it was meets the soil it had sheared. Reset, each flicker let a steady side
-            # load ratchet the whole vehicle sideways.
-            continue
-        # Shear strength of the face (eq. 4.2 over the plates) and the shear force's rate form
-        # of Janosi-Hanamoto (module docstring), exact over the step for a straight slip.
-        tmax = 0.0
-        for a in range(ncol):
-            if qgx[m0 + a] > 0.0:
-                tmax += c_soil * qgy[m0 + a] + qgx[m0 + a] * tan_phi
-        tx, ty = shear_force_step(x[ji], x[ji + 1], tmax, vx * dt, vy * dt, k_shear)
-        x[ji] = tx
-        x[ji + 1] = ty
+        vz = x[o + SHOE_VEL + 2] + wx * ry - wy * rx
+        vn = vx * gnx + vy * gny + vz * gnz
+        vx, vy, vz = vx - vn * gnx, vy - vn * gny, vz - vn * gnz
         # Inward normal of the face (world); the force along it has the pressure's vertical part
         # (its horizontal part at most MAX_TAN of that). Only the part along the heading is kept:
         # that is compaction resistance of a shoe pitched on the run's incline; a shoe rolled
@@ -153,17 +164,69 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
         nx, ny = na * ux, na * uy
         nh = abs(na)
         scale = min(1.0 / nzi, MAX_TAN / nh) if nh > 0.0 else 1.0
+        m0 = m
+        tmax = 0.0
+        for a in range(ncol):
+            z = qh[m] - (qz[m] - drop)
+            # Soil never stands above its undisturbed surface (ruts only go down): a plate above
+            # it meets nothing, and the shoes rising onto the wheels need no cell loop.
+            f = off = area = 0.0
+            if z > 0.0:
+                f, off, area, _ = plate_force_b(params, grid, window, cells, qx[m], qy[m], ux, uy, seg * sl,
+                                                width, width, qh[m], qz[m] - drop, commit)
+            # Mohr-Coulomb's strength of the plate (eq. 4.2) on the stress normal to the face:
+            # its normal force over the face's own area (the horizontal area over sl), so on a
+            # slope the strength scales with cos(slope) as in Wong's uniform-load form (and as
+            # the massless track's, track/massless/soil.py), not cos^2 as the vertical force
+            # over the horizontal area would.
+            fn = f * math.sqrt(1.0 + (scale * nh) ** 2)
+            # The slopes' rows hold each plate's force, strength, centroid offset and sinkage
+            # from here on.
+            qgx[m] = f
+            qgy[m] = c_soil * area / sl + fn * tan_phi if f > 0.0 else 0.0
+            qz[m] = off
+            qh[m] = z
+            if f > 0.0:
+                tmax += qgy[m]
+                zs[i, WS_SHOE_SINK] = max(zs[i, WS_SHOE_SINK], z)
+                area_sum += area
+                sink_sum += area * z
+            m += 1
+        if tmax <= 0.0:
+            # The mobilized shear is kept (and frozen) while the shoe is off the soil on the
+            # bottom run: a lightly loaded shoe between the wheels that lifts for a step and
+            # lands where it was meets the soil it had sheared.
+            continue
+        # The shear over the face's slip in the ground's tangent plane, on axes along the shoe's
+        # heading (e1) and across it (e2 = n x e1), as the rigid ground's friction
+        # (track/segmented/forces.py ground_contacts): a spring of fixed stiffness that slides on
+        # Janosi-Hanamoto's envelope tau_max (1 - exp(-j/K)), j the slip since first contact
+        # (module docstring).
+        ex, ey, ez, fx_, fy_, fz_ = ground_axes(zs, i, gnx, gny, gnz)
+        v1 = vx * ex + vy * ey + vz * ez
+        v2 = vx * fx_ + vy * fy_ + vz * fz_
+        f1, f2 = shoe_shear(x, ji, tmax, v1, v2, dt, k_shear, k_spring, c_spring)
+        zs[i, WS_SHOE_CL] += c_spring
+        zs[i, WS_SHOE_CR] += c_spring * (rx * rx + ry * ry + rz * rz)
+        # The shear per unit strength, so a plate's share is its strength times it.
+        mx = -(f1 * ex + f2 * fx_) / tmax
+        my = -(f1 * ey + f2 * fy_) / tmax
+        mz = -(f1 * ez + f2 * fz_) / tmax
         m = m0
         for a in range(ncol):
-            f, area, off = qgx[m], qgy[m], qz[m]
+            f, t_a, off = qgx[m], qgy[m], qz[m]
             if f > 0.0:
                 lx = (a + 0.5) * seg - 0.5 * ncol * seg
                 px, py, pz = R9[0] * lx + rx + off * ux, R9[3] * lx + ry + off * uy, R9[6] * lx + rz
-                share = (c_soil * area + f * tan_phi) / tmax
-                fsx = -tx * share
-                fsy = -ty * share
+                fsx, fsy, fsz = -t_a * mx, -t_a * my, -t_a * mz
+                # Hunt-Crossley damping on the face's sinking rate (taken implicitly with the
+                # shoe's other dampers, track/segmented/forces.py integrate_shoes).
+                f *= max(0.0, 1.0 - HUNT_CROSSLEY * vn)
+                cn = HUNT_CROSSLEY * f
+                zs[i, WS_SHOE_CL] += cn
+                zs[i, WS_SHOE_CR] += cn * (px * px + py * py + pz * pz)
                 fhx, fhy = f * scale * nx, f * scale * ny
-                add_force(zs, i, px, py, pz, fhx + fsx, fhy + fsy, f)
+                add_force(zs, i, px, py, pz, fhx + fsx, fhy + fsy, f + fsz)
                 # Roll: a shoe tilted across its width presses one edge deeper. Bekker's tangent
                 # dp/dz = n p / z over the width gives the moment -(n f / z) (w^2 / 12) phi
                 # about the heading; without it a plate pressing at its centre line leaves the

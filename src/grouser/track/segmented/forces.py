@@ -46,7 +46,7 @@ from ...model.layout import (ROLE_ROADWHEEL, WHEEL_ROLE, LAYOUT_DRIVE, LAYOUT_GA
 from ...model.massless import (WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ)
 from ...model.segmented import (CHAIN_CB, CHAIN_CG, CHAIN_CR, CHAIN_CW, CHAIN_DMAX, CHAIN_FIRST, CHAIN_GUIDE_C, CHAIN_GUIDE_CLEAR, CHAIN_GUIDE_H, CHAIN_GUIDE_K, CHAIN_HALF_PITCH, CHAIN_I, CHAIN_KB, CHAIN_KG, CHAIN_KR, CHAIN_KW, CHAIN_MASS, CHAIN_MU, CHAIN_N, CHAIN_NPT, CHAIN_PHASE, CHAIN_PIN_FRICTION, CHAIN_PIN_R, CHAIN_PTS, CHAIN_PITCH_R, CHAIN_REACH, CHAIN_RIM, CHAIN_KT, CHAIN_CT, CHAIN_SETTLE, CHAIN_SPROCKET, CHAIN_TEETH, CHAIN_THETA0, CHAIN_TOOTH_HALF, CHAIN_TOOTH_ROOT, CHAIN_TOOTH_TIP, CHAIN_WHEEL_FIRST, CHAIN_WHEEL_N, CHAIN_WIDTH, SHOE_NSTATE, SHOE_POS, SHOE_QUAT, SHOE_VEL, SHOE_W, WS_SHOE_BUSH, WS_SHOE_F, WS_SHOE_R, WS_SHOE_T, WS_SHOE_TOOTH, WS_SHOE_GROUND, WS_SHOE_WW, WS_SHOE_CL, WS_SHOE_CR)
 from ...contact.friction import elastic_plastic_friction
-from ...contact.shoe_point import add_force, point_velocity
+from ...contact.shoe_point import add_force, ground_axes, point_velocity
 from ...soil.shoe import shoes_on_soil
 from ...terrain.query import heights_slopes
 
@@ -585,7 +585,6 @@ def ground_contacts(model, terrain, ws, x, dt):
                     x[oa + 2 * (npt * i + p)] = 0.0
                     x[oa + 2 * (npt * i + p) + 1] = 0.0
                 continue
-            R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
             for p in range(npt):
                 aidx = oa + 2 * (npt * i + p)
                 inv = 1.0 / math.sqrt(1.0 + qgx[m] * qgx[m] + qgy[m] * qgy[m])
@@ -602,13 +601,7 @@ def ground_contacts(model, terrain, ws, x, dt):
                 f, cn = penalty(k_g, cmax, dmax, depth, -vn)
                 zs[i, WS_SHOE_CL] += cn + ct
                 zs[i, WS_SHOE_CR] += (cn + ct) * (px * px + py * py + pz * pz)
-                # Tangent axes: the shoe's x projected on the ground, and n x t1.
-                sx, sy, sz = R9[0], R9[3], R9[6]
-                d = sx * nx + sy * ny + sz * nz
-                t1x, t1y, t1z = sx - d * nx, sy - d * ny, sz - d * nz
-                tl = math.sqrt(t1x * t1x + t1y * t1y + t1z * t1z)
-                t1x, t1y, t1z = t1x / tl, t1y / tl, t1z / tl
-                t2x, t2y, t2z = ny * t1z - nz * t1y, nz * t1x - nx * t1z, nx * t1y - ny * t1x
+                t1x, t1y, t1z, t2x, t2y, t2z = ground_axes(zs, i, nx, ny, nz)
                 v1 = vx * t1x + vy * t1y + vz * t1z
                 v2 = vx * t2x + vy * t2y + vz * t2z
                 f1, f2 = elastic_plastic_friction(x, aidx, mu * f, v1, v2, dt, kt, ct)
