@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from grouser.soil import closed_form
-from grouser.soil.shear import shear_force_step, shear_strength, shear_stress
+from grouser.soil.shear import shear_strength, shear_stress
 from grouser.spec.soil import load_soil
 
 EXACT = 1e-12
@@ -58,53 +58,19 @@ def test_shear_along_a_track_integrates_to_the_tractive_effort(name):
     assert full == pytest.approx(b * L * c + W * tp, rel=1e-5)
 
 
-def test_rate_form_follows_janosi_hanamoto_under_a_steady_load():
-    # Monotonic slip in steps: the carried force is eq. 4.3 at the accumulated displacement, to
-    # rounding (the step update is the exact solution of the rate law).
-    tmax, K = 3000.0, 0.01
-    tx = ty = 0.0
-    j = 0.0
-    for dj in np.full(400, 1e-4):
-        tx, ty = shear_force_step(tx, ty, tmax, dj * 0.6, dj * 0.8, K)
-        j += dj
-        expect = tmax * -math.expm1(-j / K)
-        assert math.hypot(tx, ty) == pytest.approx(expect, rel=1e-12, abs=1e-9)
-    assert ty / tx == pytest.approx(0.8 / 0.6, rel=1e-12)
-
-
-def test_rate_form_unloads_stiffer_and_yields_when_the_load_falls():
-    tmax, K = 3000.0, 0.01
-    tx, _ = shear_force_step(0.0, 0.0, tmax, 0.01, 0.0, K)        # j = K: tau = 0.632 tau_max
-    tau = tx
-    # Reversed slip: tangent (tau_max + tau) / K against the loading (tau_max - tau) / K.
-    h = 1e-7
-    back, _ = shear_force_step(tau, 0.0, tmax, -h, 0.0, K)
-    fwd, _ = shear_force_step(tau, 0.0, tmax, h, 0.0, K)
-    assert (tau - back) / h == pytest.approx((tmax + tau) / K, rel=1e-5)
-    assert (fwd - tau) / h == pytest.approx((tmax - tau) / K, rel=1e-5)
-    # The normal load drops to a strength below the carried force: the soil yields to it.
-    capped, _ = shear_force_step(tau, 0.0, 0.5 * tau, 0.0, 0.0, K)
-    assert capped == pytest.approx(0.5 * tau, rel=1e-12)
-    # ... and a strength above it leaves the force where it was (no spring following the load).
-    kept, _ = shear_force_step(tau, 0.0, 2 * tmax, 0.0, 0.0, K)
-    assert kept == tau
-
-
 def test_a_shoe_dragged_at_a_fixed_slip_over_sand_follows_janosi_hanamoto_under_any_load():
     # One M113 shoe's face (0.154 m x 0.379 m) pressed into dry sand on the soil grid and
     # dragged back at a fixed slip, its sinkage rising and falling as it passes under a road
     # wheel, off it and under the next (soil/shoe.py's law, soil/shear.py shoe_shear, at the
-    # shoe's stiffness: 3 tau_max / K at the mean load, critically damped for 18 kg). The
+    # shoe's stiffness: STICK_STIFFNESS tau_max / K at the mean load, critically damped for 18 kg). The
     # shear force is Janosi-Hanamoto's (c A + F tan(phi)) (1 - exp(-j / K)) at that step's
     # normal force F with j the distance dragged since first contact (Wong's j), to rounding,
     # wherever the load is falling or steady; where it rises the spring catches up within a
-    # slip of K / 3 or so, and over the whole drag the force's mean is within 1 % of eq. 4.3's.
-    # (The force carried and capped at the falling strength, soil/shear.py shear_force_step,
-    # the shoes' first law, gives 0.31 to 1.03 times eq. 4.3 past j = 3 K on this path and 0.63
-    # of it on the mean: it forgets j where the load falls.)
+    # slip of K / STICK_STIFFNESS or so, and over the whole drag the force's mean is within 1 % of eq. 4.3's.
     from grouser.soil.grid import fixed_grid
     from grouser.soil.params import soil_params
     from grouser.soil.shear import shoe_shear
+    from grouser.soil.shoe import STICK_STIFFNESS
 
     s = load_soil("dry_sand")
     params = soil_params(s)
@@ -112,7 +78,7 @@ def test_a_shoe_dragged_at_a_fixed_slip_over_sand_follows_janosi_hanamoto_under_
     L, W, dt, v = 0.154, 0.379, 1e-4, -0.2                 # 20 % slip at 1 m/s
     g = fixed_grid((-2.0, 1.0), (-0.5, 0.5), L / 3)
     F_mean = g.plate_force(params, (0.9, 0.0), (1.0, 0.0), L, W, 0.0, -0.02)[0]
-    k = 3.0 * (c * L * W + F_mean * tp) / K
+    k = STICK_STIFFNESS * (c * L * W + F_mean * tp) / K
     state = np.zeros(3)
     x = 0.5
     on = falling = 0

@@ -30,12 +30,6 @@ shear follows its load. The spring's stiffness is STICK_STIFFNESS times the enve
 slope at the side's mean pressure, one for every shoe of the side, and critically damped for a
 shoe.
 
-Two laws this replaces, each measured on the M113 on dry sand: a force carried as state and
-capped at the falling strength (soil/shear.py shear_force_step) forgot j between the wheels, and
-the chain slipped 16 % on 10 deg where the closed form gives 0.3 %, and slid back on 20 deg; the
-fraction tau / tau_max carried instead (exact Janosi-Hanamoto, a stiffness that follows each
-shoe's load) coupled the shoes' normal and tangential motion, as contact/friction.py notes of
-the rigid ground, and on 10 and 20 deg the bottom run was thrown off its guides within 4-5 s.
 The shear is held while the shoe is lifted on the bottom run and reset when the shoe leaves the
 run (its face turned up, on the wheels or the top run).
 """
