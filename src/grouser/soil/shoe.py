@@ -196,23 +196,23 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
         # (track/segmented/forces.py ground_contacts): a spring of fixed stiffness that slides on
         # Janosi-Hanamoto's envelope tau_max (1 - exp(-j/K)), j the slip since first contact
         # (module docstring).
-        ex, ey, ez, fx_, fy_, fz_ = ground_axes(zs, i, gnx, gny, gnz)
-        v1 = vx * ex + vy * ey + vz * ez
-        v2 = vx * fx_ + vy * fy_ + vz * fz_
+        t1x, t1y, t1z, t2x, t2y, t2z = ground_axes(zs, i, gnx, gny, gnz)
+        v1 = vx * t1x + vy * t1y + vz * t1z
+        v2 = vx * t2x + vy * t2y + vz * t2z
         f1, f2 = shoe_shear(x, ji, tmax, v1, v2, dt, k_shear, k_spring, c_spring)
         zs[i, WS_SHOE_CL] += c_spring
         zs[i, WS_SHOE_CR] += c_spring * (rx * rx + ry * ry + rz * rz)
         # The shear per unit strength, so a plate's share is its strength times it.
-        mx = -(f1 * ex + f2 * fx_) / tmax
-        my = -(f1 * ey + f2 * fy_) / tmax
-        mz = -(f1 * ez + f2 * fz_) / tmax
+        mx = (f1 * t1x + f2 * t2x) / tmax
+        my = (f1 * t1y + f2 * t2y) / tmax
+        mz = (f1 * t1z + f2 * t2z) / tmax
         m = m0
         for a in range(ncol):
             f, t_a, off = qgx[m], qgy[m], qz[m]
             if f > 0.0:
                 lx = (a + 0.5) * seg - 0.5 * ncol * seg
                 px, py, pz = R9[0] * lx + rx + off * ux, R9[3] * lx + ry + off * uy, R9[6] * lx + rz
-                fsx, fsy, fsz = -t_a * mx, -t_a * my, -t_a * mz
+                fsx, fsy, fsz = t_a * mx, t_a * my, t_a * mz
                 # Hunt-Crossley damping on the face's sinking rate (taken implicitly with the
                 # shoe's other dampers, track/segmented/forces.py integrate_shoes).
                 f *= max(0.0, 1.0 - HUNT_CROSSLEY * vn)
