@@ -96,6 +96,16 @@ class SprocketTorque(Spec):
     check_table_bounds = field_validator("left", "right")(_table_within(-MAX_SPROCKET_TORQUE, MAX_SPROCKET_TORQUE))
 
 
+#: The forward-speed PI law's gains (sim/drive.py), the same for the speed driver and the path
+#: follower, which holds its speed the same way.
+SpeedGain = Annotated[bounded(float, 0, 1e4), Field(
+    description="proportional gain: m/s of track speed added per m/s of speed error, dimensionless (the "
+                "track is commanded target + gain x error + integral_gain x its integral); default 2")]
+SpeedIntegralGain = Annotated[bounded(float, 0, 1e4), Field(
+    description="integral gain: m/s of track speed per metre of integrated speed error, 1/s (the integral "
+                "is held within +-5 m); default 1 1/s")]
+
+
 class HeadingHold(Spec):
     """A PI law on the heading error that splits the sprocket speeds (sim/drive.py
     heading_yaw_rate): the yaw rate asked for is the driver's ``yaw_rate`` plus ``gain`` times
@@ -130,13 +140,8 @@ class SpeedControl(Spec):
     yaw_rate: bounded(AngularSpeed, -10.0, 10.0) = Field(
         0.0, description="yaw rate asked for, rad/s, + turning left: it sets the track speeds apart by yaw_rate "
                          "times each track's y (no feedback on the yaw); default 0: straight ahead")
-    gain: bounded(float, 0, 1e4) = Field(
-        2.0, description="proportional gain: m/s of track speed added per m/s of speed error, dimensionless "
-                         "(the track is commanded target + gain x error + integral_gain x its integral); "
-                         "default 2")
-    integral_gain: bounded(float, 0, 1e4) = Field(
-        1.0, description="integral gain: m/s of track speed per metre of integrated speed error, 1/s (the "
-                         "integral is held within +-5 m); default 1 1/s")
+    gain: SpeedGain = 2.0
+    integral_gain: SpeedIntegralGain = 1.0
     heading_hold: HeadingHold | None = Field(
         None, description="hold the heading: a PI on the heading error that splits the sprocket speeds, the "
                           "held heading turning at yaw_rate; {} holds the initial heading with the default "
@@ -171,12 +176,8 @@ class PathFollow(Spec):
     look_ahead: bounded(Length, 0.1, 1e3) = Field(
         5.0, description="distance along the path to the goal point, m (about the vehicle's length or "
                          "the distance covered in 1 s, whichever is longer, follows a road well); default 5 m")
-    gain: bounded(float, 0, 1e4) = Field(
-        2.0, description="speed controller's proportional gain: m/s of track speed added per m/s of speed "
-                         "error, dimensionless; default 2")
-    integral_gain: bounded(float, 0, 1e4) = Field(
-        1.0, description="speed controller's integral gain: m/s of track speed per metre of integrated speed "
-                         "error, 1/s; default 1 1/s")
+    gain: SpeedGain = 2.0
+    integral_gain: SpeedIntegralGain = 1.0
     check_table_bounds = field_validator("speed")(_table_within(-MAX_SPEED, MAX_SPEED))
 
     @model_validator(mode="after")
