@@ -4,7 +4,9 @@ the command runs it) and the page in headless Chromium (Debian's chromium throug
 tests/console/_browser.py), the forward key held for ``--seconds``. Measured:
 
 - the pacer's overruns and lateness p99 / max (sim/realtime.py run_realtime, 1 ms frames, the
-  whole session from the server's start: page load and driving);
+  whole session from the server's start: page load and driving), how many of the overruns were
+  the machine's (the frame's work, the page's included, fitted its period in CPU time) and the
+  CPU seconds the hypervisor stole meanwhile;
 - the updates the page received a second (frames; the issue asks for >= 30) and the page's own
   frame rate (requestAnimationFrame renders a second, SwiftShader: no GPU);
 - bytes per frame update and per soil update (ruts, on a soil scenario), as the page counted them;
@@ -97,6 +99,7 @@ def measure(scenario: str = "m113_flat", seconds: float = 15.0, fifo: bool = Fal
     p = st["pacer"]
     out = {"scenario": scenario, "fifo": fifo, "threaded": threaded, "seconds": round(wall, 2), "sim_time": st["time"],
            "chassis.pos.x": st["chassis.pos.x"], "pacer_frames": p["frames"], "overruns": p["overruns"],
+           "overruns_platform": p["overruns_platform"], "steal_s": round(p["steal"], 3),
            "lateness_p99_ms": 1e3 * p["lateness_p99"], "lateness_max_ms": 1e3 * p["lateness_max"],
            "updates_per_s": (c1[2] - c0[2]) / wall, "page_fps": (c1[1] - c0[1]) / wall,
            "bytes_per_update": (c1[3] - c0[3]) / max(1, c1[2] - c0[2]),

@@ -129,8 +129,9 @@ REALTIME_CASES: dict[str, tuple[dict, float]] = {
     "realtime_m113_segmented": ({**CASES["m113_iso_d_segmented"], "duration": 30.0}, 1e-3),
 }
 #: Overheads, also not in the default set: Simulation.step's Python cost per call over the
-#: kernel's, and the UDP round trip on loopback.
-EXTRA_CASES = ("step_overhead", "udp_round_trip")
+#: kernel's, the UDP round trip on loopback, and the machine's own stalls (the floor under the
+#: real-time cases' overruns).
+EXTRA_CASES = ("step_overhead", "udp_round_trip", "platform_stalls")
 
 
 #: The real-time cases run under SCHED_FIFO at this priority where the OS allows it (root or
@@ -244,6 +245,59 @@ def udp_round_trip(seconds: float = 10.0) -> dict:
             "udp": stats["udp"], "load": os.getloadavg()[0]}
 
 
+def platform_stalls(seconds: float = 30.0, priority: int = 99) -> dict:
+    """What the machine takes from a thread that never yields: a loop reading the clock under
+    SCHED_FIFO at ``priority`` (no process of this OS can preempt it; 99 is the highest), pinned
+    to one CPU, spinning 0.8 s in every 1 s (so Linux's real-time throttling, 95 % of a core,
+    never acts) for ``seconds`` of spinning. Any gap between two clock reads over 0.1 ms is time
+    the core was taken: interrupts, or on a virtual machine the hypervisor (its steal time, which
+    /proc/stat counts). A pacer's frames cannot be more punctual than this loop: a gap of g
+    seconds costs about g / period overruns, however fast the model is."""
+    import gc
+
+    from .sim.realtime import _enter_fifo, steal_seconds
+
+    cpu = max(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else None
+    affinity = os.sched_getaffinity(0) if cpu is not None else None
+    if cpu is not None:
+        os.sched_setaffinity(0, {cpu})
+    restore, scheduling = _enter_fifo(priority)
+    gc_was = gc.isenabled()
+    gc.disable()
+    clock = time.perf_counter
+    bounds = (1e-4, 5e-4, 1e-3, 1e-2)
+    counts = [0] * len(bounds)
+    lost = longest = spun = 0.0
+    steal0 = steal_seconds()
+    try:
+        while spun < seconds:
+            start = prev = clock()
+            end = start + min(0.8, seconds - spun)
+            while prev < end:
+                t = clock()
+                gap = t - prev
+                prev = t
+                if gap > bounds[0]:
+                    lost += gap
+                    longest = max(longest, gap)
+                    for i, b in enumerate(bounds):
+                        counts[i] += gap > b
+            spun += prev - start
+            time.sleep(0.2)
+    finally:
+        if gc_was:
+            gc.enable()
+        restore()
+        if affinity is not None:
+            os.sched_setaffinity(0, affinity)
+    steal1 = steal_seconds()
+    return {"case": "platform_stalls", "seconds": spun, "cpu": cpu, "scheduling": scheduling,
+            "gaps_over_0.1ms": counts[0], "gaps_over_0.5ms": counts[1], "gaps_over_1ms": counts[2],
+            "gaps_over_10ms": counts[3], "longest_gap": longest, "lost": lost,
+            "steal": None if steal0 is None or steal1 is None else steal1 - steal0,
+            "load": os.getloadavg()[0]}
+
+
 def _scenario(name: str, **settings):
     from .errors import SpecError
     from .spec.io import load_scenario
@@ -321,6 +375,9 @@ def run_bench(cases: list[str] | None = None, repeats: int = 5, cold: bool = Fal
             continue
         if n == "udp_round_trip":
             rows.append(udp_round_trip())
+            continue
+        if n == "platform_stalls":
+            rows.append(platform_stalls())
             continue
         row = run_case(n, repeats)
         if cold:

@@ -457,9 +457,17 @@ def bench(case: Annotated[Optional[list[str]], typer.Argument(help="cases to run
         # Case names stay whole; other columns give way on a narrow terminal.
         table.add_column(header, justify="right" if numeric else "left", overflow="fold",
                          no_wrap=key == "case")
-    for row in rows:
+    timed = [r for r in rows if "us_per_step" in r]
+    for row in timed:
         table.add_row(*[fmt.format(row[key]) if key in row else "" for key, _, fmt in _BENCH_COLUMNS])
-    console.print(table)
+    if timed:
+        console.print(table)
+    # The real-time and overhead cases measure other things: each as a line of its own numbers.
+    for row in rows:
+        if "us_per_step" not in row:
+            shown = {k: v for k, v in row.items() if k != "case" and isinstance(v, (int, float, str))}
+            console.print(f"[bold]{row['case']}[/] " + "  ".join(
+                f"{k} {v:.4g}" if isinstance(v, float) else f"{k} {v}" for k, v in shown.items()))
 
 
 @_command()
@@ -761,11 +769,13 @@ def realtime(scenario: Annotated[str, typer.Argument(help="scenario YAML file or
 def _realtime_rows(stats: dict) -> list[tuple[str, str]]:
     ms = lambda v: f"{1e3 * v:.3f} ms"
     rows = [("frames", f"{stats['frames']} of {ms(stats['period'])}"),
-            ("overruns", str(stats["overruns"])),
+            ("overruns", _overruns_text(stats)),
             ("lateness p50 / p99 / max", f"{ms(stats['lateness_p50'])} / {ms(stats['lateness_p99'])} / {ms(stats['lateness_max'])}"),
             ("compute p50 / p99 / max", f"{ms(stats['compute_p50'])} / {ms(stats['compute_p99'])} / {ms(stats['compute_max'])}"),
             ("achieved ratio (wall / sim)", f"{stats['rtf']:.4f}"),
             ("load average (1 min)", f"{stats['load_average']:.2f}")]
+    if stats.get("steal") is not None:
+        rows.append(("CPU stolen by the hypervisor", f"{stats['steal']:.3f} s (all CPUs)"))
     if "scheduling" in stats:
         rows.append(("scheduling", stats["scheduling"]))
     if "udp" in stats:
@@ -773,6 +783,14 @@ def _realtime_rows(stats: dict) -> list[tuple[str, str]]:
     if stats.get("interrupted"):
         rows.append(("interrupted", "Ctrl-C"))
     return rows
+
+
+def _overruns_text(stats: dict) -> str:
+    n, machine = stats["overruns"], stats.get("overruns_platform")
+    if not n or machine is None:
+        return str(n)
+    return (f"{n} ({machine} the machine's: the frame's work fitted its period in CPU time, "
+            f"the core was taken from it)")
 
 
 class _RealtimeStatus:

@@ -81,7 +81,8 @@ class LiveSource:
         self.record_dir = Path(record_dir) if record_dir else None
         self.saved = None        # the last Result written (save)
         #: the pacer's counts over the whole session (server.py adds each run_realtime's)
-        self.pacer = {"frames": 0, "overruns": 0, "lateness_p99": 0.0, "lateness_max": 0.0, "runs": 0}
+        self.pacer = {"frames": 0, "overruns": 0, "overruns_platform": 0, "steal": 0.0,
+                      "lateness_p99": 0.0, "lateness_max": 0.0, "runs": 0}
         self.live_overruns = 0   # the running segment's overruns, for the HUD
         self.paused = False
         self.load(scenario)
@@ -175,6 +176,10 @@ class LiveSource:
         p = self.pacer
         p["frames"] += stats["frames"]
         p["overruns"] += stats["overruns"]
+        # the overruns whose frame's work fitted its period in CPU time, and the CPU the
+        # hypervisor took meanwhile (sim/realtime.py): what the machine, not the console, cost
+        p["overruns_platform"] += stats.get("overruns_platform", 0)
+        p["steal"] += stats.get("steal") or 0.0
         p["runs"] += 1
         if stats["frames"]:
             p["lateness_p99"] = max(p["lateness_p99"], stats["lateness_p99"])

@@ -13,6 +13,17 @@ few microseconds when the frame's computing fits, the whole overshoot when it do
 its *overrun*, a frame whose computing finished after its deadline. ``rtf`` = wall time /
 simulated time as in ``grouser bench`` (1.0 when the pacing holds).
 
+Whose overrun: each frame's computing is timed twice, on the wall clock and on the thread's CPU
+clock (``time.thread_time``), which leaves out the time the thread was off its core. An overrun
+whose frame needed less CPU than its period (``overruns_platform``) is one the machine made: the
+frame's work fitted, but the core was taken during it, or the frame began late because it was
+taken before (frames after a stall run back to back to catch up, each past its deadline; a run of
+overruns with one frame over its period in CPU is counted the loop's own, whole). Under
+SCHED_FIFO no ordinary process can take the core, so what is left is interrupts and, on a
+virtual machine, the hypervisor running another guest on the physical core: its *steal* time,
+which Linux counts in /proc/stat (``steal``, the machine's stolen CPU seconds during the loop,
+summed over its CPUs; None where there is no /proc/stat).
+
 What is guaranteed: soft real time. On a general-purpose OS the scheduler, other processes,
 interrupts and Python's garbage collector can take the core for longer than a frame; the loop
 counts such frames and goes on. What helps: a core to itself (``taskset``/``isolcpus``), a
@@ -64,17 +75,23 @@ def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=
     nframes = max(1, int(round(duration / period)))
     lateness = np.zeros(nframes)
     compute = np.zeros(nframes)
+    compute_cpu = np.zeros(nframes)
     steps0 = sim._steps
     per_step = period / sim.dt
     dt = sim.dt
     clock = _time.perf_counter
+    cpu_clock = _time.thread_time
     sleep = _time.sleep
-    overruns = 0
+    overruns = own = 0
+    # A run of consecutive overruns is the loop's own if one of its frames needed more CPU than
+    # its period (the others were catching up after it), else the machine's.
+    chain, chain_own = 0, False
     frames = 0
     interrupted = stopped = False
     gc_was = gc.isenabled()
     restore, scheduling = _enter_fifo(priority)
     gc.disable()
+    steal0 = steal_seconds()
     t0 = clock()
     next_status = t0 + STATUS_EVERY
     status_cost = 0.5 * period
@@ -82,6 +99,7 @@ def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=
         for k in range(nframes):
             deadline = t0 + (k + 1) * period
             start = clock()
+            start_cpu = cpu_clock()
             if link is not None:
                 link.receive()
             # Steps to bring the simulation to (k + 1) period; the 1e-9 keeps a whole ratio whole.
@@ -94,9 +112,15 @@ def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=
                 break
             done = clock()
             compute[k] = done - start
+            compute_cpu[k] = cpu_clock() - start_cpu
             if done > deadline:
                 overruns += 1
+                chain += 1
+                chain_own = chain_own or compute_cpu[k] > period
             else:
+                if chain:
+                    own += chain if chain_own else 0
+                    chain, chain_own = 0, False
                 # A status report only where the frame's slack holds what the last one cost.
                 if status is not None and done >= next_status and deadline - done > status_cost + spin:
                     status(_stats(sim, period, frames, overruns, lateness, compute, t0, done, steps0, dt, link))
@@ -119,10 +143,26 @@ def run_realtime(sim, period: float = 1e-3, duration: float | None = None, link=
             gc.enable()
         restore()
     stats = _stats(sim, period, frames, overruns, lateness, compute, t0, clock(), steps0, dt, link)
+    steal1 = steal_seconds()
+    own += chain if chain_own else 0
+    stats["overruns_platform"] = max(0, overruns - own)
+    stats["compute_cpu_p99"] = float(np.percentile(compute_cpu[:frames], 99)) if frames else float("nan")
+    stats["steal"] = None if steal0 is None or steal1 is None else steal1 - steal0
     stats["interrupted"] = interrupted
     stats["stopped"] = stopped
     stats["scheduling"] = scheduling
     return stats
+
+
+def steal_seconds() -> float | None:
+    """CPU seconds the hypervisor has stolen from this machine since boot, summed over its
+    CPUs (/proc/stat's ``steal``, in USER_HZ ticks); None where it cannot be read."""
+    try:
+        with open("/proc/stat") as f:
+            fields = f.readline().split()
+        return int(fields[8]) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return None
 
 
 def check_priority(priority) -> None:
