@@ -24,12 +24,12 @@ def run(model, label, terrain=T):
         t0 = time.perf_counter(); run_steps_entry(model, terrain, inp, ws, x, b.dt, N, 3, 0, out, poses, False); ts.append((time.perf_counter()-t0)/N*1e6)
     print(f"{label:40s} {min(ts):6.2f} us/step")
 run(m, "full")
-lay = m.layout.copy(); lay[LAYOUT_FACTITIOUS] = 0
-run(m._replace(layout=lay), "no factitious")
+ml = m.massless.copy(); ml[MASSLESS_FACTITIOUS] = 0
+run(m._replace(massless=ml), "no factitious")
 w = m.wheel.copy(); w[:, WHEEL_ACTIVE] = 0
-run(m._replace(layout=lay, wheel=w), "no contacts (sampling + chassis)")
+run(m._replace(massless=ml, wheel=w), "no contacts (sampling + chassis)")
 sd = m.side.copy(); sd[:, SIDE_NPLANE] = 0
-run(m._replace(layout=lay, wheel=w, side=sd), "no planes (chassis only)")
+run(m._replace(massless=ml, wheel=w, side=sd), "no planes (chassis only)")
 from grouser.terrain import build_terrain
 from grouser.spec.terrain import Plane
 run(m, "full on a plane", build_terrain(Plane()))

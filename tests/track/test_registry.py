@@ -39,7 +39,7 @@ def test_each_model_builds_the_m113_with_its_own_arrays(name):
     the band and partial tracks a band row; the models with a track tension (segmented, band,
     partial) have the idler on its tensioner as a link; the massless ground contact (massless,
     band) has the irregularities between wheels; m1 keeps one road wheel a side."""
-    from grouser.model import band as LB, layout as L, segmented as LS
+    from grouser.model import band as LB, layout as L, massless as LM, segmented as LS
 
     b = build(grouser.load_scenario("m113_flat", track_model=name, step=1e-4))
     has_chain = b.model.chain[:, LS.CHAIN_N].sum() > 0
@@ -48,18 +48,18 @@ def test_each_model_builds_the_m113_with_its_own_arrays(name):
     assert has_band == (name in ("band", "partial"))
     nroadwheel_links = 2 * (1 if name == "m1" else 5)
     assert b.model.layout[L.LAYOUT_NLINK] == nroadwheel_links + (2 if has_chain or has_band else 0)
-    assert b.model.layout[L.LAYOUT_FACTITIOUS] == (name in ("massless", "band"))
+    assert b.model.massless[LM.MASSLESS_FACTITIOUS] == (name in ("massless", "band"))
 
 
 def test_only_the_massless_track_pulls_on_its_wheels_with_the_pretension():
-    from grouser.model import layout as L
+    from grouser.model import massless as LM
 
     T = {"vehicle.tracks.left.track.massless.pretension": 2e4,
          "vehicle.tracks.right.track.massless.pretension": 2e4}
     pulls = {}
     for name in ("wheeled", "massless", "segmented"):
         b = build(grouser.load_scenario("m113_flat", track_model=name, step=1e-4, overrides=T))
-        pulls[name] = np.abs(b.model.wheel[:, L.WHEEL_PULL:L.WHEEL_PULL + 2]).max()
+        pulls[name] = np.abs(b.model.massless_wheel[:, LM.MWHEEL_PULL:LM.MWHEEL_PULL + 2]).max()
     # The belt's pull on a wheel is T |d_out - d_in|: of the order of T at the end wheels.
     assert 0.1 * 2e4 < pulls["massless"] < 2 * 2e4
     assert pulls["wheeled"] == 0.0 and pulls["segmented"] == 0.0

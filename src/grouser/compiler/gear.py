@@ -19,7 +19,7 @@ from ..spec.derived import track_speed_radius
 from .bodies import Lump, add_link
 
 SIDES = ("left", "right")
-#: Track planes a side may have (Model.plane_offset's width, LAYOUT_MAXPLANES).
+#: Track planes a side may have (Model.plane_offset's width, Model.massless MASSLESS_MAXPLANES).
 MAX_PLANES = 8
 SIDE_PARAMETERS = ("y", "kappa", "hc", "mu", "s0", "tau", "rr", "r_eff", "J")
 

@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 from ..model import layout as L
+from ..model import massless as ML
 from ..model.arrays import Model
 from .gear import MAX_PLANES
 
@@ -68,7 +69,7 @@ def wheel_rows(gear):
     return rows
 
 
-def side_rows(gear, soil):
+def side_rows(gear):
     par = gear.side_par
     rows = np.zeros((2, L.SIDE_NCOL))
     for si, row in enumerate(rows):
@@ -84,13 +85,28 @@ def side_rows(gear, soil):
         row[L.SIDE_J] = par["J"][si] or 1.0
         row[L.SIDE_START] = gear.side_start[si]
         row[L.SIDE_COUNT] = gear.side_count[si]
-        if soil is not None and si < len(gear.sides):
-            row[L.SIDE_SOIL_U0] = soil.u0[si]
-            row[L.SIDE_WIDTH] = soil.width[si]
     return rows
 
 
-def layout_row(gear, track, st, soil):
+def massless_rows(gear, track, st, soil, bundle):
+    """The massless track's own arrays (model/massless.py): its sizes, each wheel's static pull
+    of the pre-tension (the track model's bundle), each side's run on soft soil."""
+    sizes = np.zeros(ML.MASSLESS_NCOL, np.int64)
+    sizes[ML.MASSLESS_FACTITIOUS] = int(track.FACTITIOUS)
+    sizes[ML.MASSLESS_MAXPLANES] = MAX_PLANES
+    sizes[ML.MASSLESS_MAXPATCHES] = st.max_patches
+    wheel = np.zeros((gear.nwheel, ML.MWHEEL_NCOL))
+    for k, pull in bundle.get("wheel_pull", {}).items():
+        wheel[k, ML.MWHEEL_PULL:ML.MWHEEL_PULL + 2] = pull
+    side = np.zeros((2, ML.MSIDE_NCOL))
+    if soil is not None:
+        for si in range(min(2, len(gear.sides))):
+            side[si, ML.MSIDE_SOIL_U0] = soil.u0[si]
+            side[si, ML.MSIDE_WIDTH] = soil.width[si]
+    return dict(massless=sizes, massless_wheel=wheel, massless_side=side)
+
+
+def layout_row(gear, st, soil):
     lay = np.zeros(L.LAYOUT_NCOL, np.int64)
     lay[L.LAYOUT_NLINK] = gear.nlink
     lay[L.LAYOUT_NWHEEL] = gear.nwheel
@@ -102,9 +118,6 @@ def layout_row(gear, track, st, soil):
     lay[L.LAYOUT_TIME] = st.time
     lay[L.LAYOUT_ANCHOR] = st.anchor
     lay[L.LAYOUT_SIZE] = st.size
-    lay[L.LAYOUT_FACTITIOUS] = int(track.FACTITIOUS)
-    lay[L.LAYOUT_MAXPLANES] = MAX_PLANES
-    lay[L.LAYOUT_MAXPATCHES] = st.max_patches
     lay[L.LAYOUT_NSHOE] = st.nshoe
     lay[L.LAYOUT_SHOE] = st.shoe
     lay[L.LAYOUT_GANCHOR] = st.ganchor
@@ -193,16 +206,14 @@ def pack(gear, track, limit, st, soil, spacing, bundle, scenario) -> Model:
                                          float(gear.total_mass))
     if drawbar_table:
         tables = np.vstack([tables, np.array(drawbar_table, float).reshape(-1, 2)])
-    layout = layout_row(gear, track, st, soil)
+    layout = layout_row(gear, st, soil)
     layout[L.LAYOUT_IMPLICIT] = int(scenario.integrator == "implicit")
     wheel = wheel_rows(gear)
-    for k, pull in bundle.get("wheel_pull", {}).items():
-        wheel[k, L.WHEEL_PULL:L.WHEEL_PULL + 2] = pull
     return Model(hull_mass=float(gear.hull_mass), hull_com=np.asarray(gear.hull_com, float), hull_I=gear.hull_I,
                  gravity=np.array([0.0, 0.0, -scenario.gravity]), dof=dof_rows(gear, track), link=link,
                  link_inertia0=np.array(gear.link["I0"], float).reshape(gear.nlink, 3, 3),
-                 wheel=wheel, side=side_rows(gear, soil), plane_offset=gear.offsets,
+                 wheel=wheel, side=side_rows(gear), plane_offset=gear.offsets,
                  layout=layout, sample_spacing=float(spacing),
                  chain=bundle["chain"], tables=tables, drawbar=drawbar, limit=limit_row(gear, scenario),
                  **({} if soil is None else dict(soil=soil.params, soil_grid=soil.grid, soil_follow=soil.follow)),
-                 **bundle.get("band", {}))
+                 **bundle.get("band", {}), **massless_rows(gear, track, st, soil, bundle))

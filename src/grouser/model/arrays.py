@@ -14,7 +14,7 @@ import numpy as np
 
 from .band import BAND_NCOL, BANDC_NCOL, MAX_CIRCLES, WS_BAND_NCOL, WS_BANDSIDE_NCOL
 from .layout import KDRAWBAR, LIMIT_NCOL, NDRAWBAR, WS_LINK_NCOL, WS_M3_NROW, WS_M6_NROW, WS_SIDE_NCOL, WS_V6_NROW, WS_WHEEL_NCOL
-from .massless import WS_NODE_NROW, WS_SAMPLE_NROW
+from .massless import MASSLESS_NCOL, MSIDE_NCOL, MWHEEL_NCOL, WS_NODE_NROW, WS_SAMPLE_NROW, WS_SPAN_NCOL
 from .segmented import CHAIN_NCOL, WS_SHOE_NCOL
 from .soil import SOIL_NCOL, SOILCELL_NCOL, SOILGRID_NCOL, SOILWIN_NCOL
 
@@ -48,6 +48,12 @@ class Model(NamedTuple):
     band: np.ndarray = np.zeros((2, BAND_NCOL))                    # (2, BAND_NCOL)
     band_circle: np.ndarray = np.zeros((2, 1, BANDC_NCOL))         # (2, MAX_CIRCLES, BANDC_NCOL)
     band_sag: np.ndarray = np.zeros((2, 1))                        # (2, rows)
+    # The massless track's own (model/massless.py; the wheeled, band and partial models step
+    # through its kernels): its sizes, each wheel's static pull of the pre-tension, each side's
+    # run on soft soil. Zeros for the segmented chain, which never reads them.
+    massless: np.ndarray = np.zeros(MASSLESS_NCOL, np.int64)       # (MASSLESS_NCOL,) int
+    massless_wheel: np.ndarray = np.zeros((1, MWHEEL_NCOL))         # (nwheel, MWHEEL_NCOL)
+    massless_side: np.ndarray = np.zeros((2, MSIDE_NCOL))           # (2, MSIDE_NCOL)
 
 
 class Inputs(NamedTuple):
@@ -83,9 +89,8 @@ class Workspace(NamedTuple):
     wheel: np.ndarray           # (nwheel, WS_WHEEL_NCOL)
     samples: np.ndarray         # (WS_SAMPLE_NROW, max_samples)
     side: np.ndarray            # (2, WS_SIDE_NCOL)
-    # (2,) friction switches: [0] 0 while settling (the massless patches' friction and the soil's
-    # shear off); [1] 0 in the first phase of settling, which frees the shoes' ground stick along
-    # the chain (sim/run.py _settle).
+    # (1,) the friction switch: 0 while settling (the massless patches' friction and the soil's
+    # shear off), else 1.
     mu_scale: np.ndarray
     counter: np.ndarray         # (1,) int, steps since the run started
     shoe: np.ndarray            # (nshoe, WS_SHOE_NCOL) segmented track scratch
@@ -101,6 +106,11 @@ class Workspace(NamedTuple):
     drawbar: np.ndarray = np.zeros(KDRAWBAR)              # (KDRAWBAR,) chassis/drawbar.py
     band: np.ndarray = np.zeros((2, MAX_CIRCLES, WS_BAND_NCOL))   # the band's spans (model/band.py)
     band_side: np.ndarray = np.zeros((2, WS_BANDSIDE_NCOL))       # the band's tension per side
+    # The massless belt's spans between adjacent wheels (model/massless.py WS_SPAN_*).
+    span: np.ndarray = np.zeros((1, WS_SPAN_NCOL))                 # (nwheel, WS_SPAN_NCOL)
+    # (1,) the segmented chain's ground stick along the chain: 0 in settling's first phase, which
+    # frees it (sim/run.py _settle; track/segmented/forces.py ground_contacts), else 1.
+    chain_stick: np.ndarray = np.ones(1)
 
 
 # Columns of Workspace.live. LIVE_KIND overrides the driver kind (sim/drive.py NONE, SPEED,
@@ -116,12 +126,13 @@ def make_workspace(nlink: int, nwheel: int, max_samples: int, nshoe: int = 0, so
     z = np.zeros
     return Workspace(m3=z((WS_M3_NROW, 3, 3)), m6=z((WS_M6_NROW, 6, 6)), v6=z((WS_V6_NROW, 6)), i6=z(6, np.int64),
                      link_I=z((nlink, 6, 6)), link=z((nlink, WS_LINK_NCOL)), wheel=z((nwheel, WS_WHEEL_NCOL)),
-                     samples=z((WS_SAMPLE_NROW, max_samples)), side=z((2, WS_SIDE_NCOL)), mu_scale=np.ones(2),
+                     samples=z((WS_SAMPLE_NROW, max_samples)), side=z((2, WS_SIDE_NCOL)), mu_scale=np.ones(1),
                      counter=z(1, np.int64), shoe=z((nshoe, WS_SHOE_NCOL)),
                      soil_window=z(SOILWIN_NCOL, np.int64) if soil_window is None else soil_window,
                      soil_cells=z((1, SOILCELL_NCOL)) if soil_cells is None else soil_cells,
                      soil_nodes=z((WS_NODE_NROW, max(1, soil_nodes))), live=np.full(NLIVE, np.nan), drawbar=z(KDRAWBAR),
-                     band=z((2, MAX_CIRCLES, WS_BAND_NCOL)), band_side=z((2, WS_BANDSIDE_NCOL)))
+                     band=z((2, MAX_CIRCLES, WS_BAND_NCOL)), band_side=z((2, WS_BANDSIDE_NCOL)),
+                     span=z((nwheel, WS_SPAN_NCOL)), chain_stick=np.ones(1))
 
 
 def no_chain() -> np.ndarray:

@@ -1,6 +1,8 @@
 """Column layout of the Model's and Workspace's packed arrays shared by every track model (the
 hull, links, wheels, sides, state layout and hull-level scratch); the segmented chain's columns are
-in model/segmented.py, the massless track's in model/massless.py, the soil's in model/soil.py.
+in model/segmented.py, the massless track's in model/massless.py, the band's in model/band.py,
+the soil's in model/soil.py. A column that only one track model reads lives in that model's
+arrays, not here.
 
 The kernels receive a handful of 2-D arrays with named columns instead of a tuple of ~100
 arrays: Numba passes every array of a tuple through every call as ~7 machine words and
@@ -40,8 +42,7 @@ WHEEL_LINK = 2            # link index, -1 when fixed to the hull
 WHEEL_RADIUS = 3
 WHEEL_C0 = 4              # 3: centre when fixed to the hull
 WHEEL_ACTIVE = 7          # takes ground contact in this track model
-WHEEL_PULL = 8            # 2: (x, z) static pull of the track's pre-tension on the wheel, hull frame (massless)
-WHEEL_NCOL = 10
+WHEEL_NCOL = 8
 
 # Model.side (2, SIDE_NCOL): per track.
 SIDE_Y = 0               # lateral position of the track plane
@@ -56,9 +57,7 @@ SIDE_REFF = 8            # track speed / sprocket speed, N p / 2 pi (spec/derive
 SIDE_J = 9               # drive inertia about the sprocket axle
 SIDE_START = 10          # first wheel row of this side
 SIDE_COUNT = 11          # number of wheels
-SIDE_SOIL_U0 = 12        # soft soil: hull x of the first node of the track's bottom run
-SIDE_WIDTH = 13          # track width (Bekker's b on soil)
-SIDE_NCOL = 14
+SIDE_NCOL = 12
 
 # Model.layout (int): sizes and offsets into the state vector.
 LAYOUT_NLINK = 0
@@ -71,19 +70,16 @@ LAYOUT_CTRL = 6            # the driver's memory, CTRL_* below
 LAYOUT_TIME = 7
 LAYOUT_ANCHOR = 8          # friction anchors
 LAYOUT_SIZE = 9
-LAYOUT_FACTITIOUS = 10
-LAYOUT_MAXPLANES = 11
-LAYOUT_MAXPATCHES = 12
-LAYOUT_NSHOE = 13          # shoes of the segmented track (0 for the other models)
-LAYOUT_SHOE = 14           # shoe states, SHOE_NSTATE per shoe
-LAYOUT_GANCHOR = 15        # ground friction anchors of the shoes, 2 per ground point
-LAYOUT_PLANAR = 16         # 1: the planar half-vehicle (x-z motion only)
-LAYOUT_SOIL = 17           # 1: soft soil on the terrain (Model.soil, Workspace.soil_cells)
-LAYOUT_SOIL_J = 18         # soil shear displacements (massless: 2 per node and plane; segmented: 2 per shoe)
-LAYOUT_SOIL_NODES = 19     # massless on soil: nodes along each track plane's bottom run
-LAYOUT_SOIL_MOVING = 20    # 1: the soil window follows the vehicle
-LAYOUT_IMPLICIT = 21       # 1: the linearly implicit step (scenario integrator: implicit; chassis/implicit.py)
-LAYOUT_NCOL = 22
+LAYOUT_NSHOE = 10          # shoes of the segmented track (0 for the other models)
+LAYOUT_SHOE = 11           # shoe states, SHOE_NSTATE per shoe
+LAYOUT_GANCHOR = 12        # ground friction anchors of the shoes, 2 per ground point
+LAYOUT_PLANAR = 13         # 1: the planar half-vehicle (x-z motion only)
+LAYOUT_SOIL = 14           # 1: soft soil on the terrain (Model.soil, Workspace.soil_cells)
+LAYOUT_SOIL_J = 15         # soil shear displacements (massless: 2 per node and plane; segmented: 2 per shoe)
+LAYOUT_SOIL_NODES = 16     # massless on soil: nodes along each track plane's bottom run
+LAYOUT_SOIL_MOVING = 17    # 1: the soil window follows the vehicle
+LAYOUT_IMPLICIT = 18       # 1: the linearly implicit step (scenario integrator: implicit; chassis/implicit.py)
+LAYOUT_NCOL = 19
 
 # The driver's memory in the state vector, from LAYOUT_CTRL (sim/drive.py): the speed
 # controller's integral (m), the heading hold's integral of its error (rad s) and how far its held
@@ -119,16 +115,15 @@ WS_WHEEL_V = 3               # 3: velocity (world, in hull axes)
 WS_WHEEL_F = 6               # 3: normal force from the ground, hull frame
 WS_WHEEL_LOAD = 9
 WS_WHEEL_DELTA = 10
-WS_WHEEL_PAIR = 11           # 7: lower common tangent to the next wheel (nx, nz, t1x, t1z, lx, lz, span)
-WS_WHEEL_CW = 18             # 3: centre, world (segmented)
-WS_WHEEL_VW = 21             # 3: velocity, world
-WS_WHEEL_FW = 24             # 3: force from the shoes, world
-WS_WHEEL_SINK = 27           # soft soil: sinkage under the wheel (massless), m
-WS_WHEEL_LO = 28             # segmented: hull-frame x range where shoes may meet the wheel (broad phase)
-WS_WHEEL_HI = 29
-WS_WHEEL_KN = 30             # 3: (xx, xz, zz) the ground contact's stiffness, hull x-z, N/m (implicit step)
-WS_WHEEL_CN = 33             # 3: (xx, xz, zz) its damping, N s/m
-WS_WHEEL_NCOL = 36
+WS_WHEEL_CW = 11             # 3: centre, world (segmented)
+WS_WHEEL_VW = 14             # 3: velocity, world
+WS_WHEEL_FW = 17             # 3: force from the shoes, world
+WS_WHEEL_SINK = 20           # soft soil: sinkage under the wheel (massless), m
+WS_WHEEL_LO = 21             # segmented: hull-frame x range where shoes may meet the wheel (broad phase)
+WS_WHEEL_HI = 22
+WS_WHEEL_KN = 23             # 3: (xx, xz, zz) the ground contact's stiffness, hull x-z, N/m (implicit step)
+WS_WHEEL_CN = 26             # 3: (xx, xz, zz) its damping, N s/m
+WS_WHEEL_NCOL = 29
 
 # Workspace.side (2, WS_SIDE_NCOL)
 WS_SIDE_VT = 0              # track speed

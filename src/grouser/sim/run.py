@@ -130,11 +130,11 @@ def _settle(b, dt, scenario=None, layout=None):
         # stopped where the bottom run touched down, which locked in bottom-run tensions up to
         # half the top run's (hsv50) and put the M113's wheel loads 6.5 % off the massless
         # model's. Then the stick holds, and a slope's pull on the chain is friction's.
-        b.workspace.mu_scale[1] = 0.0
+        b.workspace.chain_stick[0] = 0.0
         try:
             t += chunk(max(1, int(round(SETTLE_RELEASE / dt))))
         finally:
-            b.workspace.mu_scale[1] = 1.0
+            b.workspace.chain_stick[0] = 1.0
     t0 = t
     while t < SETTLE_MAX:
         t += chunk(n)

@@ -39,8 +39,8 @@ from ..._jit import njit
 from ...chassis.spatial import add_point_force
 from ...contact.area_law import add_normal_rates, area_law_rates, flat_force, polyline_overlap
 from ...contact.friction import anchor_friction
-from ...model.layout import (WS_WHEEL_CN, WS_WHEEL_KN, LAYOUT_ANCHOR, LAYOUT_FACTITIOUS, LAYOUT_MAXPATCHES, LAYOUT_MAXPLANES, LAYOUT_V, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_KAPPA, SIDE_MU, SIDE_NPLANE, SIDE_S0, SIDE_START, SIDE_TAU, SIDE_Y, WS_V6_FHULL, WHEEL_ACTIVE, WHEEL_C0, WHEEL_PULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_PAIR, WS_WHEEL_V, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_VT)
-from ...model.massless import (WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ, WS_SAMPLE_U, WS_SAMPLE_W)
+from ...model.layout import (WS_WHEEL_CN, WS_WHEEL_KN, LAYOUT_ANCHOR, LAYOUT_V, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_KAPPA, SIDE_MU, SIDE_NPLANE, SIDE_S0, SIDE_START, SIDE_TAU, SIDE_Y, WS_V6_FHULL, WHEEL_ACTIVE, WHEEL_C0, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_V, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_VT)
+from ...model.massless import (MASSLESS_FACTITIOUS, MASSLESS_MAXPATCHES, MASSLESS_MAXPLANES, MWHEEL_PULL, WS_SPAN_LENGTH, WS_SPAN_LX, WS_SPAN_LZ, WS_SPAN_NX, WS_SPAN_NZ, WS_SPAN_T1X, WS_SPAN_T1Z, WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ, WS_SAMPLE_U, WS_SAMPLE_W)
 from ...terrain.model import DELAYED
 from ...terrain.query import heights_slopes
 
@@ -109,10 +109,11 @@ def _sample_plane(terrain, ww, radius, station, active, first, last, spacing, sm
 
 
 @njit
-def _pair_lines(ww, radius, first, count):
+def _pair_lines(ww, spans, radius, first, count):
     """Lower common tangent of each pair of adjacent wheels (the straight track between them),
-    into ww[k, WS_WHEEL_PAIR:]: unit normal towards the wheels, first tangent point, unit direction
-    and length. The same for every track plane of a side."""
+    from their centres in ww into spans[k] (model/massless.py WS_SPAN_*): unit normal towards the
+    wheels, first tangent point, unit direction and length. The same for every track plane of a
+    side."""
     for kk in range(count - 1):
         k1 = first + kk
         k2 = k1 + 1
@@ -133,13 +134,13 @@ def _pair_lines(ww, radius, first, count):
         lx = ww[k2, WS_WHEEL_C] - r2 * nx - t1x
         lz = ww[k2, WS_WHEEL_C + 2] - r2 * nz - t1z
         span = math.sqrt(lx * lx + lz * lz)
-        ww[k1, WS_WHEEL_PAIR] = nx
-        ww[k1, WS_WHEEL_PAIR + 1] = nz
-        ww[k1, WS_WHEEL_PAIR + 2] = t1x
-        ww[k1, WS_WHEEL_PAIR + 3] = t1z
-        ww[k1, WS_WHEEL_PAIR + 4] = lx / span if span > 1e-9 else 0.0
-        ww[k1, WS_WHEEL_PAIR + 5] = lz / span if span > 1e-9 else 0.0
-        ww[k1, WS_WHEEL_PAIR + 6] = span
+        spans[k1, WS_SPAN_NX] = nx
+        spans[k1, WS_SPAN_NZ] = nz
+        spans[k1, WS_SPAN_T1X] = t1x
+        spans[k1, WS_SPAN_T1Z] = t1z
+        spans[k1, WS_SPAN_LX] = lx / span if span > 1e-9 else 0.0
+        spans[k1, WS_SPAN_LZ] = lz / span if span > 1e-9 else 0.0
+        spans[k1, WS_SPAN_LENGTH] = span
 
 
 #: |sum of l n| / sum of l below which the ground inside a wheel is an edge, not a surface: the
@@ -149,7 +150,7 @@ EDGE_RESULTANT = math.cos(math.radians(15.0))
 
 
 @njit
-def _wrap_direction(ww, first, count, kk, nx, nz):
+def _wrap_direction(spans, first, count, kk, nx, nz):
     """The ground's force on wheel kk of a side, turned into the arc the belt wraps on it.
 
     The belt lies between a wheel and the ground: it wraps the wheel from the tangent point of the
@@ -165,9 +166,9 @@ def _wrap_direction(ww, first, count, kk, nx, nz):
     phi = math.atan2(nx, nz)
     lo, hi = -math.pi, math.pi
     if kk > 0:
-        lo = math.atan2(ww[first + kk - 1, WS_WHEEL_PAIR], ww[first + kk - 1, WS_WHEEL_PAIR + 1])
+        lo = math.atan2(spans[first + kk - 1, WS_SPAN_NX], spans[first + kk - 1, WS_SPAN_NZ])
     if kk < count - 1:
-        hi = math.atan2(ww[first + kk, WS_WHEEL_PAIR], ww[first + kk, WS_WHEEL_PAIR + 1])
+        hi = math.atan2(spans[first + kk, WS_SPAN_NX], spans[first + kk, WS_SPAN_NZ])
     if lo > hi:
         lo, hi = hi, lo
     if phi < lo:
@@ -195,9 +196,9 @@ def start_wheel_force(model, ww, k):
     """Wheel k's force for this step starts at its pull from the track's static pre-tension
     (track.massless.pretension, on the wheels the belt wraps); its load channel, the ground's
     force alone, at 0."""
-    ww[k, WS_WHEEL_F] = model.wheel[k, WHEEL_PULL]
+    ww[k, WS_WHEEL_F] = model.massless_wheel[k, MWHEEL_PULL]
     ww[k, WS_WHEEL_F + 1] = 0.0
-    ww[k, WS_WHEEL_F + 2] = model.wheel[k, WHEEL_PULL + 1]
+    ww[k, WS_WHEEL_F + 2] = model.massless_wheel[k, MWHEEL_PULL + 1]
     ww[k, WS_WHEEL_LOAD] = 0.0
     for i in range(3):
         ww[k, WS_WHEEL_KN + i] = 0.0
@@ -209,10 +210,13 @@ def massless_forces(model, terrain, ws, state, dt):
     """Normal forces on the wheels (ws.wheel[:, WS_WHEEL_F], hull frame) and traction on the hull
     (ws.v6[WS_V6_FHULL]); per side the ground's pull along the track and the total normal load."""
     lay = model.layout
+    ml = model.massless
+    factitious = ml[MASSLESS_FACTITIOUS]
     R = ws.m3[WS_M3_HULL]
     pos = state[0:3]
     f_hull = ws.v6[WS_V6_FHULL]
     ww = ws.wheel
+    spans = ws.span
     smp = ws.samples
     ug, wg = smp[WS_SAMPLE_U], smp[WS_SAMPLE_W]
     wheel_radius = model.wheel[:, WHEEL_RADIUS]
@@ -238,14 +242,14 @@ def massless_forces(model, terrain, ws, state, dt):
         vt = ws.side[side, WS_SIDE_VT]
         pull = 0.0
         normal = 0.0
-        if lay[LAYOUT_FACTITIOUS]:
-            _pair_lines(ww, wheel_radius, first, count)
+        if factitious:
+            _pair_lines(ww, spans, wheel_radius, first, count)
         for plane in range(int(sp[SIDE_NPLANE])):
             yp = sp[SIDE_Y] + model.plane_offset[side, plane]
             n, u0, h = _sample_plane(terrain, ww, wheel_radius, wheel_station, model.wheel[:, WHEEL_ACTIVE], first,
                                      first + count - 1, spacing, smp, yp, pos, R)
             inv_h = 1.0 / h
-            abase = lay[LAYOUT_ANCHOR] + ((side * lay[LAYOUT_MAXPLANES] + plane) * lay[LAYOUT_MAXPATCHES]) * 2
+            abase = lay[LAYOUT_ANCHOR] + ((side * ml[MASSLESS_MAXPLANES] + plane) * ml[MASSLESS_MAXPATCHES]) * 2
             # Direct wheel-terrain contacts.
             for kk in range(count):
                 k = first + kk
@@ -275,12 +279,12 @@ def massless_forces(model, terrain, ws, state, dt):
                     continue
                 smag = math.sqrt(sx * sx + sz * sz)
                 nx, nz = (sx / smag, sz / smag) if smag > 0.0 else (0.0, 1.0)
-                if lay[LAYOUT_FACTITIOUS] and smag < EDGE_RESULTANT * length:
+                if factitious and smag < EDGE_RESULTANT * length:
                     # An edge under the wheel (a stair nose, a curb): its force keeps to the
                     # belt's wrap. On ground whose normal hardly turns under the wheel the area
                     # law's own direction stands, the gradient of its potential, so it does no
                     # work of its own (tests/sim/test_energy.py).
-                    nx, nz = _wrap_direction(ww, first, count, kk, nx, nz)
+                    nx, nz = _wrap_direction(spans, first, count, kk, nx, nz)
                 vx, vy, vz = ww[k, WS_WHEEL_V], ww[k, WS_WHEEL_V + 1], ww[k, WS_WHEEL_V + 2]
                 rate = -(vx * nx + vz * nz)
                 fn = kappa * area * (1.0 + hc * rate)
@@ -300,7 +304,7 @@ def massless_forces(model, terrain, ws, state, dt):
                 pvz = vz - wy * (px - cx)
                 pull += _patch(state, abase + 2 * kk, fn, nx, nz, px, pz, pvx, pvy, pvz, yp, mu, dt,
                                s0, tau, vt, f_hull)
-            if lay[LAYOUT_FACTITIOUS] == 0:
+            if factitious == 0:
                 continue
             # Factitious irregularities between adjacent wheels (RobSim Fig. 8).
             for kk in range(count - 1):
@@ -308,9 +312,9 @@ def massless_forces(model, terrain, ws, state, dt):
                 k1 = first + kk
                 k2 = k1 + 1
                 r1, r2 = wheel_radius[k1], wheel_radius[k2]
-                nx, nz = ww[k1, WS_WHEEL_PAIR], ww[k1, WS_WHEEL_PAIR + 1]
-                t1x, t1z = ww[k1, WS_WHEEL_PAIR + 2], ww[k1, WS_WHEEL_PAIR + 3]
-                lx, lz, span = ww[k1, WS_WHEEL_PAIR + 4], ww[k1, WS_WHEEL_PAIR + 5], ww[k1, WS_WHEEL_PAIR + 6]
+                nx, nz = spans[k1, WS_SPAN_NX], spans[k1, WS_SPAN_NZ]
+                t1x, t1z = spans[k1, WS_SPAN_T1X], spans[k1, WS_SPAN_T1Z]
+                lx, lz, span = spans[k1, WS_SPAN_LX], spans[k1, WS_SPAN_LZ], spans[k1, WS_SPAN_LENGTH]
                 if span <= 1e-9:
                     state[aidx] = 0.0
                     state[aidx + 1] = 0.0

@@ -42,8 +42,8 @@ from __future__ import annotations
 import math
 
 from ..._jit import njit
-from ...model.layout import (LAYOUT_MAXPLANES, LAYOUT_SOIL_J, LAYOUT_SOIL_NODES, LAYOUT_V, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_NPLANE, SIDE_SOIL_U0, SIDE_START, SIDE_WIDTH, SIDE_Y, WS_V6_FHULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_PAIR, WS_WHEEL_SINK, WS_SIDE_AREA, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION, WS_SIDE_VT)
-from ...model.massless import (WS_NODE_A, WS_NODE_D, WS_NODE_F, WS_NODE_JL, WS_NODE_JT, WS_NODE_NX, WS_NODE_NZ, WS_NODE_QGX, WS_NODE_QGY, WS_NODE_QH, WS_NODE_QX, WS_NODE_QY, WS_NODE_QZ, WS_NODE_W, WS_NODE_WHEEL, WS_NODE_XI)
+from ...model.layout import (LAYOUT_SOIL_J, LAYOUT_SOIL_NODES, LAYOUT_V, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_NPLANE, SIDE_START, SIDE_Y, WS_V6_FHULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_SINK, WS_SIDE_AREA, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION, WS_SIDE_VT)
+from ...model.massless import (MASSLESS_MAXPLANES, MSIDE_SOIL_U0, MSIDE_WIDTH, WS_SPAN_LENGTH, WS_SPAN_LX, WS_SPAN_LZ, WS_SPAN_NX, WS_SPAN_NZ, WS_SPAN_T1X, WS_SPAN_T1Z, WS_NODE_A, WS_NODE_D, WS_NODE_F, WS_NODE_JL, WS_NODE_JT, WS_NODE_NX, WS_NODE_NZ, WS_NODE_QGX, WS_NODE_QGY, WS_NODE_QH, WS_NODE_QX, WS_NODE_QY, WS_NODE_QZ, WS_NODE_W, WS_NODE_WHEEL, WS_NODE_XI)
 from ...chassis.spatial import add_point_force
 from ...soil.params import SOIL_C, SOIL_K, SOIL_TANPHI
 from ...soil.strip import strip_force
@@ -65,7 +65,7 @@ def shear_damping_time(params, g):
 
 
 @njit
-def bottom_run(ww, radius, first, count, u0, h, nn, nd):
+def bottom_run(ww, spans, radius, first, count, u0, h, nn, nd):
     """The bottom run at the nodes u_k = u0 - k h (hull frame) into nd: its height WS_NODE_W, unit
     normal (WS_NODE_NX, WS_NODE_NZ), and the wheel row it lies under (WS_NODE_XI = -1) or the first wheel of the
     span it lies on with the fraction WS_NODE_XI along it; WS_NODE_WHEEL = -1 beyond the wheels."""
@@ -78,23 +78,23 @@ def bottom_run(ww, radius, first, count, u0, h, nn, nd):
         # wheel, the line of the pair down to its tangent point on that wheel, the next arc ...
         while True:
             if not on_line:
-                if wi < last and u < ww[wi, WS_WHEEL_PAIR + 2]:
+                if wi < last and u < spans[wi, WS_SPAN_T1X]:
                     on_line = True
                     continue
                 break
-            t2x = ww[wi, WS_WHEEL_PAIR + 2] + ww[wi, WS_WHEEL_PAIR + 6] * ww[wi, WS_WHEEL_PAIR + 4]
+            t2x = spans[wi, WS_SPAN_T1X] + spans[wi, WS_SPAN_LENGTH] * spans[wi, WS_SPAN_LX]
             if u < t2x:
                 on_line = False
                 wi += 1
                 continue
             break
         if on_line:
-            t1x, t1z = ww[wi, WS_WHEEL_PAIR + 2], ww[wi, WS_WHEEL_PAIR + 3]
-            lx, lz, span = ww[wi, WS_WHEEL_PAIR + 4], ww[wi, WS_WHEEL_PAIR + 5], ww[wi, WS_WHEEL_PAIR + 6]
+            t1x, t1z = spans[wi, WS_SPAN_T1X], spans[wi, WS_SPAN_T1Z]
+            lx, lz, span = spans[wi, WS_SPAN_LX], spans[wi, WS_SPAN_LZ], spans[wi, WS_SPAN_LENGTH]
             along = (t1x - u) / -lx if lx < 0.0 else 0.0
             nd[WS_NODE_W, k] = t1z + along * lz
-            nd[WS_NODE_NX, k] = ww[wi, WS_WHEEL_PAIR]
-            nd[WS_NODE_NZ, k] = ww[wi, WS_WHEEL_PAIR + 1]
+            nd[WS_NODE_NX, k] = spans[wi, WS_SPAN_NX]
+            nd[WS_NODE_NZ, k] = spans[wi, WS_SPAN_NZ]
             nd[WS_NODE_WHEEL, k] = wi
             nd[WS_NODE_XI, k] = min(max(along / span, 0.0), 1.0) if span > 1e-9 else 0.0
         else:
@@ -141,6 +141,7 @@ def massless_soil_forces(model, terrain, ws, x, dt):
     R = ws.m3[WS_M3_HULL]
     f_hull = ws.v6[WS_V6_FHULL]
     ww = ws.wheel
+    spans = ws.span
     nd = ws.soil_nodes
     radius = model.wheel[:, WHEEL_RADIUS]
     params = model.soil
@@ -172,9 +173,10 @@ def massless_soil_forces(model, terrain, ws, x, dt):
             ws.side[side, col] = 0.0
         if count == 0:
             continue
-        _pair_lines(ww, radius, first, count)
-        u0 = sp[SIDE_SOIL_U0]
-        bottom_run(ww, radius, first, count, u0, h, nn, nd)
+        _pair_lines(ww, spans, radius, first, count)
+        msp = model.massless_side[side]
+        u0 = msp[MSIDE_SOIL_U0]
+        bottom_run(ww, spans, radius, first, count, u0, h, nn, nd)
         w_min = 1e300
         for k in range(nn):
             if nd[WS_NODE_WHEEL, k] >= 0.0 and nd[WS_NODE_W, k] < w_min:
@@ -182,7 +184,7 @@ def massless_soil_forces(model, terrain, ws, x, dt):
         vt = ws.side[side, WS_SIDE_VT]
         hc = sp[SIDE_HC]
         npl = int(sp[SIDE_NPLANE])
-        width = sp[SIDE_WIDTH]
+        width = msp[MSIDE_WIDTH]
         hw = 0.5 * width / npl
         pull = normal = traction = resist = area_sum = sink_sum = 0.0
         for plane in range(npl):
@@ -211,7 +213,7 @@ def massless_soil_forces(model, terrain, ws, x, dt):
                 if 0 <= k < nn and nd[WS_NODE_F, k] > 0.0 and nd[WS_NODE_D, k] > ww[kk, WS_WHEEL_SINK]:
                     ww[kk, WS_WHEEL_SINK] = nd[WS_NODE_D, k]
             # Shear displacements of this plane's nodes: carried back with the material.
-            oj = lay[LAYOUT_SOIL_J] + 2 * nn * (side * lay[LAYOUT_MAXPLANES] + plane)
+            oj = lay[LAYOUT_SOIL_J] + 2 * nn * (side * model.massless[MASSLESS_MAXPLANES] + plane)
             for k in range(nn):
                 nd[WS_NODE_JL, k] = x[oj + 2 * k]
                 nd[WS_NODE_JT, k] = x[oj + 2 * k + 1]

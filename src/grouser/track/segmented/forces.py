@@ -554,7 +554,7 @@ def ground_contacts(model, terrain, ws, x, dt):
     qh, qgx, qgy = smp[WS_SAMPLE_QH], smp[WS_SAMPLE_QGX], smp[WS_SAMPLE_QGY]
     # Friction stays on while settling (unlike the massless model's patches): a free shoe on
     # sloped ground would otherwise slide for ever, and the settled anchors carry into the run.
-    # Only settling's first phase frees it along the chain (ws.mu_scale[1], sim/run.py _settle).
+    # Only settling's first phase frees it along the chain (ws.chain_stick, sim/run.py _settle).
     R = ws.m3[WS_M3_HULL]
     for s in range(2):
         ch = model.chain[s]
@@ -619,7 +619,7 @@ def ground_contacts(model, terrain, ws, x, dt):
                     v1 = vx * t1x + vy * t1y + vz * t1z
                     v2 = vx * t2x + vy * t2y + vz * t2z
                     f1, f2 = elastic_plastic_friction(x, aidx, mu * f, v1, v2, dt, kt, ct)
-                    if ws.mu_scale[1] == 0.0:
+                    if ws.chain_stick[0] == 0.0:
                         # Settling's first phase: free along the chain, damped only.
                         x[aidx] = 0.0
                         f1 = -ct * v1
