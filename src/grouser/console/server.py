@@ -202,6 +202,9 @@ class Console:
             if sim._record and need > sim._out.shape[0]:
                 sim._grow(need)
             self._due = {"frame": 0.0, "ruts": 0.0}
+            # The scene's text is built here, between runs: built in a frame, for the first page
+            # that connects, it took a few milliseconds of one frame's slack.
+            self.scene_text()
             # 1 ms frames; a scenario whose step is longer (soft soil's 2 ms) a step a frame.
             stats = run_realtime(sim, period=max(PERIOD, sim.dt), duration=SEGMENT, slack=self._slack,
                                  priority=self.priority)
