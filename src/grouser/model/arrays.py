@@ -15,7 +15,7 @@ import numpy as np
 from .band import BAND_NCOL, BANDC_NCOL, MAX_CIRCLES, WS_BAND_NCOL, WS_BANDSIDE_NCOL
 from .layout import KDRAWBAR, LIMIT_NCOL, NDRAWBAR, WS_LINK_NCOL, WS_M3_NROW, WS_M6_NROW, WS_SIDE_NCOL, WS_V6_NROW, WS_WHEEL_NCOL
 from .massless import MASSLESS_NCOL, MSIDE_NCOL, MWHEEL_NCOL, WS_NODE_NROW, WS_SAMPLE_NROW, WS_SPAN_NCOL
-from .segmented import CHAIN_NCOL, WS_SHOE_NCOL
+from .segmented import CHAIN_NCOL, WS_CWHEEL_NCOL, WS_SHOE_NCOL
 from .soil import SOIL_NCOL, SOILCELL_NCOL, SOILGRID_NCOL, SOILWIN_NCOL
 
 
@@ -111,6 +111,8 @@ class Workspace(NamedTuple):
     # (1,) the segmented chain's ground stick along the chain: 0 in settling's first phase, which
     # frees it (sim/run.py _settle; track/segmented/forces.py ground_contacts), else 1.
     chain_stick: np.ndarray = np.ones(1)
+    # The wheels as the segmented chain's shoes meet them (model/segmented.py WS_CWHEEL_*).
+    chain_wheel: np.ndarray = np.zeros((1, WS_CWHEEL_NCOL))       # (nwheel, WS_CWHEEL_NCOL)
 
 
 # Columns of Workspace.live. LIVE_KIND overrides the driver kind (sim/drive.py NONE, SPEED,
@@ -132,7 +134,8 @@ def make_workspace(nlink: int, nwheel: int, max_samples: int, nshoe: int = 0, so
                      soil_cells=z((1, SOILCELL_NCOL)) if soil_cells is None else soil_cells,
                      soil_nodes=z((WS_NODE_NROW, max(1, soil_nodes))), live=np.full(NLIVE, np.nan), drawbar=z(KDRAWBAR),
                      band=z((2, MAX_CIRCLES, WS_BAND_NCOL)), band_side=z((2, WS_BANDSIDE_NCOL)),
-                     span=z((nwheel, WS_SPAN_NCOL)), chain_stick=np.ones(1))
+                     span=z((nwheel, WS_SPAN_NCOL)), chain_stick=np.ones(1),
+                     chain_wheel=z((nwheel, WS_CWHEEL_NCOL)))
 
 
 def no_chain() -> np.ndarray:

@@ -115,15 +115,10 @@ WS_WHEEL_V = 3               # 3: velocity (world, in hull axes)
 WS_WHEEL_F = 6               # 3: normal force from the ground, hull frame
 WS_WHEEL_LOAD = 9
 WS_WHEEL_DELTA = 10
-WS_WHEEL_CW = 11             # 3: centre, world (segmented)
-WS_WHEEL_VW = 14             # 3: velocity, world
-WS_WHEEL_FW = 17             # 3: force from the shoes, world
-WS_WHEEL_SINK = 20           # soft soil: sinkage under the wheel (massless), m
-WS_WHEEL_LO = 21             # segmented: hull-frame x range where shoes may meet the wheel (broad phase)
-WS_WHEEL_HI = 22
-WS_WHEEL_KN = 23             # 3: (xx, xz, zz) the ground contact's stiffness, hull x-z, N/m (implicit step)
-WS_WHEEL_CN = 26             # 3: (xx, xz, zz) its damping, N s/m
-WS_WHEEL_NCOL = 29
+WS_WHEEL_SINK = 11           # soft soil: sinkage under the wheel (massless), m
+WS_WHEEL_KN = 12             # 3: (xx, xz, zz) the ground contact's stiffness, hull x-z, N/m (implicit step)
+WS_WHEEL_CN = 15             # 3: (xx, xz, zz) its damping, N s/m
+WS_WHEEL_NCOL = 18
 
 # Workspace.side (2, WS_SIDE_NCOL)
 WS_SIDE_VT = 0              # track speed

@@ -69,3 +69,11 @@ WS_SHOE_SINK = 23           # 1: soft soil: sinkage of the shoe, m
 WS_SHOE_CL = 24             # 1: damping on the shoe's own velocity this step, N s/m (integrated implicitly)
 WS_SHOE_CR = 25             # 1: and on its own angular velocity, N m s/rad
 WS_SHOE_NCOL = 26
+
+# Workspace.chain_wheel (nwheel, WS_CWHEEL_NCOL): the wheels as the shoes meet them (world frame).
+WS_CWHEEL_C = 0             # 3: centre, world
+WS_CWHEEL_V = 3             # 3: velocity, world
+WS_CWHEEL_F = 6             # 3: force from the shoes (and the sprocket's teeth), world
+WS_CWHEEL_LO = 9            # hull-frame x range where shoes may meet the wheel (broad phase)
+WS_CWHEEL_HI = 10
+WS_CWHEEL_NCOL = 11

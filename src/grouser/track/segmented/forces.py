@@ -42,9 +42,9 @@ from __future__ import annotations
 import math
 
 from ..._jit import njit
-from ...model.layout import (ROLE_ROADWHEEL, WHEEL_ROLE, LAYOUT_DRIVE, LAYOUT_GANCHOR, LAYOUT_PLANAR, LAYOUT_SHOE, WS_M3_HULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_CW, WS_WHEEL_F, WS_WHEEL_FW, WS_WHEEL_HI, WS_WHEEL_LO, WS_WHEEL_LOAD, WS_WHEEL_V, WS_WHEEL_VW, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_TEETH, SIDE_REFF, WS_V6_FHULL, LIMIT_SHOE_SPEED, LIMIT_SHOE_SPIN)
+from ...model.layout import (ROLE_ROADWHEEL, WHEEL_ROLE, LAYOUT_DRIVE, LAYOUT_GANCHOR, LAYOUT_PLANAR, LAYOUT_SHOE, WS_M3_HULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_V, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_TEETH, SIDE_REFF, WS_V6_FHULL, LIMIT_SHOE_SPEED, LIMIT_SHOE_SPIN)
 from ...model.massless import (WS_SAMPLE_QGX, WS_SAMPLE_QGY, WS_SAMPLE_QH, WS_SAMPLE_QX, WS_SAMPLE_QY, WS_SAMPLE_QZ)
-from ...model.segmented import (CHAIN_CB, CHAIN_CG, CHAIN_CR, CHAIN_CW, CHAIN_DMAX, CHAIN_FIRST, CHAIN_GUIDE_C, CHAIN_GUIDE_CLEAR, CHAIN_GUIDE_H, CHAIN_GUIDE_K, CHAIN_HALF_PITCH, CHAIN_I, CHAIN_KB, CHAIN_KG, CHAIN_KR, CHAIN_KW, CHAIN_MASS, CHAIN_MU, CHAIN_N, CHAIN_NPT, CHAIN_PHASE, CHAIN_PIN_FRICTION, CHAIN_PIN_R, CHAIN_PTS, CHAIN_PITCH_R, CHAIN_REACH, CHAIN_RIM, CHAIN_KT, CHAIN_CT, CHAIN_SETTLE, CHAIN_SPROCKET, CHAIN_TEETH, CHAIN_THETA0, CHAIN_TOOTH_HALF, CHAIN_TOOTH_ROOT, CHAIN_TOOTH_TIP, CHAIN_WHEEL_FIRST, CHAIN_WHEEL_N, CHAIN_WIDTH, SHOE_NSTATE, SHOE_POS, SHOE_QUAT, SHOE_VEL, SHOE_W, WS_SHOE_BUSH, WS_SHOE_F, WS_SHOE_R, WS_SHOE_T, WS_SHOE_TOOTH, WS_SHOE_GROUND, WS_SHOE_WW, WS_SHOE_CL, WS_SHOE_CR)
+from ...model.segmented import (WS_CWHEEL_C, WS_CWHEEL_F, WS_CWHEEL_HI, WS_CWHEEL_LO, WS_CWHEEL_V, CHAIN_CB, CHAIN_CG, CHAIN_CR, CHAIN_CW, CHAIN_DMAX, CHAIN_FIRST, CHAIN_GUIDE_C, CHAIN_GUIDE_CLEAR, CHAIN_GUIDE_H, CHAIN_GUIDE_K, CHAIN_HALF_PITCH, CHAIN_I, CHAIN_KB, CHAIN_KG, CHAIN_KR, CHAIN_KW, CHAIN_MASS, CHAIN_MU, CHAIN_N, CHAIN_NPT, CHAIN_PHASE, CHAIN_PIN_FRICTION, CHAIN_PIN_R, CHAIN_PTS, CHAIN_PITCH_R, CHAIN_REACH, CHAIN_RIM, CHAIN_KT, CHAIN_CT, CHAIN_SETTLE, CHAIN_SPROCKET, CHAIN_TEETH, CHAIN_THETA0, CHAIN_TOOTH_HALF, CHAIN_TOOTH_ROOT, CHAIN_TOOTH_TIP, CHAIN_WHEEL_FIRST, CHAIN_WHEEL_N, CHAIN_WIDTH, SHOE_NSTATE, SHOE_POS, SHOE_QUAT, SHOE_VEL, SHOE_W, WS_SHOE_BUSH, WS_SHOE_F, WS_SHOE_R, WS_SHOE_T, WS_SHOE_TOOTH, WS_SHOE_GROUND, WS_SHOE_WW, WS_SHOE_CL, WS_SHOE_CR)
 from ...contact.friction import elastic_plastic_friction
 from ...contact.shoe_point import add_force, ground_axes, point_velocity
 from ...soil.shoe import shoes_on_soil
@@ -138,13 +138,14 @@ def wheels_world(model, ws, x):
     """World centres and velocities of every wheel (from the hull-frame ones), forces reset."""
     R = ws.m3[WS_M3_HULL]
     ww = ws.wheel
+    cw = ws.chain_wheel
     for k in range(model.wheel.shape[0]):
         cx, cy, cz = ww[k, WS_WHEEL_C], ww[k, WS_WHEEL_C + 1], ww[k, WS_WHEEL_C + 2]
         vx, vy, vz = ww[k, WS_WHEEL_V], ww[k, WS_WHEEL_V + 1], ww[k, WS_WHEEL_V + 2]
         for a in range(3):
-            ww[k, WS_WHEEL_CW + a] = x[a] + R[a, 0] * cx + R[a, 1] * cy + R[a, 2] * cz
-            ww[k, WS_WHEEL_VW + a] = R[a, 0] * vx + R[a, 1] * vy + R[a, 2] * vz
-            ww[k, WS_WHEEL_FW + a] = 0.0
+            cw[k, WS_CWHEEL_C + a] = x[a] + R[a, 0] * cx + R[a, 1] * cy + R[a, 2] * cz
+            cw[k, WS_CWHEEL_V + a] = R[a, 0] * vx + R[a, 1] * vy + R[a, 2] * vz
+            cw[k, WS_CWHEEL_F + a] = 0.0
 
 
 @njit
@@ -307,6 +308,7 @@ def wheel_contacts(model, ws, x):
     o0 = lay[LAYOUT_SHOE]
     zs = ws.shoe
     ww = ws.wheel
+    cw = ws.chain_wheel
     Rh = ws.m3[WS_M3_HULL]
     for s in range(2):
         ch = model.chain[s]
@@ -322,21 +324,21 @@ def wheel_contacts(model, ws, x):
         # Broad phase along the hull's x: each wheel's reach, once a step.
         for k in range(w0, w0 + nw):
             lim = (ch[CHAIN_RIM] if k == ksp else model.wheel[k, WHEEL_RADIUS]) + reach + h_g
-            ww[k, WS_WHEEL_LO] = ww[k, WS_WHEEL_C] - lim
-            ww[k, WS_WHEEL_HI] = ww[k, WS_WHEEL_C] + lim
+            cw[k, WS_CWHEEL_LO] = ww[k, WS_WHEEL_C] - lim
+            cw[k, WS_CWHEEL_HI] = ww[k, WS_WHEEL_C] + lim
         for i in range(first, first + n):
             o = o0 + SHOE_NSTATE * i
             R9 = zs[i, WS_SHOE_R:WS_SHOE_R + 9]
             px, py, pz = x[o], x[o + 1], x[o + 2]
             hx = Rh[0, 0] * (px - x[0]) + Rh[1, 0] * (py - x[1]) + Rh[2, 0] * (pz - x[2])
             for k in range(w0, w0 + nw):
-                if hx < ww[k, WS_WHEEL_LO] or hx > ww[k, WS_WHEEL_HI]:
+                if hx < cw[k, WS_CWHEEL_LO] or hx > cw[k, WS_CWHEEL_HI]:
                     continue
                 r = ch[CHAIN_RIM] if k == ksp else model.wheel[k, WHEEL_RADIUS]
                 lim = r + reach + h_g
-                ex = ww[k, WS_WHEEL_CW] - px
-                ey = ww[k, WS_WHEEL_CW + 1] - py
-                ez = ww[k, WS_WHEEL_CW + 2] - pz
+                ex = cw[k, WS_CWHEEL_C] - px
+                ey = cw[k, WS_CWHEEL_C + 1] - py
+                ez = cw[k, WS_CWHEEL_C + 2] - pz
                 if ex * ex + ey * ey + ez * ez > lim * lim + half_w2:
                     continue
                 # Wheel centre in the shoe frame; the inner side is -z.
@@ -368,9 +370,9 @@ def wheel_contacts(model, ws, x):
                 qy = R9[3] * cx
                 qz = R9[6] * cx
                 vsx, vsy, vsz = point_velocity(x, o, zs, i, qx, qy, qz)
-                vrx = ww[k, WS_WHEEL_VW] - vsx
-                vry = ww[k, WS_WHEEL_VW + 1] - vsy
-                vrz = ww[k, WS_WHEEL_VW + 2] - vsz
+                vrx = cw[k, WS_CWHEEL_V] - vsx
+                vry = cw[k, WS_CWHEEL_V + 1] - vsy
+                vrz = cw[k, WS_CWHEEL_V + 2] - vsz
                 f, cn = penalty(k_c, cmax, dmax, -gap, -(vrx * wnx + vry * wny + vrz * wnz)) if gap < 0.0 else (0.0, 0.0)
                 zs[i, WS_SHOE_CL] += cn + c_g
                 zs[i, WS_SHOE_CR] += (cn + c_g) * cx * cx
@@ -404,9 +406,9 @@ def wheel_contacts(model, ws, x):
                 fx = f * wnx + fl * R9[1]
                 fy = f * wny + fl * R9[4]
                 fz = f * wnz + fl * R9[7]
-                ww[k, WS_WHEEL_FW] += fx
-                ww[k, WS_WHEEL_FW + 1] += fy
-                ww[k, WS_WHEEL_FW + 2] += fz
+                cw[k, WS_CWHEEL_F] += fx
+                cw[k, WS_CWHEEL_F + 1] += fy
+                cw[k, WS_CWHEEL_F + 2] += fz
                 add_force(zs, i, qx, qy, qz, -fx, -fy, -fz)
 
 
@@ -418,6 +420,7 @@ def sprocket_teeth(model, ws, x):
     od = lay[LAYOUT_DRIVE]
     zs = ws.shoe
     ww = ws.wheel
+    cw = ws.chain_wheel
     R = ws.m3[WS_M3_HULL]
     # Sprocket axle (hull y) in world axes.
     yx, yy, yz = R[0, 1], R[1, 1], R[2, 1]
@@ -433,7 +436,7 @@ def sprocket_teeth(model, ws, x):
         clear, k_g = ch[CHAIN_GUIDE_CLEAR], ch[CHAIN_GUIDE_K]
         phase = ch[CHAIN_PHASE] + x[od + s]
         gap = 2.0 * math.pi / nteeth
-        ccx, ccy, ccz = ww[k, WS_WHEEL_CW], ww[k, WS_WHEEL_CW + 1], ww[k, WS_WHEEL_CW + 2]
+        ccx, ccy, ccz = cw[k, WS_CWHEEL_C], cw[k, WS_CWHEEL_C + 1], cw[k, WS_CWHEEL_C + 2]
         omega = x[od + 2 + s]
         rho_hi2 = (tip + pin_r) ** 2
         cos_gap, sin_gap = math.cos(gap), math.sin(gap)
@@ -458,9 +461,9 @@ def sprocket_teeth(model, ws, x):
             if lat > clear or lat < -clear:
                 fl = -k_g * (lat - clear if lat > 0.0 else lat + clear)
                 add_force(zs, i, qx, qy, qz, fl * yx, fl * yy, fl * yz)
-                ww[k, WS_WHEEL_FW] -= fl * yx
-                ww[k, WS_WHEEL_FW + 1] -= fl * yy
-                ww[k, WS_WHEEL_FW + 2] -= fl * yz
+                cw[k, WS_CWHEEL_F] -= fl * yx
+                cw[k, WS_CWHEEL_F + 1] -= fl * yy
+                cw[k, WS_CWHEEL_F + 2] -= fl * yz
             # Angle of the pin about +y (a rotation by beta takes hull x onto it), and the
             # nearest tooth, half a gap from the pockets.
             beta = math.atan2(-hz, hx)
@@ -501,9 +504,9 @@ def sprocket_teeth(model, ws, x):
                 cpx = R[0, 0] * (t * ux) + R[0, 2] * (t * uz)
                 cpy = R[1, 0] * (t * ux) + R[1, 2] * (t * uz)
                 cpz = R[2, 0] * (t * ux) + R[2, 2] * (t * uz)
-                vtx = ww[k, WS_WHEEL_VW] + omega * (yy * cpz - yz * cpy)
-                vty = ww[k, WS_WHEEL_VW + 1] + omega * (yz * cpx - yx * cpz)
-                vtz = ww[k, WS_WHEEL_VW + 2] + omega * (yx * cpy - yy * cpx)
+                vtx = cw[k, WS_CWHEEL_V] + omega * (yy * cpz - yz * cpy)
+                vty = cw[k, WS_CWHEEL_V + 1] + omega * (yz * cpx - yx * cpz)
+                vtz = cw[k, WS_CWHEEL_V + 2] + omega * (yx * cpy - yy * cpx)
                 vpx, vpy, vpz = point_velocity(x, o, zs, i, qx, qy, qz)
                 rate = -((vpx - vtx) * wnx + (vpy - vty) * wny + (vpz - vtz) * wnz)
                 f, cn = penalty(k_c, cmax, dmax, depth, rate)
@@ -511,9 +514,9 @@ def sprocket_teeth(model, ws, x):
                 zs[i, WS_SHOE_CR] += cn * hp * hp
                 fx, fy, fz = f * wnx, f * wny, f * wnz
                 add_force(zs, i, qx, qy, qz, fx, fy, fz)
-                ww[k, WS_WHEEL_FW] -= fx
-                ww[k, WS_WHEEL_FW + 1] -= fy
-                ww[k, WS_WHEEL_FW + 2] -= fz
+                cw[k, WS_CWHEEL_F] -= fx
+                cw[k, WS_CWHEEL_F + 1] -= fy
+                cw[k, WS_CWHEEL_F + 2] -= fz
                 # Torque of the pin's reaction on the sprocket about its axle: (cp x -f) . y.
                 zs[i, WS_SHOE_TOOTH] += f
                 torque -= ((cpy * fz - cpz * fy) * yx + (cpz * fx - cpx * fz) * yy
@@ -636,8 +639,9 @@ def wheel_loads(model, ws):
     """Shoe forces on the wheels into hull axes (WS_WHEEL_F) and their magnitudes (WS_WHEEL_LOAD)."""
     R = ws.m3[WS_M3_HULL]
     ww = ws.wheel
+    cw = ws.chain_wheel
     for k in range(model.wheel.shape[0]):
-        fx, fy, fz = ww[k, WS_WHEEL_FW], ww[k, WS_WHEEL_FW + 1], ww[k, WS_WHEEL_FW + 2]
+        fx, fy, fz = cw[k, WS_CWHEEL_F], cw[k, WS_CWHEEL_F + 1], cw[k, WS_CWHEEL_F + 2]
         ww[k, WS_WHEEL_F] = R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz
         ww[k, WS_WHEEL_F + 1] = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
         ww[k, WS_WHEEL_F + 2] = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
