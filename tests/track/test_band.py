@@ -68,12 +68,13 @@ def _closed_form(vehicle, planar=True):
 @pytest.mark.parametrize("vehicle", ["hsv50", "m113", "farm40", "crawler46", "robot"])
 def test_parked_band_holds_the_chains_closed_form_tension(vehicle):
     # The band is the chain's belt (same rest length, stretch and sag), so parked it must hold the
-    # tension the closed form gives the chain, on five vehicles from a 40 kg robot (39 N) to a 50 t
-    # tank (50 kN), with spring, constant-force and stop-held tensioners. 5 %: the closed form puts
-    # the road wheels where their linearised rates carry the loads and leaves out the idler's
-    # weight and any ground under it; the run's area-law contact sinks the wheels a few mm and
-    # the arms' levers change as they turn (measured: hsv50 +1.2 %, M113 +2.7 % with its idler
-    # on the ground, farm40 0.01 %).
+    # tension the closed form gives the chain, on five vehicles from a 40 kg robot (31 N) to a 50 t
+    # tank (50 kN), with spring, constant-force and stop-held tensioners: its rest length is taken
+    # at the chain's parked state (track/band/build.py). 5 %: the closed form puts the road wheels
+    # where their linearised rates carry the loads and leaves out the idler's weight and any
+    # ground under it; the run's area-law contact sinks the wheels a few mm and the arms' levers
+    # change as they turn (measured: hsv50 -3.2 %, M113 -3.2 %, farm40 +0.2 %, crawler46 +0.1 %,
+    # robot +0.3 %).
     r = _parked(vehicle, "band")
     tension = _closed_form(vehicle)[0]
     assert r["left.track.tension"][-1] == pytest.approx(tension, rel=0.05)

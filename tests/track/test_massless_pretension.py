@@ -9,7 +9,7 @@ import pytest
 import grouser
 from grouser.track.massless import pretension, pretension_pulls
 from grouser.track.segmented import build as seg
-from grouser.spec.derived import loop_geometry, mass_properties
+from grouser.spec.derived import belt_geometry, mass_properties
 from grouser.spec.io import load_vehicle
 
 T = 20e3
@@ -33,31 +33,45 @@ def test_set_to_zero_there_is_no_pull():
     assert pretension_pulls(a) == {}
 
 
+def _chain_path(wheels, lift, link):
+    """The chain's path round the wheels' faces, m, written out: the belt round the sprocket's
+    rim, the idler's, rollers' and road wheels' tyres (spec/derived.py belt_geometry, not the
+    closed form's _FaceLoop), and per wheel the links' corners over its wrap (polygon_excess)."""
+    faced = wheels.model_copy(update={
+        "sprocket": wheels.sprocket.model_copy(update={"radius": seg.rim_radius(wheels)}),
+        "idler": wheels.idler.model_copy(update={"position": seg.idler_at(wheels, lift)})})
+    g = belt_geometry(faced)
+    return g["length"] + sum(seg.polygon_excess(c.r, phi, link) for c, phi in zip(g["loop"], g["wrap"]))
+
+
 @pytest.mark.parametrize("name", ["m113", "hsv50", "farm40", "crawler46", "robot"])
 def test_left_out_the_tension_balances_the_tensioner_and_the_chain(name):
-    # The two conditions static_tension solves, checked on its answer: the tensioner's push
-    # equals the belt's pull on the idler, T (-dL/dq) (over the arm's lever), and the chain's N
-    # bushings stretched by T / kb fill the loop and its top run's sag.
+    # The two conditions static_tension solves, checked on its answer (here without the
+    # contacts' sink): the tensioner's push equals the chain's pull on the idler, T (-dL/dq)
+    # (over the arm's lever), and the chain's N links stretched by T / kb fill its path round
+    # the wheels' faces and its top run's sag.
     v = load_vehicle(name)
     a = v.tracks.left
     w = mass_properties(v).total_mass * 9.81
     kb = seg.defaults(a, w, 2, 2 * len(a.roadwheels))["kb"][0]
-    T, q, b = seg.static_geometry(a, kb, w / 2, mass_properties(v).cg[0])
+    T, q, b = seg.static_geometry(a, kb, w / 2, mass_properties(v).cg[0], iterations=8)
     assert T > 0
     lo, hi = a.idler.mount.travel
     assert -hi < q < -lo                                   # inside the travel: no stop
     wheels = b.model_copy(update={"idler": a.idler})       # the loop's wheels, idler at design
-    length = lambda lift: loop_geometry(seg._wrap_loop(wheels, lift))["length"]
+    p = a.track.pitch
+    link = p + T / kb
     h = 1e-6
     lever = 1.0 if a.idler.mount.type == "slider" else np.hypot(*np.subtract(a.idler.position, a.idler.mount.pivot))
-    pull = T * -(length(q + h) - length(q - h)) / (2 * h) / lever
+    pull = T * -(_chain_path(wheels, q + h, link) - _chain_path(wheels, q - h, link)) / (2 * h) / lever
     assert pull == pytest.approx(seg.tensioner_push(a, q), rel=1e-3)
-    q0 = seg.tensioned_lift(a)
-    rest = loop_geometry(seg._wrap_loop(a, q0))["length"]
-    assert length(q) + seg.top_run_sag(wheels, q, T) == pytest.approx(rest * (1 + T / (kb * a.track.pitch)), abs=1e-6)
-    # And the massless model takes this T, pulling on the static geometry.
+    sag = seg.top_run_sag(wheels, q, T, wrap=seg._FaceLoop(wheels, link=link))
+    # 1e-5 m: static_geometry's last round stretched the links at the round before's T.
+    assert _chain_path(wheels, q, link) + sag == pytest.approx(a.track.shoes * link, abs=1e-5)
+    # And the massless model takes parked's T (the same, with the contacts' sink), pulling on
+    # its static geometry.
     Tm, static = pretension(a, w, 2, 2 * len(a.roadwheels), mass_properties(v).cg[0])
-    assert Tm == pytest.approx(T, rel=1e-9)
+    assert Tm == pytest.approx(seg.parked(a, w, 2, 2 * len(a.roadwheels), mass_properties(v).cg[0])[0], rel=1e-12)
 
 
 def test_a_constant_force_sets_the_tension_by_the_idlers_wrap():

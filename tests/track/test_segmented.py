@@ -9,7 +9,7 @@ import pytest
 
 from grouser.track.segmented import build as seg
 from grouser.errors import SpecError
-from grouser.spec.derived import loop_geometry
+from grouser.spec.derived import loop_geometry, mass_properties
 from grouser.spec.io import load_vehicle
 
 from ._segmented import hull_frame_shoes, run, shoe_count
@@ -67,16 +67,20 @@ def test_ground_carries_the_whole_weight(m113_static):
 # Parked wheel loads, segmented (ground force of the shoes nearest each road wheel) over massless
 # (its load channel) with library defaults: the massless track's pre-tension left out, so it
 # takes the tension and static geometry the segmented chain settles with (track/massless
-# pretension, track/segmented/build.py static_geometry). The target is 5 % on every wheel; three
-# wheels miss it, measured (docs/tension.md): the M113's wheel 3 (+5.3 %: with no return rollers
-# its top run rests on road wheels 3 and 4, whose weight goes to the ground through them, not the
-# hull, and the closed form's tension is 2.5 kN against the chain's 4 kN), the farm40's wheel 1
-# (-5.7 %) and the hsv50's wheel 6 (-7.2 %, at the 49 kN its 10 % pre-tension asks). Those are held
-# to their measured gap plus a point and a half, so the test still fails if they grow.
+# pretension, chain_weight_pulls; track/segmented/build.py static_geometry), and the chain's
+# weight where the chain puts it (the bottom run, the ramps' halves, the M113's top run on road
+# wheels 3 and 4). The target is 5 % on every wheel (measured within 4.4 %, docs/tension.md)
+# but one: the hsv50's wheel 6, next to its sprocket (-5.4 %). The segmented run parks with its
+# sprockets held (driver none) and its bottom run held by the ground's friction, and settles
+# with the ramp from wheel 6 to the sprocket at 51.6-52.1 kN against the 48.7-49.1 kN of the
+# idler's spans (which the closed form's 49.9 kN matches): 2 kN more at the ramp's 0.48 lift
+# factor. That split between the two sides of a held sprocket is the settling's history, which
+# no closed form has; held to its measured gap plus a point and a half, so the test still
+# fails if it grows.
 # Not compared: crawler46 (its 0.8 m sprocket and idler stand on the ground and carry a share the
 # road wheels' nearest-shoe sums take) and robot (rigid wheels on a rigid rail: the split between
 # them is statically indeterminate, set by the contact laws' compliance, not by the tension).
-WHEEL_LOAD_GAPS = {("m113", 3): 0.068, ("farm40", 1): 0.072, ("hsv50", 6): 0.087}
+WHEEL_LOAD_GAPS = {("hsv50", 6): 0.069}
 
 
 @pytest.mark.parametrize("name, planar, step", [("hsv50", True, 0.0002), ("m113", False, 0.0002),
@@ -105,14 +109,12 @@ def test_static_wheel_loads_match_the_massless_model(name, planar, step):
     if name == "hsv50":
         # Kim et al. (section 3.2): about 10 % of the vehicle's weight as pre-tension; the chain's
         # span tensions settle there (within 5 %), and the closed form the massless model takes
-        # agrees with them within 3 % (measured 49.1 and 49.8 kN).
+        # agrees with them within 3 % (measured 49.1 and 49.9 kN).
         spans = [rs[c][-1] for c in rs.channels if c.startswith("left.span.") and c.endswith(".tension")]
         T = float(np.median(spans))
         assert T == pytest.approx(0.1 * 50_000 * 9.81, rel=0.05)
-        a = load_vehicle("hsv50").tracks.left
-        w = 50_000 * 9.81
-        kb = seg.defaults(a, w, 2, 12)["kb"][0]
-        closed, _, _ = seg.static_geometry(a, kb, w / 2, 2.90)
+        v = load_vehicle("hsv50")
+        closed = seg.parked(v.tracks.left, 9.81 * mass_properties(v).total_mass, 2, 12, mass_properties(v).cg[0])[0]
         assert closed == pytest.approx(T, rel=0.03)
 
 

@@ -4,10 +4,12 @@ chain the massless model's pre-tension comes from (track/segmented/build.py stat
 so that a parked band holds the tension a parked segmented chain settles at.
 
 The belt is the segmented chain's: it wraps the pins' circles (_wrap_loop: the sprocket's pitch
-circle, every other wheel grown to carry the links' chords), is unstretched at the length the
-chain's links close at (tensioned_lift), stretches as its N bushings in series (k_b c_0 per unit
-strain), and its top run sags under the shoes' weight (top_run_sag, tabulated in tension at the
-parked geometry: the top run's supports are the hull's, and move little).
+circle, every other wheel grown to carry the links' chords), stretches as its N bushings in
+series (k_b c_0 per unit strain), and its top run sags under the shoes' weight (top_run_sag,
+tabulated in tension at the parked geometry: the top run's supports are the hull's, and move
+little). Its rest length is what that belt and sag take, unstretched, at the chain's parked
+state (seg.parked: the links resting on the wheels' faces, not on the pins' circles), so that
+parked it holds the tension the chain settles at.
 """
 from __future__ import annotations
 
@@ -52,7 +54,12 @@ def side_rows(a, wheel_rows, weight, nsides, n_roadwheels, cg_x, g, r_eff, polyg
     row = np.zeros(B.BAND_NCOL)
     row[B.BAND_N] = len(names)
     row[B.BAND_ORIENT] = -1.0                      # loop_geometry's wrap order runs clockwise
-    row[B.BAND_REST] = loop_geometry(seg._wrap_loop(a, q0))["length"]
+    # The belt round the pins' circles at the parked state, its sag and stretch there, is the
+    # chain's path round the wheels' faces: unstretched, this long.
+    wheels = static.model_copy(update={"idler": a.idler})         # the link's q counts from the design
+    parked_length = loop_geometry(seg._wrap_loop(wheels, q))["length"] + seg.top_run_sag(wheels, q, tension, g)
+    row[B.BAND_REST] = parked_length / (1.0 + tension / (kb * c0)) if tension > 0.0 else \
+        loop_geometry(seg._wrap_loop(a, q0))["length"]
     row[B.BAND_K] = kb * c0
     row[B.BAND_TAU] = cb / kb
     row[B.BAND_MPRIME] = a.track.shoe_mass / p

@@ -15,7 +15,7 @@ from ...compiler.bodies import track_ring_inertia
 from ...contact.area_law import area_law_stiffness
 from ...model.layout import ROLE_ROADWHEEL
 from ...model.segmented import CHAIN_NCOL
-from ...spec.derived import belt_geometry
+from ...spec.derived import Circle, belt_geometry, loop_geometry
 
 NAME = "massless"
 CAPABILITIES = {"rigid": True, "soil": True, "planar": True}
@@ -116,9 +116,13 @@ def bundle(gear, ctx, settle_time_constant) -> dict:
     for si, a in enumerate(gear.sides):
         key = a.model_dump_json(exclude={"y"})     # a mirrored side settles as its twin
         if key not in done:
-            tension, static = pretension(a, gear.weight, len(gear.sides), n_rw, gear.hull_com[0],
-                                         gear.weight / gear.total_mass)
+            g = gear.weight / gear.total_mass
+            tension, static = pretension(a, gear.weight, len(gear.sides), n_rw, gear.hull_com[0], g)
             done[key] = pretension_pulls(a, tension, static)
+            if a.track.massless.pretension is None:
+                from ..segmented import build      # lazy: the segmented package imports this one
+                on = build.parked_on_wheels(a, gear.weight, len(gear.sides), n_rw, gear.hull_com[0], g)
+                _add(done[key], chain_weight_pulls(a, static, on))
         p = done[key]
         for k in range(gear.nwheel):
             short = gear.wheel["name"][k].split(".", 1)[1]
@@ -158,20 +162,28 @@ def pretension_pulls(a, tension=None, static=None) -> dict:
     T (d_i - d_{i-1}) (spec/derived.py loop_geometry): a self-equilibrated set on the running gear
     that lifts the end road wheels at the ramps and pulls the sprocket and idler in. ``tension``
     defaults to track.massless.pretension (None or 0: no pull); the directions are those of the
-    belt round ``static`` (pretension's static geometry; default the design belt of ``a``).
+    design belt of ``a``, or where ``static`` (pretension's static geometry) is given those of
+    the chain parked on it, its spans tangent to the wheels' faces (track/segmented/build.py
+    face_loop: the links rest on the tyres and the sprocket's rim, not on the pins' circles).
     Support rollers, lumped in the hull here, pass theirs to the sprocket and the idler by the
     lever rule (the same force and moment on the hull); so does the idler's pull for the moment
     of its offset from the design position, where the hull carries it here."""
     T = a.track.massless.pretension if tension is None else tension
     if not T:
         return {}
-    b = a if static is None else static
-    g = belt_geometry(b)
-    names, dirs = g["names"], g["directions"]
+    if static is None:
+        g = belt_geometry(a)
+        names, loop = g["names"], g["loop"]
+    else:
+        from ..segmented import build      # lazy: the segmented package imports this one
+        names, faces = build.face_loop(static)
+        loop = [Circle(*c) for c in faces]
+        g = loop_geometry(loop)
+    dirs = g["directions"]
     out = {n: [T * (dirs[i][0] - dirs[i - 1][0]), T * (dirs[i][1] - dirs[i - 1][1])]
            for i, n in enumerate(names)}
     xs, xi = a.sprocket.position[0], a.idler.position[0]
-    circles = dict(zip(names, g["loop"]))
+    circles = dict(zip(names, loop))
     for n in [n for n in out if n.startswith("roller")]:
         fx, fz = out.pop(n)
         w = (circles[n].x - xs) / (xi - xs)
@@ -185,3 +197,31 @@ def pretension_pulls(a, tension=None, static=None) -> dict:
     out["idler"][1] += f
     out["sprocket"][1] -= f
     return {n: tuple(v) for n, v in out.items()}
+
+
+def chain_weight_pulls(a, static, on_wheels) -> dict:
+    """{wheel name: (x, z)} that moves the chain's weight, lumped in the hull here, onto the
+    road wheels it rests on in the segmented chain (``on_wheels``, N by road wheel:
+    track/segmented/build.py parked_on_wheels, the bottom run and half of each ramp, the top run
+    where it lies on a road wheel, as on the M113): down on each road wheel, and the same up on
+    the hull at the wheel's x in ``static`` (pretension's static geometry), which the sprocket
+    and the idler (in the hull) carry by the lever rule. The ground then carries it at that
+    wheel, past its suspension, as it does under the segmented chain."""
+    xs, xi = a.sprocket.position[0], a.idler.position[0]
+    out = {"sprocket": [0.0, 0.0], "idler": [0.0, 0.0]}
+    for k, w in enumerate(static.roadwheels):
+        name = f"roadwheel{k + 1}"
+        f = on_wheels.get(name, 0.0)
+        if f:
+            u = (w.position[0] - xs) / (xi - xs)
+            out[name] = [0.0, -f]
+            out["sprocket"][1] += (1.0 - u) * f
+            out["idler"][1] += u * f
+    return {n: tuple(v) for n, v in out.items()}
+
+
+def _add(pulls, more):
+    """Add the pulls ``more`` into ``pulls`` ({wheel name: (x, z)}), wheel by wheel."""
+    for n, (fx, fz) in more.items():
+        x, z = pulls.get(n, (0.0, 0.0))
+        pulls[n] = (x + fx, z + fz)

@@ -332,6 +332,60 @@ def _run_length(dx, z):
     return float(np.hypot(dx, np.diff(z)).sum())
 
 
+class _FaceLoop(_PinLoop):
+    """The parked chain's loop, as _PinLoop's interface reads it: the links rest on each wheel's
+    face (a road wheel's, roller's or the idler's tyre, the sprocket's rim), sunk into it by
+    ``sinks`` (m, by name), and the pins stand off it at the polygon's corners. Round a wrap
+    of angle phi the links are tangent to the face circle rho, so the chain's path is the belt
+    round the face circles and, per wheel, the corners' excess polygon_excess(rho, phi, pitch):
+    under a road wheel of the bottom run (phi ~ 0) the links lie flat at the tyre, not at the
+    pins' circle sqrt(r^2 + p^2/4) the design wrap (_wrap_loop) puts them on (1.2 cm below a
+    farm40 wheel). ``a``: the assembly whose wheels the chain wraps (idler at its design);
+    ``link``: the links' length between pins, m (default the pitch; stretched, c0 + T / kb)."""
+
+    def __init__(self, a, sinks=None, link=None):
+        sinks = sinks or {}
+        faced = a.model_copy(update={
+            "sprocket": a.sprocket.model_copy(update={"radius": rim_radius(a) - sinks.get("sprocket", 0.0)}),
+            "idler": a.idler.model_copy(update={"radius": a.idler.radius - sinks.get("idler", 0.0)}),
+            "roadwheels": [w.model_copy(update={"radius": w.radius - sinks.get(f"roadwheel{k + 1}", 0.0)})
+                           for k, w in enumerate(a.roadwheels)],
+            "support_rollers": [r.model_copy(update={"radius": r.radius - sinks.get(f"roller{k + 1}", 0.0)})
+                                for k, r in enumerate(a.support_rollers)]})
+        g = belt_geometry(faced)
+        self.a, self.names, self.pitch = a, g["names"], link or a.track.pitch
+        self.circles = [(c.x, c.z, c.r) for c in g["loop"]]
+        self.k = self.names.index("idler") if "idler" in self.names else None
+        self.sign = _arm_sign(a, g["centroid"]) if a.idler.mount.type != "slider" else None
+        self._length, self._tops = None, {}
+
+    def length(self, lift):
+        """The chain's path round the faces, m, the idler at ``lift``."""
+        loop = self.loop(lift)
+        geo = loop_geometry(loop)
+        return geo["length"] + sum(polygon_excess(r, phi, self.pitch) for (_, _, r), phi in zip(loop, geo["wrap"]))
+
+
+def face_loop(b):
+    """(names, circles): the wheels of assembly ``b`` whose faces the parked chain's links rest
+    on, in wrap order, and their face circles (x, z, rho), m (_FaceLoop, without the contacts'
+    sink): where the spans run, tangent to the faces, and so which way the tension pulls."""
+    loop = _FaceLoop(b)
+    return list(loop.names), loop.loop(0.0)
+
+
+def polygon_excess(rho, phi, pitch):
+    """How much longer, m, a chain of links ``pitch`` long is round a wrap of ``phi`` rad on a
+    face circle of radius ``rho`` than the belt's arc rho phi: the links lie tangent to the face
+    and turn at the pins. Each pin turns them by 2 atan(p / 2 rho) and adds p - rho times that;
+    a wrap of less than one such turn (an end road wheel's ramp) is one corner,
+    rho (2 tan(phi / 2) - phi)."""
+    turn = 2.0 * math.atan(pitch / (2.0 * rho))
+    if phi <= turn:
+        return rho * (2.0 * math.tan(0.5 * phi) - phi)
+    return phi * (pitch / turn - rho)
+
+
 def idler_at(a, lift, sign=None):
     """Idler centre (x, z) with its tensioner compressed by ``lift`` (m on a slide, rad on an
     arm; negative: pushed out), as the link of idler_link moves it (``sign``: _arm_sign's, found
@@ -402,7 +456,8 @@ def tensioner_push(a, lift):
 def top_run_sag(a, lift, tension, g=9.81, samples=801, wrap=None):
     """How much longer the chain's top run is, m, sagging under its own weight at tension
     ``tension`` onto the circles below it (support rollers, road wheels' tops, the sprocket and
-    idler), than the straight spans of _wrap_loop with the idler at ``lift``.
+    idler), than the straight spans of the loop ``wrap`` (a's _PinLoop by default) with the idler
+    at ``lift``.
 
     A shallow chain of weight w per metre at horizontal tension H minimises the integral of
     H z'^2 / 2 + w z over the top run (from the sprocket's top to the idler's), z above the
@@ -410,37 +465,167 @@ def top_run_sag(a, lift, tension, g=9.81, samples=801, wrap=None):
     the chain hangs free and concave where it rests, the least concave majorant of
     g - w x^2 / (2 H) (an upper hull). With no road wheels reaching up and rollers close
     together this is a parabola's w^2 S^3 / (24 H^2) per span; on the M113, which has no return
-    rollers, the top run lies on road wheels 3 and 4. ``wrap``: a's _PinLoop, where the caller
-    holds one."""
+    rollers, the top run lies on road wheels 3 and 4. ``wrap``: a's _PinLoop or _FaceLoop,
+    where the caller holds one."""
     wrap = _PinLoop(a) if wrap is None else wrap
     x, top, taut, dx, x2 = wrap.top_run(lift, samples)
     bow = a.track.shoe_mass * g / a.track.pitch / (2.0 * tension) * x2
     return _run_length(dx, upper_hull(x, top - bow) + bow) - taut
 
 
-def static_tension(a, kb, g=9.81, loop_of=None, q0=None):
+def _beam_top_run(a, wrap, lift, tension, g, ei):
+    """(x, z, f, top) of the top run as a beam under tension, one node a shoe: the shoes'
+    heights z (m) at x from the idler's top to the sprocket's, over the circles' tops ``top``,
+    and the upward force f (N) on each from the circle under it. The shoes minimise
+    sum ei / 2 z''^2 + tension / 2 z'^2 + w z dx with z >= top, the run's ends clamped where the
+    chain leaves the sprocket and idler (on their circles a node beyond); a quadratic programme
+    of a few dozen unknowns, solved by active sets. Stiff bushings carry the chain past a wheel
+    a string would rest on: the M113's top run lies on road wheels 3 and 4, not 2 and 5
+    (measured on the segmented chain, about 0.8 and 0.2 kN)."""
+    loop = wrap.loop(lift)
+    (sx, sz, sr), (ix, iz, ir) = loop[wrap.names.index("sprocket")], loop[wrap.k]
+    (x0, z0, r0), (x1, z1, r1) = ((sx, sz, sr), (ix, iz, ir)) if sx < ix else ((ix, iz, ir), (sx, sz, sr))
+    n = max(8, int(round((x1 - x0) / a.track.pitch)))
+    h = (x1 - x0) / n
+    x = x0 + h * np.arange(-1, n + 2)               # a node beyond each end, on its circle
+    c = np.array(loop)
+    d = x[None, :] - c[:, 0:1]
+    tops = np.where(np.abs(d) <= c[:, 2:3], c[:, 1:2] + np.sqrt(np.maximum(c[:, 2:3] ** 2 - d ** 2, 0.0)), -np.inf)
+    top = tops.max(axis=0)
+    top[1], top[-2] = z0 + r0, z1 + r1
+    top[0] = z0 + math.sqrt(max(r0 * r0 - h * h, 0.0))
+    top[-1] = z1 + math.sqrt(max(r1 * r1 - h * h, 0.0))
+    w = a.track.shoe_mass * g / a.track.pitch
+    m = n + 3
+    # Second and first differences over all nodes; the free ones are 2 .. m - 3.
+    D2 = np.zeros((m - 2, m))
+    for j in range(m - 2):
+        D2[j, j:j + 3] = (1.0, -2.0, 1.0)
+    D1 = np.zeros((m - 3, m))
+    for j in range(m - 3):
+        D1[j, j + 1:j + 3] = (-1.0, 1.0)
+    H = ei / h ** 3 * D2.T @ D2 + tension / h * D1.T @ D1
+    free = np.arange(2, m - 2)
+    fixed = np.array([0, 1, m - 2, m - 1])
+    A = H[np.ix_(free, free)]
+    b = -w * h - H[np.ix_(free, fixed)] @ top[fixed]
+    gf = top[free]
+    active = np.zeros(len(free), bool)
+    z = np.linalg.solve(A, b)
+    for _ in range(4 * len(free)):
+        low = z < gf - 1e-12
+        if low.any():
+            active |= low
+        else:
+            lam = A @ z - b                          # the obstacle's push on each resting node
+            if not active.any() or lam[active].min() >= -1e-9 * w * h:
+                break
+            active[np.flatnonzero(active)[np.argmin(lam[active])]] = False
+        idle = ~active
+        z = gf.copy()
+        if idle.any():
+            z[idle] = np.linalg.solve(A[np.ix_(idle, idle)], b[idle] - A[np.ix_(idle, active)] @ gf[active])
+    f = np.where(active, A @ z - b, 0.0)
+    zs = top.copy()
+    zs[free] = z
+    fs = np.zeros(m)
+    fs[free] = f
+    return x[1:-1], zs[1:-1], fs[1:-1], top[1:-1]
+
+
+def top_run_contacts(a, lift, tension, g=9.81, samples=801, wrap=None, ei=0.0):
+    """{circle name: N} the upward force each circle under the top run (road wheels' tops, rollers)
+    carries of the top run sagging at ``tension`` (top_run_sag's profile z, the idler at
+    ``lift``): where the chain rests, H z'' = w - (contact force) per metre, so a circle carries
+    the weight w of the chain on it less the tension's H times the turn of the chain's slope over
+    it (with bending stiffness ``ei``: _beam_top_run's forces). The sprocket's and idler's own
+    share (the run's ends) is left out: they are the hull's."""
+    wrap = _FaceLoop(a) if wrap is None else wrap
+    loop = wrap.loop(lift)
+    if ei > 0.0:
+        x, z, f, top = _beam_top_run(a, wrap, lift, tension, g, ei)
+        resting = np.flatnonzero(f > 0.0)
+    else:
+        x, top, _, dx, x2 = wrap.top_run(lift, samples)
+        w = a.track.shoe_mass * g / a.track.pitch
+        bow = w / (2.0 * tension) * x2
+        z = upper_hull(x, top - bow) + bow
+        slope = np.diff(z) / dx
+        f = np.zeros_like(x)
+        f[1:-1] = w * 0.5 * (dx[1:] + dx[:-1]) - tension * np.diff(slope)
+        resting = np.nonzero(z[1:-1] - top[1:-1] < 1e-9)[0] + 1
+    out = {}
+    for i in resting:
+        # The circle whose top the chain rests on there: the highest over x.
+        k = max(range(len(loop)), key=lambda j: _top_at(loop[j], x[i]))
+        name = wrap.names[k]
+        if name not in ("sprocket", "idler"):
+            out[name] = out.get(name, 0.0) + float(f[i])
+    return out
+
+
+def _top_at(c, x):
+    cx, cz, r = c
+    return cz + math.sqrt(r * r - (x - cx) ** 2) if abs(x - cx) <= r else -math.inf
+
+
+def chain_on_wheels(a, lift, tension, g=9.81, wrap=None, ei=0.0):
+    """{road wheel name: N} the chain's weight that reaches the ground through each road wheel
+    rather than through the hull, parked: the bottom run from the first road wheel to the last,
+    each wheel the stretch nearer it than any other; the end wheels also the chain wrapped on
+    them and half of the ramp up to the sprocket or idler (a shallow span's weight splits evenly
+    between its ends); and what the sagging top run rests on a wheel (top_run_contacts, where a
+    road wheel reaches up to the top run: the M113). The rest (the top run on the sprocket,
+    idler and rollers) is the hull's."""
+    wrap = _FaceLoop(a) if wrap is None else wrap
+    loop = wrap.loop(lift)
+    geo = loop_geometry(loop)
+    names = wrap.names
+    w = a.track.shoe_mass * g / a.track.pitch
+    xs = np.array([rw.position[0] for rw in a.roadwheels])
+    order = np.argsort(xs)
+    cuts = np.concatenate([[xs[order[0]]], 0.5 * (xs[order[1:]] + xs[order[:-1]]), [xs[order[-1]]]])
+    out = {f"roadwheel{k + 1}": 0.0 for k in range(len(xs))}
+    for j, k in enumerate(order):
+        out[f"roadwheel{k + 1}"] = w * (cuts[j + 1] - cuts[j])
+    for i, name in enumerate(names):
+        if name not in out:
+            continue
+        # Span i leaves circle i, span i - 1 arrives; a ramp's other end is not a road wheel.
+        for span, other in ((i, (i + 1) % len(names)), (i - 1, i - 1)):
+            if not names[other].startswith("roadwheel"):
+                out[name] += w * (0.5 * geo["spans"][span] + geo["wrap"][i] * loop[i][2])
+    if tension > 0.0:
+        for name, f in top_run_contacts(a, lift, tension, g, wrap=wrap, ei=ei).items():
+            if name in out:
+                out[name] += f
+    return out
+
+
+def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None):
     """The chain's static tension T, N, and the idler's compression (tensioned_lift's units) where
     the chain's stretch balances the tensioner, parked: the state a segmented run settles in, in
     closed form, so the massless model can take its pre-tension from it without a simulation.
 
-    The chain is unstretched with the idler at tensioned_lift q0 (every link at its chord round
-    the wrap of _wrap_loop, of length L(q0)). The tensioner pushes the idler to q; the belt pulls
-    it back along the push by T (-dL/dq) (virtual work: T (d_out - d_in) projected on the push),
-    so T(q) = tensioner_push(q) / (-dL/dq) (per radian over the lever on an arm). The chain of N
-    bushings (``kb`` N/m along it, in series) is then L(q0) (1 + T / (kb c0)) long, c0 its chord,
-    and must fill the loop L(q) plus its top run's sag at T (top_run_sag). One equation in q,
-    monotone, solved by bisection inside the travel; on a stop, the tension that fills the loop
-    there. Leaves out the friction along the chain (the spans' tensions differ a little from T)
-    and the arms' deflection (the road wheels at their design positions) unless ``loop_of`` gives
-    the assembly whose wheels the chain wraps (static_geometry's): the chain's rest length is
-    always the design wrap's."""
+    The chain's N links close at chord c0 with the idler at tensioned_lift q0 (c0 the pitch off
+    the stops). The tensioner pushes the idler to q; the chain pulls it back along the push by
+    T (-dL/dq) (virtual work: T (d_out - d_in) projected on the push), so
+    T(q) = tensioner_push(q) / (-dL/dq) (per radian over the lever on an arm), L(q) the chain's
+    path round the wheels' faces (_FaceLoop, the links sunk ``sinks`` m into them, ``link`` m
+    long between pins: stretched, c0 + T / kb at the T of static_geometry's last round). The N
+    bushings (``kb`` N/m along the chain, in series) are then N (c0 + T / kb) long and must fill
+    L(q) plus the top run's sag at T (top_run_sag). One equation in q, monotone, solved by
+    bisection inside the travel; on a stop, the tension that fills the loop there. Leaves out
+    the friction along the chain (the spans' tensions differ a little from T) and the arms'
+    deflection (the road wheels at their design positions) unless ``loop_of`` gives the
+    assembly whose wheels the chain wraps (static_geometry's)."""
     lo, hi = a.idler.mount.travel
     q_lo, q_hi = -hi, -lo                          # compression limits of the link
     q0 = tensioned_lift(a) if q0 is None else q0
     c0 = a.track.pitch if q_lo < q0 < q_hi else chain_pins(a, lift=q0)[1]
-    l0 = _PinLoop(a).length(q0)
+    l0 = a.track.shoes * c0
     b = a if loop_of is None else loop_of
-    wrap = _PinLoop(b)
+    wrap = _FaceLoop(b, sinks, link)
     length = wrap.length
     h = 1e-6 * (hi - lo)
     mount = a.idler.mount
@@ -522,68 +707,127 @@ def _wheel_rate(w):
     return sus.stiffness / lx ** 2, sus.preload / lx
 
 
-def _ground_loads(a, weight, cg_x, pulls):
+def _unsprung_mass(w):
+    """The mass of road wheel ``w`` and its suspension that rests on the ground at the wheel, kg,
+    not through its spring: the wheel, and of a torsion arm (its mass midway from the pivot,
+    compiler/bodies.py add_link) the half its horizontal lever puts at the wheel; a slide's
+    unsprung mass."""
+    sus = w.suspension
+    if sus.type == "rigid":
+        return w.mass
+    return w.mass + (0.5 * sus.mass if sus.type == "torsion_arm" else sus.mass)
+
+
+def _ground_loads(a, weight, cg_x, direct):
     """Each road wheel's ground load, N, parked: the hull heaving and pitching on the wheels'
     linearised rates (_wheel_rate) until the loads carry ``weight`` with no moment about the cg
-    at ``cg_x``; the belt's lift ``pulls`` (N, up) on a wheel unloads its ground by as much. Rigid
-    wheels (statically indeterminate): an equal share each."""
+    at ``cg_x``. ``direct`` (N, down) is what reaches the ground at a wheel without passing its
+    suspension (the unsprung weight, the chain resting on it, less the belt's lift on the
+    wheel): a wheel's ground load is its suspension's force plus that. Rigid wheels (statically
+    indeterminate): an equal share each."""
     rates = [_wheel_rate(w) for w in a.roadwheels]
     n = len(rates)
     if any(r is None for r in rates):
         return [weight / n] * n
     d = np.array([w.position[0] - cg_x for w in a.roadwheels])
     k = np.array([r[0] for r in rates])
-    s0 = np.array([r[1] for r in rates]) - np.asarray(pulls)
+    s0 = np.array([r[1] for r in rates]) + np.asarray(direct)
     # Ground load G = s0 + k (h + theta d): sum G = weight, sum G d = 0.
     A = np.array([[k.sum(), (k * d).sum()], [(k * d).sum(), (k * d * d).sum()]])
     h, th = np.linalg.solve(A, [weight - s0.sum(), -(s0 * d).sum()])
     return list(s0 + k * (h + th * d))
 
 
-def static_geometry(a, kb, weight, cg_x, g=9.81, iterations=3):
+def static_geometry(a, kb, weight, cg_x, g=9.81, iterations=5, kw=None, ei=0.0, out=None):
     """The parked side: (T, q, b), the chain's static tension, the idler's compression and the
     assembly ``b`` with its road wheels and idler where they settle. The road wheels carry the
-    side's ``weight`` N (cg at ``cg_x``, _ground_loads) and the belt's lift T (d_out - d_in) on
-    them on their suspensions (wheel_static_position); the chain's tension follows from the
-    tensioner round that loop (static_tension); a few rounds of the two converge."""
+    side's ``weight`` N (cg at ``cg_x``, _ground_loads); each one's suspension carries its ground
+    load less what reaches the ground at the wheel directly (its unsprung weight, the chain
+    resting on it: chain_on_wheels) plus the belt's lift T (d_out - d_in) on it
+    (wheel_static_position); the chain's tension follows from the tensioner round that loop
+    (static_tension), the links sunk into the wheels' faces at ``kw`` N/m a shoe (contact_sinks;
+    None: not at all); a few rounds of the two converge. ``ei``: the chain's bending stiffness
+    (bending_stiffness), with which the top run rests on the road wheels (top_run_contacts);
+    ``out``: a dict that receives chain_on_wheels' loads at the state returned ("on_wheels")."""
     wheels_at = a
     q0 = tensioned_lift(a)
-    tension = 0.0
+    tension, q, sinks = 0.0, q0, {}
+    unsprung = [_unsprung_mass(w) * g for w in a.roadwheels]
     for _ in range(iterations):
         g_ = belt_geometry(wheels_at)
         names, dirs = g_["names"], g_["directions"]
-        pulls = []
+        link = a.track.pitch + tension / kb
+        on_wheels = chain_on_wheels(wheels_at, q, tension, g, wrap=_FaceLoop(wheels_at, sinks, link), ei=ei)
+        pulls, direct = [], []
         for k in range(len(a.roadwheels)):
             name = f"roadwheel{k + 1}"
             i = names.index(name) if name in names else None
             pulls.append(0.0 if i is None else tension * (dirs[i][1] - dirs[i - 1][1]))
-        loads = _ground_loads(a, weight, cg_x, pulls)
-        wheels = [w.model_copy(update={"position": wheel_static_position(w, f + p)})
-                  for w, f, p in zip(a.roadwheels, loads, pulls)]
+            direct.append(unsprung[k] + on_wheels.get(name, 0.0) - pulls[-1])
+        loads = _ground_loads(a, weight, cg_x, direct)
+        sprung = [f - d for f, d in zip(loads, direct)]
+        wheels = [w.model_copy(update={"position": wheel_static_position(w, f)}) for w, f in zip(a.roadwheels, sprung)]
         wheels_at = a.model_copy(update={"roadwheels": wheels})
-        tension, q = static_tension(a, kb, g, loop_of=wheels_at, q0=q0)
+        if kw:
+            sinks = contact_sinks(a, tension, [f + m for f, m in zip(sprung, unsprung)], kw)
+        tension, q = static_tension(a, kb, g, loop_of=wheels_at, q0=q0, sinks=sinks, link=link)
     b = wheels_at.model_copy(update={"idler": a.idler.model_copy(update={"position": idler_at(a, q)})})
+    if out is not None:
+        # What the chain puts on each road wheel at the state returned (the massless model's).
+        link = a.track.pitch + tension / kb
+        out["on_wheels"] = chain_on_wheels(wheels_at, q, tension, g, wrap=_FaceLoop(wheels_at, sinks, link), ei=ei)
     return tension, q, b
+
+
+def contact_sinks(a, tension, wheel_loads, kw):
+    """{wheel name: m} how far the links sink into each wheel's face, parked, on the contact's
+    penalty stiffness ``kw`` N/m a shoe (Madsen et al. 2010, eq. 5.1): a road wheel stands on two
+    shoes with ``wheel_loads`` N (its suspension's force and unsprung weight); round the
+    sprocket's rim and the idler the tension ``tension`` presses each link on with T p / rho."""
+    p = a.track.pitch
+    out = {f"roadwheel{k + 1}": f / (2.0 * kw) for k, f in enumerate(wheel_loads)}
+    out["sprocket"] = tension * p / (rim_radius(a) * kw)
+    out["idler"] = tension * p / (a.idler.radius * kw)
+    return out
 
 
 def parked(a, weight, nsides, n_roadwheels, cg_x, g=9.81):
     """(T, q, b, kb, cb) of side ``a`` parked: static_geometry's tension, idler compression and
     assembly with the side's share of ``weight`` (the vehicle's, on ``nsides`` sides and
     ``n_roadwheels`` road wheels, cg at ``cg_x``), and the bushing's stretch stiffness and damping
-    along the chain (defaults) it was computed with. Memoised: the closed form costs some 50 ms a
-    side (a pin walk and three root finds of a hundred belt lengths and top-run sags each), and a
+    along the chain (defaults) it was computed with, as are the contacts' sink and the chain's
+    bending stiffness (bending_stiffness). Memoised: the closed form costs some 0.1 s a side
+    (a pin walk and five root finds of a hundred chain lengths and top-run sags each), and a
     process builds a vehicle again and again (studies' nominal runs, the tests, Simulation after
     simulate, the massless and band models)."""
     key = (a.model_dump_json(exclude={"y"}), weight, nsides, n_roadwheels, cg_x, g)
     if key not in _PARKED:
         par = defaults(a, weight, nsides, n_roadwheels)
         kb, cb = par["kb"][0], par["cb"][0]
-        tension, q, static = static_geometry(a, kb, weight / nsides, cg_x, g)
+        out = {}
+        tension, q, static = static_geometry(a, kb, weight / nsides, cg_x, g, kw=par["kw"],
+                                             ei=bending_stiffness(a, par), out=out)
         _PARKED[key] = tension, q, static, kb, cb
+        _ON_WHEELS[key] = out["on_wheels"]
     return _PARKED[key]
 
 
+def parked_on_wheels(a, weight, nsides, n_roadwheels, cg_x, g=9.81):
+    """{road wheel name: N} the chain's weight on each road wheel of side ``a`` parked
+    (chain_on_wheels at parked's state; the same arguments)."""
+    parked(a, weight, nsides, n_roadwheels, cg_x, g)
+    return _ON_WHEELS[(a.model_dump_json(exclude={"y"}), weight, nsides, n_roadwheels, cg_x, g)]
+
+
+def bending_stiffness(a, par):
+    """The chain's bending stiffness as a beam, N m^2: its bushings' stiffness about the pin (a
+    link turning by theta against its neighbour takes k theta; ``par``: defaults') times the
+    pitch, so a chain bent to curvature 1/rho carries k p / rho. A pin chain: 0."""
+    return par["kr"][1] * a.track.pitch
+
+
 _PARKED: dict = {}
+_ON_WHEELS: dict = {}
 
 
 def chain_pins(a, offset=0.0, samples=20000, lift=0.0):
