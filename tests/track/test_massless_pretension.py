@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import grouser
-from grouser.track.massless import pretension, pretension_pulls
+from grouser.track.massless import chain_weight_pulls, pretension, pretension_pulls
 from grouser.track.segmented import build as seg
 from grouser.spec.derived import belt_geometry, mass_properties
 from grouser.spec.io import load_vehicle
@@ -104,3 +104,58 @@ def test_parked_the_tension_moves_load_off_the_end_wheels_and_keeps_the_sum():
     assert pulled[0] < free[0] and pulled[-1] < free[-1]
     # ... and the sprocket's and idler's pull down on the hull goes to the inner wheels.
     assert pulled[1:-1].sum() > free[1:-1].sum()
+
+
+def test_polygon_excess_is_one_corner_below_a_links_turn_and_a_polygon_above():
+    # Links of pitch p tangent to a face of radius rho: one pin turning them by phi stands
+    # rho / cos(phi / 2) off the centre, the two half-links to the tangent points rho tan(phi / 2)
+    # each; a whole turn 2 atan(p / 2 rho) is then exactly one link, p, where the arc is rho phi.
+    rho, p = 0.3, 0.175
+    turn = 2 * np.arctan(p / (2 * rho))
+    assert seg.polygon_excess(rho, turn, p) == pytest.approx(p - rho * turn, rel=1e-12)
+    assert seg.polygon_excess(rho, 0.1, p) == pytest.approx(rho * 0.1 ** 3 / 12, rel=1e-2)
+    assert seg.polygon_excess(rho, 3 * turn, p) == pytest.approx(3 * (p - rho * turn), rel=1e-12)
+    assert seg.polygon_excess(rho, 0.0, p) == 0.0
+
+
+@pytest.mark.parametrize("name", ["m113", "hsv50", "farm40"])
+def test_the_chains_weight_on_the_wheels_moves_load_and_keeps_the_sum(name):
+    # chain_weight_pulls moves what chain_on_wheels puts on each road wheel from the hull onto
+    # the wheel: its vertical forces cancel, and no more than the chain's weight is moved.
+    v = load_vehicle(name)
+    a = v.tracks.left
+    mp = mass_properties(v)
+    w = mp.total_mass * 9.81
+    n_rw = 2 * len(a.roadwheels)
+    T, static = pretension(a, w, 2, n_rw, mp.cg[0])
+    on = seg.parked_on_wheels(a, w, 2, n_rw, mp.cg[0])
+    pulls = chain_weight_pulls(a, static, on)
+    assert abs(sum(fz for _, fz in pulls.values())) < 1e-9 * w
+    assert all(pulls[f"roadwheel{k + 1}"][1] < 0.0 for k in range(len(a.roadwheels)))
+    chain = a.track.shoes * a.track.shoe_mass * 9.81
+    assert 0.0 < sum(on.values()) < chain
+
+
+def test_the_m113s_top_run_rests_on_road_wheels_3_and_4():
+    # With no return rollers the M113's top run lies on its road wheels. As a string (no bending
+    # stiffness) at the closed form's tension it rests on wheels 2 to 5; as the beam its rubber
+    # bushings make it (1.7 kN m/rad about the pin), on wheels 3 and 4, as the settled segmented
+    # chain does (docs/tension.md: about 0.8 and 0.2 kN there, none on 2). The contacts carry
+    # part of the run's weight, w times its 4 m, and the tension's turn over them.
+    v = load_vehicle("m113")
+    a = v.tracks.left
+    mp = mass_properties(v)
+    w = mp.total_mass * 9.81
+    T, q, static, kb, _ = seg.parked(a, w, 2, 10, mp.cg[0])
+    wheels = static.model_copy(update={"idler": a.idler})
+    ei = seg.bending_stiffness(a, seg.defaults(a, w, 2, 10))
+    assert ei == pytest.approx(11.1e3 * 0.154 * 0.154, rel=0.01)
+    string = seg.top_run_contacts(wheels, q, T)
+    beam = seg.top_run_contacts(wheels, q, T, ei=ei)
+    assert {"roadwheel2", "roadwheel3", "roadwheel4", "roadwheel5"} <= set(string)
+    assert set(beam) == {"roadwheel3", "roadwheel4"}
+    run_weight = a.track.shoe_mass * 9.81 / a.track.pitch * 3.95
+    assert 0.0 < sum(beam.values()) < run_weight
+    # A beam of vanishing stiffness is the string again (within the grids' difference).
+    soft = seg.top_run_contacts(wheels, q, T, ei=1e-6)
+    assert sum(soft.values()) == pytest.approx(sum(string.values()), rel=0.05)

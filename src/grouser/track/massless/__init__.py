@@ -2,7 +2,9 @@
 wheel of the outline meets the ground through the penetration-area law, with factitious
 irregularities between the wheels and ``planes`` track planes per track; the shoes ride in the
 hull (their weight carried, their inertia added to the hull and to the drive), the idler is held
-at its design position, and the belt's pre-tension acts on the wheels it wraps.
+at its design position, and the belt's pre-tension acts on the wheels it wraps; left to its
+default, the tension is the segmented chain's parked one and the chain's weight goes to the road
+wheels it lies on (docs/tension.md).
 
 Its kernels: forces.py (rigid ground), soil.py (soft soil). This module is its build-time
 interface (track/registry.py INTERFACE).
