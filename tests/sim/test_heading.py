@@ -31,11 +31,13 @@ def _pi_gain_l1(kp, ki, eta, T=60.0, dt=1e-3):
 
 def test_heading_hold_keeps_the_m113_straight_on_a_rough_road():
     # The library M113 (right side staggered 0.085 m) at 15 km/h over 20 s of an ISO 8608 class D
-    # road: without the hold the road's bumps turn it (|yaw| up to 0.011 rad, 0.36 m sideways).
+    # road whose bumps turn it without the hold (|yaw| up to 0.020 rad, 0.88 m sideways; on seed
+    # 0's road it now goes nearly straight by itself, 0.013 m, which shows nothing of the hold).
     def run(hold):
         d = {"type": "speed", "target": "15 km/h", **({"heading_hold": hold} if hold is not None else {})}
         return grouser.simulate(grouser.load_scenario(dict(
-            vehicle="m113", track_model="massless", terrain=ISO_D, driver=d, initial={"speed": "15 km/h"},
+            vehicle="m113", track_model="massless", terrain={**ISO_D, "seed": 3}, driver=d,
+            initial={"speed": "15 km/h"},
             duration=20.0, step=0.001, output_step=0.01)))
 
     free, held = run(None), run({})
