@@ -63,10 +63,14 @@ def sinkage(c: Contact, soil) -> float:
     return float(cf.track_sinkage(0.5 * c.weight, c.width, c.length, **cf.bekker_args(soil)))
 
 
+def tractive_effort(slip, c: Contact, soil) -> np.ndarray:
+    """Both tracks' tractive effort (N) against slip on level ground: 2 F(i, W/2)."""
+    return 2.0 * _te(slip, 0.5 * c.weight, c, soil)
+
+
 def drawbar_pull(slip, c: Contact, soil) -> np.ndarray:
     """Drawbar pull (N) against slip on level ground (the module docstring)."""
-    W = 0.5 * c.weight
-    return 2.0 * _te(slip, W, c, soil) - 2.0 * _rc(W, c, soil)
+    return tractive_effort(slip, c, soil) - 2.0 * _rc(0.5 * c.weight, c, soil)
 
 
 def grade_balance(theta: float, c: Contact, soil, slip: float = 1.0) -> float:

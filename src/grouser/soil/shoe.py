@@ -14,7 +14,10 @@ pressure force over the horizontal area and the centroid's offset along the head
 acts along the face's inward normal with that vertical part (on a tilted shoe its horizontal
 part is compaction resistance), at the centroid. Bekker's b is the track's width: the contact
 patch is the track, of which a shoe is a piece. The memory is committed every step but while
-settling (which finds the static sinkage on the virgin curve).
+settling (which finds the static sinkage on the virgin curve). The pressure is damped
+(Hunt-Crossley, HUNT_CROSSLEY) where the soil is elastic, on the unload-reload line and while
+settling, not where it yields on the virgin curve; the strength takes the damped force, the
+stress the face carries.
 
 Shear (eqs. 4.2-4.3) in the ground's tangent plane, against the face's slip over the ground,
 with Mohr-Coulomb's strength tau_max = c A + N tan(phi) on the face's own area A and its normal
@@ -44,6 +47,7 @@ from ..model.segmented import (CHAIN_FIRST, CHAIN_HALF_PITCH, CHAIN_MASS, CHAIN_
 from ..contact.shoe_point import add_force, ground_axes
 from ..terrain.query import heights_slopes
 from .grid import plate_force_b
+from .repetitive import soil_pressure
 from .shear import shoe_shear
 from .params import SOIL_C, SOIL_K, SOIL_N, SOIL_TANPHI
 
@@ -68,6 +72,10 @@ STICK_STIFFNESS = 20.0
 #: wheels bounces on it at ~10 Hz (100 N to 4 kN), and its bounce, through the shear at its face,
 #: rocks and walks the bottom run; about 0.4 of critical for an 18 kg shoe on its unload line.
 HUNT_CROSSLEY = 2.0
+#: The damping's share of a plate's force grows from 0 on the virgin curve to all of it at this
+#: fraction short of the virgin curve's force (the unload-reload line): a smooth switch, so a
+#: shoe passing z_u does not see its force jump.
+VIRGIN_BLEND = 0.05
 #: The roll stiffness's sinkage is at least this (m): a shoe just touching is not infinitely stiff.
 ROLL_MIN_SINKAGE = 0.005
 
@@ -168,15 +176,31 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
             if z > 0.0:
                 f, off, area, _ = plate_force_b(params, grid, window, cells, qx[m], qy[m], ux, uy, seg * sl,
                                                 width, width, qh[m], qz[m] - drop, commit)
+            # Hunt-Crossley damping on the face's sinking rate, on the elastic unload-reload
+            # line only (the share of the plate's force short of the virgin curve's): sinking
+            # on the virgin curve is plastic, dissipative already, and the road wheels press
+            # the shoes under them down at 0.1-0.4 m/s, where a damped force carried 12 % of
+            # the weight that the soil's strength did not see (benchmarks/diag_chain_soil.py).
+            # While settling nothing is remembered, the virgin curve is elastic: damped whole.
+            cn = 0.0
+            if f > 0.0:
+                elastic = 1.0
+                if commit:
+                    f_virgin = soil_pressure(params, width, 0.0, z) * seg * sl * width
+                    elastic = min(1.0, max(0.0, 1.0 - f / f_virgin) / VIRGIN_BLEND)
+                cn = HUNT_CROSSLEY * elastic * f
+                f = max(0.0, f - cn * vn)
             # Mohr-Coulomb's strength of the plate (eq. 4.2) on the stress normal to the face:
             # its normal force over the face's own area (the horizontal area over sl), so on a
             # slope the strength scales with cos(slope) as in Wong's uniform-load form (and as
             # the massless track's, track/massless/soil.py), not cos^2 as the vertical force
             # over the horizontal area would.
             fn = f * math.sqrt(1.0 + (scale * nh) ** 2)
-            # The slopes' rows hold each plate's force, strength, centroid offset and sinkage
-            # from here on.
+            # The slopes' rows hold each plate's force (damped: the strength is the face's
+            # normal stress's), strength, centroid offset and sinkage from here on, the
+            # plates' x row its damping coefficient.
             qgx[m] = f
+            qx[m] = cn
             qgy[m] = c_soil * area / sl + fn * tan_phi if f > 0.0 else 0.0
             qz[m] = off
             qh[m] = z
@@ -213,10 +237,9 @@ def shoes_on_soil(model, terrain, ws, x, dt, s):
                 lx = (a + 0.5) * seg - 0.5 * ncol * seg
                 px, py, pz = R9[0] * lx + rx + off * ux, R9[3] * lx + ry + off * uy, R9[6] * lx + rz
                 fsx, fsy, fsz = t_a * mx, t_a * my, t_a * mz
-                # Hunt-Crossley damping on the face's sinking rate (taken implicitly with the
-                # shoe's other dampers, track/segmented/forces.py integrate_shoes).
-                f *= max(0.0, 1.0 - HUNT_CROSSLEY * vn)
-                cn = HUNT_CROSSLEY * f
+                # The Hunt-Crossley damping (in f) taken implicitly with the shoe's other
+                # dampers (track/segmented/forces.py integrate_shoes).
+                cn = qx[m]
                 zs[i, WS_SHOE_CL] += cn
                 zs[i, WS_SHOE_CR] += cn * (px * px + py * py + pz * pz)
                 fhx, fhy = f * scale * nx, f * scale * ny

@@ -5,10 +5,25 @@ strength) slipped 16 % on 10 deg and slid back on 20 deg. Each point is the mobi
 (mobility/runs.py: sprockets ramped to a 1.5 m/s track speed, 5 s, steady state over the last
 1.5 s).
 
-Not met yet, kept as strict expected failures so that meeting them shows: the gradeability
-within 2 deg of the massless track's 27.4 deg (the chain stalls on 25.4 deg), and the drawbar
-pull within 0.05 of the weight of Wong's closed form (measured: 0.16 W at 2.9 % slip against
-0.47, 0.40 at 9.7 % against 0.52, 0.41 at 24.6 % against 0.53)."""
+Towed on the level (benchmarks/chain_drawbar_table.py), drawbar pull / W against Wong's:
+
+    slip         2.8 %   5.2 %   9.0 %   13.7 %   24.0 %   34.1 %
+    chain        0.171   0.375   0.459   0.482    0.465    0.453
+    Wong         0.469   0.502   0.519   0.527    0.533    0.536
+    tractive effort / W, chain 0.226 0.432 0.515 0.538 0.520 0.508 (Wong 0.478-0.545)
+
+(with the pressure's damping on the virgin curve, before: 0.163 at 2.9 %, 0.404 at 9.7 %, 0.413
+at 24.6 %). Two gaps remain, measured by benchmarks/diag_chain_soil.py. The motion resistance,
+5.5 % of W against the uniform load's 0.87 %: the road wheels' pressure peaks (~125 kPa under
+the rear wheels against 55 kPa mean) leave a 103-105 mm rut against Bekker's 49 mm, whose compaction
+work alone is 4.1-4.3 % of W; the remaining 1.3 % is the chain's own (its articulation over the
+wheels). And the effort at low slip: at 2.9 % the shoes under the road wheels (72 % of the load)
+slide at 0.029 m/s against the others' 0.040, their shear braking 30 % of the time as the chain
+articulates over each wheel, and they deliver 0.37 of their strength: the slip a rigid plate
+spreads evenly (j = i x) goes to the lightly loaded shoes between the wheels. Not met yet, kept
+as strict expected failures so that meeting them shows: the gradeability within 2 deg of the
+massless track's 27.4 deg (the chain stalls on 25.4 deg at 74 % slip), and the drawbar pull
+within 0.05 W of Wong's over 2-30 % slip (met at 13.7 % only)."""
 import math
 
 import pytest
@@ -31,6 +46,17 @@ SLOPES = (0.0, 10.0, 20.0)
 
 def _point(**kw):
     return run_point(point_scenario("m113", "dry_sand", "segmented", step=BENCH_STEP, **kw))
+
+
+def _towed(slip):
+    """The M113 towed on the level at (1 - slip) of the track speed, hitched at the ground
+    (mobility/runs.py drawbar_pull's point): its uniform-load Contact, the soil, the point."""
+    vehicle = grouser.load_vehicle("m113")
+    data = point_scenario("m113", "dry_sand", "segmented", tow=TRACK_SPEED * (1.0 - slip), step=BENCH_STEP)
+    data["drawbar"]["hitch"] = ground_hitch(vehicle)
+    p = run_point(data)
+    assert p["ok"], p.get("error")
+    return cf.Contact.of(vehicle), load_soil("dry_sand"), p
 
 
 @pytest.fixture(scope="module")
@@ -56,18 +82,26 @@ def test_slip_on_the_slopes_it_climbs(climbs):
         assert climbs[slope]["slip"] < bound, (slope, climbs[slope])
 
 
+def test_tractive_effort_at_moderate_slip_follows_wong():
+    # Towed to ~14 % slip on the level, where every loaded shoe has slipped many K (j = i x > 3 K
+    # past the first 0.2 m of the contact) and rides its envelope: the shoes' shear sums to
+    # Wong's tractive effort of the same load (measured 0.538 W against 0.536). The tolerance,
+    # 0.03 W, is the closed form's spread over 9-24 % slip against the run's (0.515-0.538 W
+    # against 0.528-0.542). With the Hunt-Crossley damping on the virgin curve, 12 % of the weight
+    # rode on a damping force the strength did not see, and the effort was 0.06 W short.
+    c, soil, p = _towed(0.20)
+    expected = float(cf.tractive_effort(p["slip"], c, soil)) / c.weight
+    assert p["tractive_effort"] / c.weight == pytest.approx(expected, abs=0.03), p
+
+
 @pytest.mark.xfail(strict=True, reason="issue 15 item 5, open: the chain stalls on 25.4 deg")
 def test_chain_climbs_within_2_deg_of_the_massless_track():
     p = _point(slope=math.radians(MASSLESS_GRADEABILITY - 2.0))
     assert p["ok"] and _climbs(p), p
 
 
-@pytest.mark.xfail(strict=True, reason="issue 15 item 5, open: the pull is 0.12 W short of Wong's at 10-25 % slip")
+@pytest.mark.xfail(strict=True, reason="issue 15 item 5, open: the pull is 0.06 W short of Wong's at 9 % slip, 0.3 W at 3 %")
 def test_drawbar_pull_against_slip_follows_wong():
-    c, soil = cf.Contact.of(grouser.load_vehicle("m113")), load_soil("dry_sand")
-    data = point_scenario("m113", "dry_sand", "segmented", tow=TRACK_SPEED * (1.0 - 0.15), step=BENCH_STEP)
-    data["drawbar"]["hitch"] = ground_hitch(grouser.load_vehicle("m113"))
-    p = run_point(data)
-    assert p["ok"], p.get("error")
+    c, soil, p = _towed(0.15)
     expected = float(cf.drawbar_pull(max(p["slip"], 1e-9), c, soil)) / c.weight
     assert p["drawbar"] / c.weight == pytest.approx(expected, abs=0.05), p
