@@ -1,9 +1,9 @@
 """The segmented M113 chain holding on dry sand (issue 15, item 5; soil/shoe.py): at the
 rigid-ground chain's bench step (0.1 ms, bench.py m113_iso_d_segmented) it runs and climbs at
-steady speed on 0, 10 and 20 deg, where the shoes' first law (a shear force capped at a falling
-strength) slipped 16 % on 10 deg and slid back on 20 deg. Each point is the mobility tests' run
-(mobility/runs.py: sprockets ramped to a 1.5 m/s track speed, 5 s, steady state over the last
-1.5 s).
+steady speed on 0, 10 and 20 deg (at 3.3 % slip on 10 and 5.3 % on 20), where the shoes' first
+law (a shear force capped at a falling strength) slipped 16 % on 10 deg and slid back on 20 deg.
+Each point is the mobility tests' run (mobility/runs.py: sprockets ramped to a 1.5 m/s track
+speed, 5 s, steady state over the last 1.5 s).
 
 Towed on the level (benchmarks/chain_drawbar_table.py), drawbar pull / W against Wong's:
 
@@ -22,8 +22,9 @@ slide at 0.029 m/s against the others' 0.040, their shear braking 30 % of the ti
 articulates over each wheel, and they deliver 0.37 of their strength: the slip a rigid plate
 spreads evenly (j = i x) goes to the lightly loaded shoes between the wheels. Not met yet, kept
 as strict expected failures so that meeting them shows: the gradeability within 2 deg of the
-massless track's 27.4 deg (the chain stalls on 25.4 deg at 74 % slip), and the drawbar pull
-within 0.05 W of Wong's over 2-30 % slip (met at 13.7 % only)."""
+massless track's 27.4 deg (the chain climbs 23.25 deg at 24 % slip and stalls on 24; with
+the damped virgin curve it stalled on 22.5), and the drawbar pull within 0.05 W of Wong's over
+2-30 % slip (met at 13.7 % only)."""
 import math
 
 import pytest
@@ -75,10 +76,12 @@ def test_chain_runs_at_the_bench_step_and_climbs(climbs, slope):
 
 def test_slip_on_the_slopes_it_climbs(climbs):
     # Wong's slip at 10 and 20 deg is 0.3 and 1.1 % (uniform load). The chain carries its load
-    # on the road wheels' pressure peaks and sinks deeper (its motion resistance 5.6 % of the
-    # weight on the level against the formula's 0.9 %), so it slips more: measured ~5 % and
-    # 17-21 % (its surge still rings at 5 s). Bounds the first law fails.
-    for slope, bound in ((10.0, 0.10), (20.0, 0.30)):
+    # on the road wheels' pressure peaks and sinks deeper (its motion resistance 5.5 % of the
+    # weight on the level against the formula's 0.9 %), and its shoes under the wheels mobilize
+    # their strength late (module docstring), so it slips more: measured 3.3 % and 5.3 % (its
+    # surge still rings at 5 s). The 20 deg bound fails the pressure damped on the virgin curve
+    # (21 % there) and the first law (which slid back).
+    for slope, bound in ((10.0, 0.06), (20.0, 0.10)):
         assert climbs[slope]["slip"] < bound, (slope, climbs[slope])
 
 
@@ -94,7 +97,7 @@ def test_tractive_effort_at_moderate_slip_follows_wong():
     assert p["tractive_effort"] / c.weight == pytest.approx(expected, abs=0.03), p
 
 
-@pytest.mark.xfail(strict=True, reason="issue 15 item 5, open: the chain stalls on 25.4 deg")
+@pytest.mark.xfail(strict=True, reason="issue 15 item 5, open: the chain stalls on 24 deg")
 def test_chain_climbs_within_2_deg_of_the_massless_track():
     p = _point(slope=math.radians(MASSLESS_GRADEABILITY - 2.0))
     assert p["ok"] and _climbs(p), p
