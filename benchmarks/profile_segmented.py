@@ -6,9 +6,11 @@ import sys
 import time
 
 import numpy as np
-import numba
 
+# grouser before numba: it keys numba's cache on every kernel source (grouser/_jit.py); imported
+# after numba, the kernels cache beside their sources and go stale when a callee changes.
 import grouser  # noqa: F401
+import numba
 from grouser.sim.run import build, _place, _init_shoes, _settle
 from grouser.sim.step import run_steps_entry
 from grouser.track.segmented import forces as S

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from grouser.soil import closed_form
-from grouser.soil.grid import (SOILCELL_ZS, SOILCELL_ZU, SOILCELL_NCOL, SOILGRID_NCOL, SOILWIN_NCOL, SOILWIN_I0, SOILWIN_J0, SOILWIN_NX, cell_indices_entry,
+from grouser.soil.grid import (SOILCELL_ZS, SOILCELL_ZU, SOILCELL_ZUN, SOILCELL_NCOL, SOILGRID_NCOL, SOILWIN_NCOL, SOILWIN_I0, SOILWIN_J0, SOILWIN_NX, cell_indices_entry,
                                cell_overlap, fixed_grid, moving_grid)
-from grouser.soil.params import SOIL_AU, SOIL_K0
+from grouser.soil.params import SOIL_AU, SOIL_K0, SOIL_N
 from grouser.soil.repetitive import soil_plastic_sinkage, soil_pressure, unload_slope
 
 from ._soil import SAND, SAND_SPEC
@@ -88,6 +88,48 @@ def test_cell_overlap_matches_polygon_clipping():
         got = cell_overlap(qx, qy, x0, x1, y0, y1)
         ref = _clip_reference([np.asarray(p, float) for p in quad], x0, x1, y0, y1)
         np.testing.assert_allclose(got, ref, rtol=0, atol=EXACT)
+
+
+@pytest.mark.parametrize("length, width, cell", [(0.154, 0.38, 0.154 / 3), (L, B, 0.07), (0.1, 0.3, 0.13)])
+def test_a_plate_on_soil_with_memory_sums_its_cells_clipped_one_by_one(length, width, cell):
+    # plate_force takes a cell cut by one edge in closed form and one near a corner by Green's
+    # theorem; every cell clipped as a polygon (Sutherland-Hodgman) and pressed from its own
+    # memory must give the same force, centroid, area and sinkage to round-off. Headings on and
+    # next to the grid's axes (the chain's shoes), and any; shoes' cells (a third of the pitch),
+    # coarse cells, and cells longer than the plate.
+    g = fixed_grid((-1.0, 1.0), (-1.0, 1.0), cell)
+    rng = np.random.default_rng(11)
+    pressed = rng.random(len(g.cells)) < 0.7
+    g.cells[pressed, SOILCELL_ZU] = rng.uniform(0.0, 0.06, pressed.sum())
+    g.cells[:, SOILCELL_ZUN] = g.cells[:, SOILCELL_ZU] ** SAND[SOIL_N]
+    b_bekker = min(length, width)                  # plate_force's Bekker b
+    g.cells[:, SOILCELL_ZS] = [soil_plastic_sinkage(SAND, b_bekker, z) for z in g.cells[:, SOILCELL_ZU]]
+    xs, ys = g.cell_centres()
+    dx = dy = cell
+    for th in (0.0, 0.5 * math.pi, 1e-9, 1e-4, -0.05, math.pi + 0.3, *rng.uniform(0, 2 * math.pi, 6)):
+        centre, z = rng.uniform(-0.5, 0.5, 2), rng.uniform(0.0, 0.06)
+        u, v = np.array([math.cos(th), math.sin(th)]), np.array([-math.sin(th), math.cos(th)])
+        hl, hw = 0.5 * length, 0.5 * width
+        quad = [hl * u - hw * v, hl * u + hw * v, -hl * u + hw * v, -hl * u - hw * v]
+        force = moment = area = sink = 0.0
+        for a, x in enumerate(xs):
+            for b, y in enumerate(ys):
+                x0, y0 = x - 0.5 * dx - centre[0], y - 0.5 * dy - centre[1]
+                if abs(x0) > 1.0 or abs(y0) > 1.0:
+                    continue
+                c_area, c_mx, c_my = _clip_reference(quad, x0, x0 + dx, y0, y0 + dy)
+                if c_area <= 0.0:
+                    continue
+                k = a * len(ys) + b
+                p = soil_pressure(SAND, b_bekker, g.cells[k, SOILCELL_ZU], z)
+                if p > 0.0:
+                    force += p * c_area
+                    moment += p * (c_mx * u[0] + c_my * u[1])
+                    area += c_area
+                    sink += c_area * max(z - g.cells[k, SOILCELL_ZS], 0.0)
+        got = g.plate_force(SAND, centre, u, length, width, 0.0, -z)
+        ref = (force, moment / force if force > 0 else 0.0, area, sink / area if area > 0 else 0.0)
+        np.testing.assert_allclose(got, ref, rtol=EXACT, atol=EXACT * length)
 
 
 @pytest.mark.parametrize("cell", [0.05, 0.13, (0.03, 0.11)])

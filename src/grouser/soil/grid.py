@@ -18,19 +18,28 @@ a plate sees virgin soil, which it never marks.
 ``plate_force`` integrates the pressure over a flat, horizontal plate of length L (along its
 heading) and width W at elevation z_bottom: sinkage z = z_ref - z_bottom everywhere under it,
 and in each cell the pressure of the virgin curve or of the unload-reload line from the cell's
-z_u, with b = min(L, W). A partly covered cell counts with its exactly covered area (the
-overlap of the cell with the rotated rectangle, and its first moments, by Green's theorem along
-the plate's edges), so the plate's total area and centroid are exact for any heading and cell
-size. A commit updates the cells whose centre lies under the plate (a cell's memory is the soil
-at its centre; making it idempotent, so committing every step of a standing load changes
-nothing after the first): z_u = max(z_u, z), z_s = max(z_s, plastic part of z_u). Cells should
+z_u, with b = min(L, W). A partly covered cell counts with its exactly covered area and first
+moment, so the plate's total area and centroid are exact for any heading and cell size: a cell
+cut by one edge only (most of them: a shoe's plate on cells of a third of its pitch covers ~32
+cells, ~20 of them cut, ~4 near a corner) in closed form, from the spread of the cell's area
+across that edge (a trapezoid: the convolution of its two sides' projections); a cell near a
+corner as the cell less its parts beyond either edge plus its part beyond both (the cell's
+corners clipped to the plate corner's outer quadrant, Green's theorem); and any other cell (a
+plate narrower than a cell) by Green's theorem along the plate's edges. The plate being
+flat, its sinkage and virgin pressure are one power per plate; a cell on the unload-reload line
+reads p_u from its stored z_u^n, so pressing costs no power per cell.
+
+A commit updates the cells whose centre lies under the plate (a cell's memory is the soil at
+its centre; making it idempotent, so committing every step of a standing load changes nothing
+after the first): z_u = max(z_u, z), z_s = max(z_s, plastic part of z_u). Cells should
 be no larger than about half the plate's smaller dimension, or a plate may cover no centre.
 
 Arrays (plain NumPy, part of the simulation state; kernels allocate nothing):
   grid (SOILGRID_NCOL,) float     SOILGRID_X0, SOILGRID_Y0 lattice anchor (m), SOILGRID_DX, SOILGRID_DY cell size (m)
   window (SOILWIN_NCOL,) int64 SOILWIN_NX, SOILWIN_NY cells held, SOILWIN_I0, SOILWIN_J0 global index of the first
   cells (nx*ny, SOILCELL_NCOL)    SOILCELL_ZU deepest sinkage reached (m), SOILCELL_ZS rut depth (m), SOILCELL_ZUN z_u^n
-                          (kept so a kernel reads p_u = (k_c/b + k_phi) z_u^n without a power)
+                          (kept so a kernel reads p_u = (k_c/b + k_phi) z_u^n without a power;
+                          whatever writes z_u writes it too)
 ``params`` is the soil row of ``soil.params`` (SOIL_NCOL,).
 """
 from __future__ import annotations
@@ -41,9 +50,12 @@ from typing import NamedTuple
 import numpy as np
 
 from .._jit import njit
-from ..model.soil import SOIL_N, SOILGRID_X0, SOILGRID_Y0, SOILGRID_DX, SOILGRID_DY, SOILGRID_NCOL, SOILWIN_NX, SOILWIN_NY, SOILWIN_I0, SOILWIN_J0, SOILWIN_NCOL, SOILCELL_ZU, SOILCELL_ZS, SOILCELL_ZUN, SOILCELL_NCOL  # noqa: F401 (columns, used and re-exported)
-from .repetitive import soil_plastic_sinkage, soil_pressure
+from ..model.soil import SOIL_AU, SOIL_K0, SOIL_KC, SOIL_KPHI, SOIL_N, SOILGRID_X0, SOILGRID_Y0, SOILGRID_DX, SOILGRID_DY, SOILGRID_NCOL, SOILWIN_NX, SOILWIN_NY, SOILWIN_I0, SOILWIN_J0, SOILWIN_NCOL, SOILCELL_ZU, SOILCELL_ZS, SOILCELL_ZUN, SOILCELL_NCOL  # noqa: F401 (columns, used and re-exported)
 
+
+#: A cell's share of its area under a plate's edge below this is the round-off of a cell that
+#: only touches the edge (its centre computed half a cell plus a few ulps away): none.
+SLIVER = 1e-14
 
 
 # --- lookup ------------------------------------------------------------------------------------
@@ -113,61 +125,155 @@ def grid_follow(grid, window, cells, x, y):
 
 
 # --- exact overlap of a cell with the plate ----------------------------------------------------
+# Green's theorem: the overlap's area and first moments are -closed integrals of H dx along the
+# plate's edges, H(x, y) the integral of (1, x, y) over the cell's column below the point (from
+# the cell's bottom y0 up to min(y, y1)); only the edges' parts inside the cell's column
+# [x0, x1] count, the column's sides having dx = 0. An edge is clipped to the column
+# (``_edge_in_column``), and H integrated along the clipped part (``_edge_in_cell``) in closed
+# form: along a straight edge H is piecewise linear (quadratic in its moments), with kinks where
+# the edge crosses y0 and y1.
 
-@njit
-def _edge_terms(xa, ya, ddx, ddy, t, y0, h):
-    # (H_area, H_x, H_y) at parameter t of the edge: the y-integrals of 1, x and y over the
-    # cell column below the point (Green's theorem, area = -closed integral of H dx).
-    x = xa + t * ddx
-    g = min(max(ya + t * ddy - y0, 0.0), h)
-    return g, x * g, 0.5 * g * g + y0 * g
-
-
-@njit
-def _piece(xa, ya, ddx, ddy, t0, t1, y0, h):
-    # Simpson's rule, exact: the terms are polynomials of degree <= 2 between breakpoints.
-    w = t1 - t0
-    if w <= 0.0:
-        return 0.0, 0.0, 0.0
-    a0, x0, y0_ = _edge_terms(xa, ya, ddx, ddy, t0, y0, h)
-    am, xm, ym = _edge_terms(xa, ya, ddx, ddy, 0.5 * (t0 + t1), y0, h)
-    a1, x1, y1 = _edge_terms(xa, ya, ddx, ddy, t1, y0, h)
-    s = w / 6.0
-    return s * (a0 + 4.0 * am + a1), s * (x0 + 4.0 * xm + x1), s * (y0_ + 4.0 * ym + y1)
-
-
-@njit
-def _edge(xa, ya, xb, yb, bx0, bx1, by0, by1):
-    # One plate edge's share of (area, x moment, y moment) of the overlap with the cell
-    # [bx0, bx1] x [by0, by1].
+@njit(inline="always")
+def _edge_in_column(xa, ya, xb, yb, bx0, bx1):
+    # The part of the edge a->b inside the column [bx0, bx1]: (weight, x0, y0, x1, y1), where
+    # weight = -(its run in x), so that a cell's share is weight times H's mean along the part;
+    # weight 0 where there is none (outside the column, or a vertical edge).
     ddx, ddy = xb - xa, yb - ya
     if ddx == 0.0:
-        return 0.0, 0.0, 0.0
+        return 0.0, 0.0, 0.0, 0.0, 0.0
     lo, hi = (bx0 - xa) / ddx, (bx1 - xa) / ddx
     if lo > hi:
         lo, hi = hi, lo
     lo, hi = max(lo, 0.0), min(hi, 1.0)
     if hi <= lo:
+        return 0.0, 0.0, 0.0, 0.0, 0.0
+    return -ddx * (hi - lo), xa + lo * ddx, ya + lo * ddy, xa + hi * ddx, ya + hi * ddy
+
+
+@njit(inline="always")
+def _linear_terms(w, ga, gb, xa, xb, y0):
+    # (H_area, H_x, H_y) integrated over a stretch of length w (in the part's parameter) along
+    # which the column height g goes linearly from ga to gb and x from xa to xb.
+    return (0.5 * w * (ga + gb), w * (xa * (2.0 * ga + gb) + xb * (ga + 2.0 * gb)) / 6.0,
+            w * ((ga * ga + ga * gb + gb * gb) / 6.0 + 0.5 * y0 * (ga + gb)))
+
+
+@njit(inline="always")
+def _edge_in_cell(wt, x0, y0, x1, y1, by0, by1):
+    # One clipped edge's share (``_edge_in_column``) of (area, x moment, y moment) of the
+    # overlap with the cell [by0, by1] of its column.
+    if wt == 0.0:
         return 0.0, 0.0, 0.0
     h = by1 - by0
-    # Wholly below the cell: nothing; wholly above: the full column height h, linear in t.
-    if ya <= by0 and yb <= by0:
+    # Wholly below the cell: nothing; wholly above: the full column height h.
+    if y0 <= by0 and y1 <= by0:
         return 0.0, 0.0, 0.0
-    if ya >= by1 and yb >= by1:
-        w = -ddx * (hi - lo)
-        xm = xa + 0.5 * (lo + hi) * ddx
-        return w * h, w * h * xm, w * (0.5 * h * h + by0 * h)
-    # Kinks where the edge crosses the cell's bottom and top.
-    t1, t2 = lo, lo
-    if ddy != 0.0:
-        t1, t2 = (by0 - ya) / ddy, (by1 - ya) / ddy
-        if t1 > t2:
-            t1, t2 = t2, t1
-        t1, t2 = min(max(t1, lo), hi), min(max(t2, lo), hi)
-    a1, m1, n1 = _piece(xa, ya, ddx, ddy, lo, t1, by0, h)
-    a2, m2, n2 = _piece(xa, ya, ddx, ddy, t1, t2, by0, h)
-    a3, m3, n3 = _piece(xa, ya, ddx, ddy, t2, hi, by0, h)
-    return -ddx * (a1 + a2 + a3), -ddx * (m1 + m2 + m3), -ddx * (n1 + n2 + n3)
+    if y0 >= by1 and y1 >= by1:
+        return wt * h, wt * h * (0.5 * (x0 + x1)), wt * (0.5 * h * h + by0 * h)
+    # Kinks s1 <= s2 (in [0, 1] along the part) where it crosses the cell's bottom and top.
+    ry, rx = y1 - y0, x1 - x0
+    s1 = s2 = 0.0
+    if ry != 0.0:
+        s1, s2 = (by0 - y0) / ry, (by1 - y0) / ry
+        if s1 > s2:
+            s1, s2 = s2, s1
+        s1, s2 = min(max(s1, 0.0), 1.0), min(max(s2, 0.0), 1.0)
+    ga = min(max(y0 - by0, 0.0), h)
+    gb = min(max(y0 + s1 * ry - by0, 0.0), h)
+    gc = min(max(y0 + s2 * ry - by0, 0.0), h)
+    gd = min(max(y1 - by0, 0.0), h)
+    xb_, xc = x0 + s1 * rx, x0 + s2 * rx
+    a1, m1, n1 = _linear_terms(s1, ga, gb, x0, xb_, by0)
+    a2, m2, n2 = _linear_terms(s2 - s1, gb, gc, xb_, xc, by0)
+    a3, m3, n3 = _linear_terms(1.0 - s2, gc, gd, xc, x1, by0)
+    return wt * (a1 + a2 + a3), wt * (m1 + m2 + m3), wt * (n1 + n2 + n3)
+
+
+@njit(inline="always")
+def _cut_along(a, b, inv_8ab, w):
+    # A cell cut by one straight edge of the plate at distance w from the cell's centre along
+    # the edge's outward normal (w < 0: the centre lies beyond the edge): (share of the cell's
+    # area inside, first moment of that share along the normal about the centre, per unit
+    # area). Along the normal the cell's area is spread as the convolution of its two sides'
+    # projections, half lengths a >= b: a trapezoid, flat over |u| <= a - b, whose distribution
+    # and first moment are piecewise polynomials (inv_8ab = 1 / (8 a b), 0 where b = 0).
+    c = a + b
+    if w <= -c:
+        return 0.0, 0.0
+    if w >= c:
+        return 1.0, 0.0
+    if w <= b - a:
+        r = w + c
+        return r * r * inv_8ab, (r * r * r / 3.0 - 0.5 * c * r * r) * 2.0 * inv_8ab
+    if w < a - b:
+        return 0.5 + 0.5 * w / a, b * b / (6.0 * a) - 0.5 * b + 0.25 * (w * w - (a - b) * (a - b)) / a
+    r = c - w
+    return 1.0 - r * r * inv_8ab, -(0.5 * c * r * r - r * r * r / 3.0) * 2.0 * inv_8ab
+
+
+@njit(inline="always")
+def _across_moment(w, S, D, kappa, KU, G, P, Q0):
+    # A cell cut by one side edge of the plate (normal n across the heading) at distance w from
+    # its centre along n: the first moment along the heading, about the centre, of its part
+    # inside (m^3). It is the integral over the cut lines n.p = c <= w of their chord's length
+    # times its midpoint's offset along the heading: odd and linear in c over the middle, where
+    # the chords join two parallel sides (kappa c), and cubic over the ramps at either end,
+    # where they cut off a corner K (KU its offset along the heading, P = |n_x n_y|, G =
+    # u_x/n_x + u_y/n_y); Q0 is the moment below the middle.
+    if w <= -S or w >= S:
+        return 0.0
+    if w <= -D:
+        r = w + S
+        return (-0.5 * KU * r * r + G * r * r * r / 6.0) / P
+    if w < D:
+        return Q0 + 0.5 * kappa * (w * w - D * D)
+    r = S - w
+    return -(0.5 * KU * r * r - G * r * r * r / 6.0) / P
+
+
+@njit(inline="always")
+def _quadrant_edge(sa, ta, sb, tb):
+    # One edge a->b's share of (area, first moment in s) of the overlap of a polygon with the
+    # quadrant s, t >= 0 (Green's theorem as ``_edge_in_cell``, the column [0, inf) and the cell
+    # [0, inf): one kink, where the edge crosses t = 0).
+    ds = sb - sa
+    if ds == 0.0 or (sa <= 0.0 and sb <= 0.0):
+        return 0.0, 0.0
+    lo, hi = 0.0, 1.0
+    if sa < 0.0:
+        lo = -sa / ds
+    elif sb < 0.0:
+        hi = -sa / ds
+    dt = tb - ta
+    s0, t0, s1, t1 = sa + lo * ds, ta + lo * dt, sa + hi * ds, ta + hi * dt
+    if t0 <= 0.0 and t1 <= 0.0:
+        return 0.0, 0.0
+    w = -ds * (hi - lo)
+    if t0 >= 0.0 and t1 >= 0.0:
+        return w * 0.5 * (t0 + t1), w * (s0 * (2.0 * t0 + t1) + s1 * (t0 + 2.0 * t1)) / 6.0
+    # Split where t = 0: only the part with t > 0 counts, t going linearly to 0.
+    k = t0 / (t0 - t1)
+    sk = s0 + k * (s1 - s0)
+    if t0 > 0.0:
+        return w * 0.5 * k * t0, w * k * (s0 * 2.0 * t0 + sk * t0) / 6.0
+    return w * 0.5 * (1.0 - k) * t1, w * (1.0 - k) * (sk * t1 + s1 * 2.0 * t1) / 6.0
+
+
+@njit(inline="always")
+def _beyond_corner(bx0, by0, dx, dy, ex, ey, fx, fy, hl, hw):
+    # (area, first moment along e about the corner) of the cell [bx0, bx0 + dx] x
+    # [by0, by0 + dy] (relative to the plate's centre) beyond both edges of the plate's corner
+    # hl e + hw f: the cell's corners in the frame (s, t) = (p.e - hl, p.f - hw), clipped to the
+    # quadrant s, t >= 0. e, f are the heading and its normal, each turned to the corner's side;
+    # where that mirrors the frame, the cell's corners run clockwise and the sums change sign.
+    s0, t0 = bx0 * ex + by0 * ey - hl, bx0 * fx + by0 * fy - hw
+    sx, tx, sy, ty = dx * ex, dx * fx, dy * ey, dy * fy
+    a1, m1 = _quadrant_edge(s0, t0, s0 + sx, t0 + tx)
+    a2, m2 = _quadrant_edge(s0 + sx, t0 + tx, s0 + sx + sy, t0 + tx + ty)
+    a3, m3 = _quadrant_edge(s0 + sx + sy, t0 + tx + ty, s0 + sy, t0 + ty)
+    a4, m4 = _quadrant_edge(s0 + sy, t0 + ty, s0, t0)
+    turn = 1.0 if ex * fy - ey * fx > 0.0 else -1.0
+    return turn * (a1 + a2 + a3 + a4), turn * (m1 + m2 + m3 + m4)
 
 
 @njit
@@ -177,7 +283,8 @@ def cell_overlap(qx, qy, bx0, bx1, by0, by1):
     a = mx = my = 0.0
     for k in range(4):
         m = (k + 1) % 4
-        da, dmx, dmy = _edge(qx[k], qy[k], qx[m], qy[m], bx0, bx1, by0, by1)
+        wt, x0, y0, x1, y1 = _edge_in_column(qx[k], qy[k], qx[m], qy[m], bx0, bx1)
+        da, dmx, dmy = _edge_in_cell(wt, x0, y0, x1, y1, by0, by1)
         a += da
         mx += dmx
         my += dmy
@@ -209,14 +316,17 @@ def plate_force_b(params, grid, window, cells, cx, cy, ux, uy, length, width, b,
                   commit):
     """``plate_force`` with Bekker's b (m) given: a plate that is one piece of a larger contact
     patch (a track shoe, whose patch is the track) takes the patch's smaller dimension."""
-    hl, hw = 0.5 * length, 0.5 * width
     z = z_ref - z_bottom
+    # In the air: soil does not pull, and a plate above the undisturbed surface marks nothing.
+    if z <= 0.0:
+        return 0.0, 0.0, 0.0, 0.0
+    hl, hw = 0.5 * length, 0.5 * width
     vx, vy = -uy, ux
     # Corners relative to the centre, counter-clockwise: front right, front left, rear left,
     # rear right.
     ax, ay, bx, by = hl * ux, hl * uy, hw * vx, hw * vy
-    qx = (ax - bx, ax + bx, -ax + bx, -ax - bx)
-    qy = (ay - by, ay + by, -ay + by, -ay - by)
+    q0x, q0y, q1x, q1y = ax - bx, ay - by, ax + bx, ay + by
+    q2x, q2y, q3x, q3y = -ax + bx, -ay + by, -ax - bx, -ay - by
     ex, ey = hl * abs(ux) + hw * abs(uy), hl * abs(uy) + hw * abs(ux)
     gx0, gy0, dx, dy = grid[SOILGRID_X0], grid[SOILGRID_Y0], grid[SOILGRID_DX], grid[SOILGRID_DY]
     nx, ny, i0, j0 = window[SOILWIN_NX], window[SOILWIN_NY], window[SOILWIN_I0], window[SOILWIN_J0]
@@ -227,11 +337,48 @@ def plate_force_b(params, grid, window, cells, cx, cy, ux, uy, length, width, b,
     # Half extents of a cell along and across the plate.
     es = 0.5 * (dx * abs(ux) + dy * abs(uy))
     et = 0.5 * (dx * abs(uy) + dy * abs(ux))
-    p_virgin = soil_pressure(params, b, 0.0, z)
+    # The two halves of es, larger first (``_cut_along``).
+    pa, pb = 0.5 * dx * abs(ux), 0.5 * dy * abs(uy)
+    if pb > pa:
+        pa, pb = pb, pa
+    inv_8ab = 0.125 / (pa * pb) if pb > 0.0 else 0.0
+    # Across the plate (the side edges, normal v): the halves of et, and the constants of
+    # ``_across_moment`` for the left edge (the right one's are their negatives).
+    ta, tb = 0.5 * dx * abs(vx), 0.5 * dy * abs(vy)
+    # The middle's chords join the cell's sides y = +-dy/2 where ta >= tb, else x = +-dx/2.
+    if ta >= tb:
+        t_kappa = dy * ux / (abs(vx) * vx)
+    else:
+        t_kappa = dx * uy / (abs(vy) * vy)
+        ta, tb = tb, ta
+    inv_8ab_t = 0.125 / (ta * tb) if tb > 0.0 else 0.0
+    tS, tD = ta + tb, ta - tb
+    t_KU = t_G = t_Q0 = 0.0
+    t_P = 1.0
+    if tS - tD > 0.0:
+        kx = 0.5 * dx if vx > 0.0 else -0.5 * dx
+        ky = 0.5 * dy if vy > 0.0 else -0.5 * dy
+        t_KU = ux * kx + uy * ky
+        t_G = ux / vx + uy / vy
+        t_P = abs(vx * vy)
+        r = tS - tD
+        t_Q0 = (-0.5 * t_KU * r * r + t_G * r * r * r / 6.0) / t_P
+    # The plate is flat: one sinkage, so one power for the virgin curve (eq. 4.1) and for what a
+    # commit writes; a cell on the unload-reload line reads its p_u from its stored z_u^n.
+    kb = params[SOIL_KC] / b + params[SOIL_KPHI]
+    n_exp, k0, a_u = params[SOIL_N], params[SOIL_K0], params[SOIL_AU]
+    zn = z ** n_exp
+    p_virgin = kb * zn
+    z_p = 0.0
+    if commit:
+        # The rut unloading from z leaves (repetitive.plastic_sinkage).
+        z_p = z - p_virgin / max(k0 + a_u * z, p_virgin / z)
+        z_p = z_p if z_p > 0.0 else 0.0
     force = moment = contact = sink = 0.0
     area_in = along_in = 0.0          # geometric area and first moment inside the window
     for i in range(ia, ib + 1):
         bx0 = gx0 + i * dx - cx
+        bx1 = bx0 + dx
         row = (i % nx) * ny
         for j in range(ja, jb + 1):
             by0 = gy0 + j * dy - cy
@@ -243,14 +390,57 @@ def plate_force_b(params, grid, window, cells, cx, cy, ux, uy, length, width, b,
             if abs(s) <= hl - es and abs(t) <= hw - et:
                 a = dx * dy
                 m_along = a * s
+            elif abs(s) <= hl - es and abs(t) - et >= -hw:
+                # Cut by one side edge only.
+                f_in, _ = _cut_along(ta, tb, inv_8ab_t, hw - abs(t))
+                if f_in <= SLIVER:
+                    continue
+                q = _across_moment(hw - abs(t), tS, tD, t_kappa, t_KU, t_G, t_P, t_Q0)
+                a = dx * dy * f_in
+                m_along = s * a + (q if t > 0.0 else -q)
+            elif abs(t) <= hw - et and abs(s) - es >= -hl:
+                # Cut by the front or the rear edge only (most of a shoe's cut cells): in
+                # closed form from the cell's spread along the heading.
+                if s > 0.0:
+                    f_in, m_in = _cut_along(pa, pb, inv_8ab, hl - s)
+                else:
+                    f_in, m_in = _cut_along(pa, pb, inv_8ab, hl + s)
+                    m_in = -m_in
+                if f_in <= SLIVER:
+                    continue
+                a = dx * dy * f_in
+                m_along = dx * dy * (s * f_in + m_in)
+            elif abs(s) - es >= -hl and abs(t) - et >= -hw:
+                # Near one corner: the cell less its parts beyond either edge (the closed forms
+                # above), plus back its part beyond both, in the corner's outer quadrant.
+                f_s, m_s = _cut_along(pa, pb, inv_8ab, hl - abs(s))
+                f_t, _ = _cut_along(ta, tb, inv_8ab_t, hw - abs(t))
+                q = _across_moment(hw - abs(t), tS, tD, t_kappa, t_KU, t_G, t_P, t_Q0)
+                sg_s = 1.0 if s > 0.0 else -1.0
+                sg_t = 1.0 if t > 0.0 else -1.0
+                a_q, m_q = _beyond_corner(bx0, by0, dx, dy, sg_s * ux, sg_s * uy, sg_t * vx,
+                                          sg_t * vy, hl, hw)
+                a = dx * dy * (f_s + f_t - 1.0) + a_q
+                if a <= SLIVER * dx * dy:
+                    continue
+                m_along = (dx * dy * (s * (f_s + f_t - 1.0) + sg_s * m_s) + sg_t * q
+                           + sg_s * (hl * a_q + m_q))
             else:
-                a, amx, amy = cell_overlap(qx, qy, bx0, bx0 + dx, by0, by0 + dy)
+                # Cut by opposite edges (a plate narrower or shorter than a cell): the exact
+                # overlap by Green's theorem.
+                a, amx, amy = cell_overlap((q0x, q1x, q2x, q3x), (q0y, q1y, q2y, q3y), bx0, bx1, by0,
+                                           by0 + dy)
                 if a <= 0.0:
                     continue
                 m_along = amx * ux + amy * uy
             k = row + j % ny
             z_u = cells[k, SOILCELL_ZU]
-            p = p_virgin if z >= z_u else soil_pressure(params, b, z_u, z)
+            p = p_virgin
+            if z < z_u:
+                # Eq. 4.4 from the cell's memory (with repetitive.py's secant guard).
+                p_u = kb * cells[k, SOILCELL_ZUN]
+                p = p_u - max(k0 + a_u * z_u, p_u / z_u) * (z_u - z)
+                p = p if p > 0.0 else 0.0
             area_in += a
             along_in += m_along
             if p > 0.0:
@@ -260,8 +450,8 @@ def plate_force_b(params, grid, window, cells, cx, cy, ux, uy, length, width, b,
                 sink += a * max(z - cells[k, SOILCELL_ZS], 0.0)
             if commit and z > z_u and abs(s) <= hl and abs(t) <= hw:
                 cells[k, SOILCELL_ZU] = z
-                cells[k, SOILCELL_ZS] = max(cells[k, SOILCELL_ZS], soil_plastic_sinkage(params, b, z))
-                cells[k, SOILCELL_ZUN] = z ** params[SOIL_N]
+                cells[k, SOILCELL_ZS] = max(cells[k, SOILCELL_ZS], z_p)
+                cells[k, SOILCELL_ZUN] = zn
     # The part outside the window stands on virgin soil; its moment is what the inside lacks.
     a_out = length * width - area_in
     if a_out > 1e-12 * length * width and p_virgin > 0.0:
