@@ -72,3 +72,23 @@ def test_timeline_scrubs_to_a_time(replay):
     assert wait_for(lambda: state(url)["paused"], timeout=30.0)
     page.eval_on_selector("#timeline", "el => { el.value = 1.5; el.dispatchEvent(new Event('input')); }")
     assert wait_for(lambda: abs(state(url)["time"] - 1.5) <= 0.02, timeout=30.0), state(url)
+
+
+def test_the_page_files_are_served_from_memory_with_their_types(replay):
+    # A module script with a non-JavaScript type does not run; an unknown name is a 404, and a
+    # name reaching out of the folder finds nothing to serve.
+    import urllib.error
+    import urllib.request
+
+    from grouser.console.server import STATIC
+
+    _, url, _ = replay
+    with urllib.request.urlopen(url + "static/vendor/three.module.min.js", timeout=10) as r:
+        assert r.headers.get_content_type() == "text/javascript"
+        assert r.read() == STATIC["vendor/three.module.min.js"]
+    with urllib.request.urlopen(url, timeout=10) as r:
+        assert r.headers.get_content_type() == "text/html"
+    for name in ("static/nothing.js", "static/../server.py"):
+        with pytest.raises(urllib.error.HTTPError) as err:
+            urllib.request.urlopen(url + name, timeout=10)
+        assert err.value.code == 404

@@ -96,7 +96,20 @@ class Console:
     # -- handlers --------------------------------------------------------------------------
 
     async def index(self, request):
-        return web.Response(text=_static("index.html"), content_type="text/html")
+        return self._file("index.html")
+
+    async def static(self, request):
+        return self._file(request.match_info["name"])
+
+    def _file(self, name: str):
+        """The page's files from memory: aiohttp's file responses stat and read the file in the
+        default executor's threads, whose turns (and the GIL they take) fell inside the paced
+        frames while the page loaded."""
+        body = STATIC.get(name)
+        if body is None:
+            raise web.HTTPNotFound()
+        kind = _TYPES.get(name.rsplit(".", 1)[-1], "application/octet-stream")
+        return web.Response(body=body, content_type=kind, charset="utf-8" if kind.startswith("text/") else None)
 
     async def state(self, request):
         st = self.source.state()
@@ -283,12 +296,26 @@ class Console:
         app.router.add_get("/api/state", self.state)
         app.router.add_get("/api/scenes", self.scenes)
         app.router.add_get("/ws", self.socket)
-        app.router.add_static("/static/", str(resources.files("grouser.console") / "static"))
+        app.router.add_get("/static/{name:.+}", self.static)
         return app
 
 
-def _static(name: str) -> str:
-    return (resources.files("grouser.console") / "static" / name).read_text(encoding="utf-8")
+def _files() -> dict[str, bytes]:
+    """Every file of the page (console/static), by its path under it, read once at import."""
+    root = resources.files("grouser.console") / "static"
+    out, todo = {}, [(root, "")]
+    while todo:
+        folder, prefix = todo.pop()
+        for item in folder.iterdir():
+            if item.is_dir():
+                todo.append((item, prefix + item.name + "/"))
+            else:
+                out[prefix + item.name] = item.read_bytes()
+    return out
+
+
+STATIC = _files()
+_TYPES = {"html": "text/html", "js": "text/javascript", "css": "text/css", "png": "image/png", "json": "application/json"}
 
 
 def _start(console, loop, host, port):
