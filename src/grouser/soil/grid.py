@@ -50,6 +50,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .._jit import njit
+from .repetitive import rut_depth, unload_pressure
 from ..model.soil import SOIL_AU, SOIL_K0, SOIL_KC, SOIL_KPHI, SOIL_N, SOILGRID_X0, SOILGRID_Y0, SOILGRID_DX, SOILGRID_DY, SOILGRID_NCOL, SOILWIN_NX, SOILWIN_NY, SOILWIN_I0, SOILWIN_J0, SOILWIN_NCOL, SOILCELL_ZU, SOILCELL_ZS, SOILCELL_ZUN, SOILCELL_NCOL  # noqa: F401 (columns, used and re-exported)
 
 
@@ -371,9 +372,8 @@ def plate_force_b(params, grid, window, cells, cx, cy, ux, uy, length, width, b,
     p_virgin = kb * zn
     z_p = 0.0
     if commit:
-        # The rut unloading from z leaves (repetitive.plastic_sinkage).
-        z_p = z - p_virgin / max(k0 + a_u * z, p_virgin / z)
-        z_p = z_p if z_p > 0.0 else 0.0
+        # The rut unloading from z leaves.
+        z_p = rut_depth(p_virgin, k0, a_u, z)
     force = moment = contact = sink = 0.0
     area_in = along_in = 0.0          # geometric area and first moment inside the window
     for i in range(ia, ib + 1):
@@ -437,10 +437,8 @@ def plate_force_b(params, grid, window, cells, cx, cy, ux, uy, length, width, b,
             z_u = cells[k, SOILCELL_ZU]
             p = p_virgin
             if z < z_u:
-                # Eq. 4.4 from the cell's memory (with repetitive.py's secant guard).
-                p_u = kb * cells[k, SOILCELL_ZUN]
-                p = p_u - max(k0 + a_u * z_u, p_u / z_u) * (z_u - z)
-                p = p if p > 0.0 else 0.0
+                # Eq. 4.4 from the cell's memory.
+                p = unload_pressure(kb * cells[k, SOILCELL_ZUN], k0, a_u, z_u, z)
             area_in += a
             along_in += m_along
             if p > 0.0:

@@ -33,6 +33,22 @@ def unload_slope(k0, A_u, z_u):
     return k0 + A_u * z_u
 
 
+@njit(inline="always")
+def unload_pressure(p_u, k0, A_u, z_u, z):
+    """Eq. 4.4 below z_u (0 < z < z_u), from the virgin pressure p_u at z_u, with the secant
+    guard above; never below 0. Kernels that keep z_u^n per cell pass p_u without a power."""
+    p = p_u - max(k0 + A_u * z_u, p_u / z_u) * (z_u - z)
+    return p if p > 0.0 else 0.0
+
+
+@njit(inline="always")
+def rut_depth(p_u, k0, A_u, z_u):
+    """Depth (m) of the rut left by unloading from z_u > 0 (m) with virgin pressure p_u there:
+    where eq. 4.4 meets p = 0, >= 0."""
+    z_p = z_u - p_u / max(k0 + A_u * z_u, p_u / z_u)
+    return z_p if z_p > 0.0 else 0.0
+
+
 @njit
 def reload_pressure(k_c, k_phi, n, k0, A_u, b, z_u, z):
     """Pressure (Pa) at sinkage z (m) of soil that has been down to z_u (m), plate width b (m):
@@ -42,9 +58,7 @@ def reload_pressure(k_c, k_phi, n, k0, A_u, b, z_u, z):
         return 0.0
     if z >= z_u:
         return bekker_pressure(k_c, k_phi, n, b, z)
-    p_u = bekker_pressure(k_c, k_phi, n, b, z_u)
-    p = p_u - max(k0 + A_u * z_u, p_u / z_u) * (z_u - z)
-    return p if p > 0.0 else 0.0
+    return unload_pressure(bekker_pressure(k_c, k_phi, n, b, z_u), k0, A_u, z_u, z)
 
 
 @njit
@@ -52,9 +66,7 @@ def plastic_sinkage(k_c, k_phi, n, k0, A_u, b, z_u):
     """Depth (m) of the rut left by unloading from z_u (m): where eq. 4.4 meets p = 0, >= 0."""
     if z_u <= 0.0:
         return 0.0
-    p_u = bekker_pressure(k_c, k_phi, n, b, z_u)
-    z_p = z_u - p_u / max(k0 + A_u * z_u, p_u / z_u)
-    return z_p if z_p > 0.0 else 0.0
+    return rut_depth(bekker_pressure(k_c, k_phi, n, b, z_u), k0, A_u, z_u)
 
 
 @njit

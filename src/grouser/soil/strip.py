@@ -32,6 +32,7 @@ import math
 from .._jit import njit
 from .grid import SOILCELL_ZS, SOILCELL_ZU, SOILCELL_ZUN, SOILGRID_DX, SOILGRID_DY, SOILGRID_X0, SOILGRID_Y0, SOILWIN_I0, SOILWIN_J0, SOILWIN_NX, SOILWIN_NY
 from .params import SOIL_AU, SOIL_K0, SOIL_KC, SOIL_KPHI, SOIL_N
+from .repetitive import rut_depth, unload_pressure
 
 
 @njit
@@ -131,9 +132,8 @@ def strip_force(params, grid, window, cells, ox, oy, ux, uy, hw, hs, n, depth, b
                 c = row + js
                 z_u = cells[c, SOILCELL_ZU]
                 if z < z_u:
-                    # Eq. 4.4 from the cell's memory (with repetitive.py's secant guard).
-                    p_u = kb * cells[c, SOILCELL_ZUN]
-                    p = p_u - max(k0 + a_u * z_u, p_u / z_u) * (z_u - z)
+                    # Eq. 4.4 from the cell's memory.
+                    p = unload_pressure(kb * cells[c, SOILCELL_ZUN], k0, a_u, z_u, z)
             if p > 0.0:
                 # The cell's share of the strip's width.
                 a = cell_area
@@ -149,9 +149,8 @@ def strip_force(params, grid, window, cells, ox, oy, ux, uy, hw, hs, n, depth, b
                 zn = z ** n_exp
                 cells[c, SOILCELL_ZU] = z
                 cells[c, SOILCELL_ZUN] = zn
-                # The rut: where eq. 4.4 from z meets p = 0 (repetitive.plastic_sinkage).
-                p_u = kb * zn
-                z_p = z - p_u / max(k0 + a_u * z, p_u / z)
+                # The rut: where eq. 4.4 from z meets p = 0.
+                z_p = rut_depth(kb * zn, k0, a_u, z)
                 if z_p > cells[c, SOILCELL_ZS]:
                     cells[c, SOILCELL_ZS] = z_p
     return total
