@@ -125,10 +125,7 @@ class Console:
     async def socket(self, request):
         ws = web.WebSocketResponse(heartbeat=30.0)
         await ws.prepare(request)
-        await ws.send_str(self.scene_text())
-        ruts = self.source.ruts(everything=True)
-        if ruts:
-            await ws.send_str(_dumps(ruts))
+        await self._send_scene(ws, self.source.ruts(everything=True))
         self.sockets.add(ws)
         try:
             async for msg in ws:
@@ -141,6 +138,13 @@ class Console:
         finally:
             self.sockets.discard(ws)
         return ws
+
+    async def _send_scene(self, ws, ruts) -> None:
+        """The scene, then the soil's cells ``ruts`` (source.ruts(everything=True)) if any: what
+        a page needs to draw, on connecting or after a scene change."""
+        await ws.send_str(self.scene_text())
+        if ruts:
+            await ws.send_str(_dumps(ruts))
 
     def _broadcast(self, text: str) -> None:
         """Queue ``text`` to every open socket (sent in the loop's next turn)."""
@@ -200,12 +204,9 @@ class Console:
         while not self.stopping:
             if src.apply_pending() == "scene":
                 self._scene = None
-                text = self.scene_text()
                 ruts = src.ruts(everything=True)
                 for ws in list(self.sockets):
-                    self._await(ws.send_str(text))
-                    if ruts:
-                        self._await(ws.send_str(_dumps(ruts)))
+                    self._await(self._send_scene(ws, ruts))
             if src.paused:
                 self._await(self._idle())
                 continue
