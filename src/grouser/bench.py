@@ -257,8 +257,8 @@ def platform_stalls(seconds: float = 30.0, priority: int = 99) -> dict:
 
     from .sim.realtime import _enter_fifo, steal_seconds
 
-    cpu = max(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else None
-    affinity = os.sched_getaffinity(0) if cpu is not None else None
+    affinity = os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else None
+    cpu = max(affinity) if affinity else None
     if cpu is not None:
         os.sched_setaffinity(0, {cpu})
     restore, scheduling = _enter_fifo(priority)
