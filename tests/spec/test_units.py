@@ -84,3 +84,28 @@ def test_a_top_level_field_named_like_a_union_tag_keeps_its_path():
 def test_angles_in_degrees():
     s = grouser.load_scenario({"vehicle": "m113", "terrain": {"type": "plane", "slope": "20 deg"}})
     assert s.terrain.slope == pytest.approx(math.radians(20.0))
+
+
+@pytest.mark.parametrize("text", sorted(__import__("grouser.spec.units", fromlist=["FAST"]).FAST))
+def test_the_fast_units_convert_as_pint_does(text):
+    # Each factor of FAST against pint's own conversion of the same text, on values of every
+    # size and sign: equal to the last bit or one rounding apart (pint multiplies its factors
+    # in its own order; one ulp is 2.2e-16 relative).
+    from grouser.spec import units
+
+    si, _ = units.FAST[text]
+    ureg = units._registry()
+    for value in (1.0, -20.0, 0.17, 15.0, 270.0, 1e-3, 12345.678):
+        fast = units._fast(f"{value!r} {text}", si)
+        slow = float(ureg.Quantity(f"{value!r} {text}").to(si).magnitude)
+        assert fast == pytest.approx(slow, rel=2.3e-16, abs=0.0), (value, text)
+
+
+def test_the_fast_path_leaves_other_units_and_dimensions_to_pint():
+    from grouser.spec import units
+
+    assert units._fast("3 kg", "m") is None          # wrong dimension: pint says what it got
+    assert units._fast("15km/h", "m/s") is None      # no space: pint reads it
+    assert units._fast("2 in", "m") is None          # not a common unit here
+    assert to_si("2 in", "m") == pytest.approx(0.0508, rel=1e-12)
+    assert to_si("15km/h", "m/s") == to_si("15 km/h", "m/s")
