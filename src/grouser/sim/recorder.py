@@ -92,14 +92,15 @@ def _point_accel(A, V, px, py, pz):
 
 
 @njit(inline="always")
-def record(model, terrain, ws, x, row, poses, kind):
+def record(model, terrain, ws, x, row, poses, kind, full):
     """One row of every channel (channel_layout's order) and the bodies' poses. ``kind`` is the
     step's compile-time track kind (model/layout.py KIND_*): the chain's and the soil's channels
-    are compiled only into the kinds that have them."""
+    are compiled only into the kinds that have them, the band's only where ``full``
+    (sim/step.py run_steps)."""
     i = _record_common(model, terrain, ws, x, row, poses)
     if kind == KIND_SEGMENTED or kind == KIND_SEGMENTED_SOIL:
         record_chain(model, ws, x, row, i, poses, 1 + model.wheel.shape[0])
-    else:
+    elif full:
         record_band(model, ws, x, row, i)
     if kind == KIND_SOIL or kind == KIND_SEGMENTED_SOIL:
         _record_soil(model, ws, row)

@@ -21,6 +21,8 @@ from ..model.layout import (KIND_RIGID, KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIN
                             WS_SIDE_FED, WS_SIDE_TORQUE, RUNAWAY_ENERGY, RUNAWAY_HULL_SPEED, RUNAWAY_LINK,
                             RUNAWAY_SHOE, RUNAWAY_SPIN, RUNAWAY_TORQUE, RUNAWAY_TRACK_SPEED, RUNAWAY_VELOCITY)
 from ..model.arrays import LIVE_SIDE, LIVE_TARGET
+from ..model.band import BAND_N
+from ..model.layout import DB_ON
 from ..chassis.drawbar import drawbar_force
 from ..chassis.dynamics import articulated_accelerations, update_link_inertias
 from ..chassis.implicit import THETA, implicit_accelerations
@@ -228,10 +230,12 @@ def _diverged(model, inputs, ws, x, bad_shoe, settle):
 
 
 @njit(inline="always")
-def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle, kind):
+def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle, kind, full):
     """Advance ``nsteps`` steps of ``dt``; record every ``rec_every`` steps into out[rec_index...].
-    ``kind`` (model/layout.py KIND_*) is a constant of each entry kernel below, so the branches
-    it does not take are pruned and their kernels never compiled.
+    ``kind`` (model/layout.py KIND_*) and ``full`` are constants of each entry kernel below, so
+    the branches they do not take are pruned and their kernels never compiled: ``full`` False
+    leaves out the band, the drawbar and the implicit step, which a model without them skips at
+    run time anyway (``needs_full``), and a third of a first run's compile time with them.
 
     Returns (status, steps_done, next_rec_index, body): status 0, or what ran away
     (model/layout.py RUNAWAY_*); body -1 for the hull, a link index, nlink + a shoe index, or
@@ -244,7 +248,7 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
     f_hull = ws.v6[WS_V6_FHULL]
     shoes = kind == KIND_SEGMENTED or kind == KIND_SEGMENTED_SOIL
     # The implicit step is compiled into the rigid-ground massless/wheeled kind only.
-    implicit = kind == KIND_RIGID and lay[LAYOUT_IMPLICIT] != 0
+    implicit = full and kind == KIND_RIGID and lay[LAYOUT_IMPLICIT] != 0
     # Settling is dynamic relaxation, only its end state counts: there the L-stable theta = 1.
     theta = (1.0 if settle else THETA) if implicit else 1.0
     for n in range(nsteps):
@@ -260,19 +264,20 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
             segmented_forces(model, terrain, ws, x, dt, settle, True)
         elif kind == KIND_SOIL:
             massless_soil_forces(model, terrain, ws, x, dt)
-            band_forces(model, ws, x)
         else:
             massless_forces(model, terrain, ws, x, dt)
+        if full and (kind == KIND_RIGID or kind == KIND_SOIL):
             band_forces(model, ws, x)
         running_gear_forces(model, ws, x, settle)
-        drawbar_force(model, terrain, ws, x, settle)
+        if full:
+            drawbar_force(model, terrain, ws, x, settle)
         articulated_accelerations(model.hull_I, model.link, ws.link_I, ws.link, ws.m6, ws.v6, ws.i6,
                                   x[lay[LAYOUT_V]:lay[LAYOUT_V] + 6], x[lay[LAYOUT_QD]:lay[LAYOUT_QD] + nl], mask)
         if implicit:
             implicit_accelerations(model, ws, x, dt, mask, settle, theta)
         drive_torques(model, inputs, ws, x, dt, settle)
         if (ws.counter[0] % rec_every) == 0 and rec_index < out.shape[0]:
-            record(model, terrain, ws, x, out[rec_index], poses[rec_index], kind)
+            record(model, terrain, ws, x, out[rec_index], poses[rec_index], kind, full)
             rec_index += 1
         bad_shoe = integrate(model, ws, x, dt, mask, shoes, theta)
         ws.counter[0] += 1
@@ -282,31 +287,20 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
     return OK, nsteps, rec_index, -2
 
 
-# Entry kernels for callers in Python, one per kind. Kernels run without reference counting and
-# must only be called from other kernels; these, with it, own the arrays Python passes in.
-@njit(alloc=True)
-def run_steps_rigid(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle):
-    return run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle,
-                     KIND_RIGID)
+def _entry(kind, full):
+    """The entry kernel for callers in Python of one ``kind`` and ``full`` (run_steps). Kernels
+    run without reference counting and must only be called from other kernels; these, with it,
+    own the arrays Python passes in."""
+    def run_steps_kind(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle):
+        return run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle,
+                         kind, full)
+    # One cache file each (numba names it after the function), besides the closure's own key.
+    run_steps_kind.__qualname__ = run_steps_kind.__name__ = f"run_steps_{kind}_{'full' if full else 'lean'}"
+    return njit(alloc=True)(run_steps_kind)
 
 
-@njit(alloc=True)
-def run_steps_soil(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle):
-    return run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle,
-                     KIND_SOIL)
-
-
-@njit(alloc=True)
-def run_steps_segmented(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle):
-    return run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle,
-                     KIND_SEGMENTED)
-
-
-@njit(alloc=True)
-def run_steps_segmented_soil(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses,
-                             settle):
-    return run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle,
-                     KIND_SEGMENTED_SOIL)
+KINDS = (KIND_RIGID, KIND_SOIL, KIND_SEGMENTED, KIND_SEGMENTED_SOIL)
+ENTRIES = {(k, full): _entry(k, full) for k in KINDS for full in (False, True)}
 
 
 def kind_of(model) -> int:
@@ -316,13 +310,15 @@ def kind_of(model) -> int:
     return (KIND_SEGMENTED_SOIL if soil else KIND_SEGMENTED) if shoes else (KIND_SOIL if soil else KIND_RIGID)
 
 
-ENTRIES = {KIND_RIGID: run_steps_rigid, KIND_SOIL: run_steps_soil, KIND_SEGMENTED: run_steps_segmented,
-           KIND_SEGMENTED_SOIL: run_steps_segmented_soil}
+def needs_full(model) -> bool:
+    """Whether ``model`` has a band, a drawbar or the implicit step (run_steps' ``full``)."""
+    return bool(model.layout[LAYOUT_IMPLICIT] != 0 or model.drawbar[DB_ON] != 0.0
+                or (model.band[:, BAND_N] > 0).any())
 
 
 def step_kernel(model):
     """The entry kernel for ``model``: call it as run_steps_entry is called, without the lookup."""
-    return ENTRIES[kind_of(model)]
+    return ENTRIES[kind_of(model), needs_full(model)]
 
 
 def run_steps_entry(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, out, poses, settle):
