@@ -103,3 +103,26 @@ def test_the_pin_loop_is_wrap_loop_and_loop_geometry_at_every_lift(name):
         assert np.array_equal(got[0], x) and np.array_equal(got[1], top)
         taut = float(np.hypot(np.diff(x), np.diff(upper_hull(x, top))).sum())
         assert got[2] == taut
+
+
+def test_upper_hull_reads_between_its_points_as_np_interp_does():
+    # The least concave majorant, read at the samples by its own walk: np.interp's values to the
+    # bit (nodes exactly, the same slope formula between, constant past the ends), and the hull
+    # over every point (it is a majorant) touching the highest.
+    from grouser.track.segmented.hull import _interp_sorted
+
+    rng = np.random.default_rng(3)
+    for n in (1, 2, 5, 40, 801):
+        x = np.sort(rng.uniform(-2.0, 2.0, n))
+        z = rng.normal(size=n)
+        z[rng.uniform(size=n) < 0.2] = -np.inf
+        if not np.isfinite(z).any():
+            z[0] = 0.0
+        hull = upper_hull(x, z)
+        ok = np.isfinite(z)
+        assert np.all(hull[ok] >= z[ok] - 1e-12) and hull[ok].max() == z[ok].max()
+        xs = np.sort(np.concatenate([x, rng.uniform(-3.0, 3.0, 50)]))
+        k = np.flatnonzero(ok)
+        np.testing.assert_array_equal(_interp_sorted(xs, x[k], z[k], k.size), np.interp(xs, x[k], z[k]))
+    with pytest.raises(ValueError, match="no point with a finite height"):
+        upper_hull(np.arange(3.0), np.full(3, -np.inf))

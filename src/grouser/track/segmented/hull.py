@@ -27,4 +27,35 @@ def upper_hull(x, z):
         hx[m] = xi
         hz[m] = zi
         m += 1
-    return np.interp(x, hx[:m], hz[:m])
+    return _interp_sorted(x, hx, hz, m)
+
+
+@njit(alloc=True)
+def _interp_sorted(x, hx, hz, m):
+    """np.interp(x, hx[:m], hz[:m]) for increasing x, to the bit (its formula, its exact match at a
+    node, its constant ends), in one walk: numba's np.interp took 2.5 s to compile, a tenth of a
+    first massless run's kernels."""
+    if m == 0:
+        raise ValueError("upper_hull: no point with a finite height")
+    out = np.empty(x.shape[0])
+    j = 0
+    for i in range(x.shape[0]):
+        xi = x[i]
+        if xi <= hx[0]:
+            out[i] = hz[0]
+            continue
+        if xi >= hx[m - 1]:
+            out[i] = hz[m - 1]
+            continue
+        while hx[j + 1] <= xi:
+            j += 1
+        if xi == hx[j]:
+            out[i] = hz[j]
+        else:
+            slope = (hz[j + 1] - hz[j]) / (hx[j + 1] - hx[j])
+            out[i] = slope * (xi - hx[j]) + hz[j]
+            if np.isnan(out[i]):
+                out[i] = slope * (xi - hx[j + 1]) + hz[j + 1]
+                if np.isnan(out[i]) and hz[j + 1] == hz[j]:
+                    out[i] = hz[j]
+    return out
