@@ -19,7 +19,10 @@ import math
 
 import numpy as np
 
-from ...spec.derived import belt_geometry, belt_pieces, loop_geometry, loop_length_moving
+from scipy.optimize import brentq
+
+from ...spec.derived import (Circle, _normals, _outward_normal, _span, _wrap_angle, belt_geometry, belt_pieces,
+                             loop_geometry, loop_length_moving)
 from ...model import layout as L, segmented as LS
 from ...compiler.bodies import Lump
 from .hull import upper_hull
@@ -358,12 +361,51 @@ class _FaceLoop(_PinLoop):
         self.k = self.names.index("idler") if "idler" in self.names else None
         self.sign = _arm_sign(a, g["centroid"]) if a.idler.mount.type != "slider" else None
         self._length, self._tops = None, {}
+        self._moving = self.k is not None and len(self.circles) >= 3
+        if self._moving:
+            # What the idler's moves leave alone, found once (as loop_length_moving does): all
+            # but its two spans and the three wraps on it and its neighbours.
+            n, loop = len(self.circles), [Circle(*c) for c in self.circles]
+            self._normals = _normals(loop)
+            wrap = [_wrap_angle(self._normals[i - 1], self._normals[i]) for i in range(n)]
+            self._pieces = []
+            for i in range(n):
+                self._pieces += [_span(loop[i], loop[(i + 1) % n], self._normals[i])[2],
+                                 loop[(i + 1) % n].r * wrap[(i + 1) % n]]
+            self._excess = [polygon_excess(c.r, phi, self.pitch) for c, phi in zip(loop, wrap)]
 
     def length(self, lift):
         """The chain's path round the faces, m, the idler at ``lift``."""
-        loop = self.loop(lift)
-        geo = loop_geometry(loop)
-        return geo["length"] + sum(polygon_excess(r, phi, self.pitch) for (_, _, r), phi in zip(loop, geo["wrap"]))
+        if not self._moving:
+            loop = self.loop(lift)
+            geo = loop_geometry(loop)
+            return geo["length"] + sum(polygon_excess(r, phi, self.pitch) for (_, _, r), phi in zip(loop, geo["wrap"]))
+        # loop_geometry's and polygon_excess's arithmetic on the pieces the idler moves, summed in
+        # their order, to the bit: static_tension's finite difference of the length sees its
+        # rounding.
+        n, k = len(self.circles), self.k
+        before, after = (k - 1) % n, (k + 1) % n
+        c = [Circle(*self.circles[before]), Circle(*idler_at(self.a, lift, self.sign), self.circles[k][2]),
+             Circle(*self.circles[after])]
+        nb, nk = _outward_normal(c[0], c[1], -1.0), _outward_normal(c[1], c[2], -1.0)
+        if nb is None or nk is None:
+            raise ValueError(f"circle {k} of the loop overlaps a neighbour one inside the other")
+        normals = {before: nb, k: nk}
+        pieces, excess = list(self._pieces), list(self._excess)
+        pieces[2 * before] = _span(c[0], c[1], nb)[2]
+        pieces[2 * k] = _span(c[1], c[2], nk)[2]
+        for j, circle in zip((before, k, after), c):
+            phi = _wrap_angle(normals.get((j - 1) % n, self._normals[(j - 1) % n]),
+                              normals.get(j, self._normals[j]))
+            pieces[2 * ((j - 1) % n) + 1] = circle.r * phi
+            excess[j] = polygon_excess(circle.r, phi, self.pitch)
+        total = 0.0
+        for piece in pieces:
+            total += piece
+        extra = 0
+        for e in excess:
+            extra += e
+        return total + extra
 
 
 def face_loop(b):
@@ -639,12 +681,20 @@ def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None):
     def tension_at(q):
         return tensioner_push(a, q) * lever / -((length(q + h) - length(q - h)) / (2 * h))
 
+    balances = {}
+
+    def balance(q):
+        """gap at the tension the tensioner holds the idler at ``q`` with: falls with q."""
+        if q not in balances:
+            balances[q] = gap(q, tension_at(q))
+        return balances[q]
+
     def on_stop(q):
-        t0, t1 = 1e-6 * kb * c0, 1e3 * kb * c0      # gap falls with t: more stretch, less sag
-        for _ in range(100):
-            t = math.sqrt(t0 * t1)
-            t0, t1 = (t, t1) if gap(q, t) > 0.0 else (t0, t)
-        return math.sqrt(t0 * t1), q
+        # gap falls with t (more stretch, less sag); found in log t, to 1e-13 of t, as a
+        # superlinear bracketing solve (some 10 evaluations where halvings took 100).
+        u = brentq(lambda u: gap(q, math.exp(u)), math.log(1e-6 * kb * c0), math.log(1e3 * kb * c0),
+                   xtol=1e-13, rtol=4.0 * np.finfo(float).eps)
+        return math.exp(u), q
 
     # Where the adjuster pushes out at all (a spring may pull the idler in near its stop).
     q_min = q_lo
@@ -656,15 +706,14 @@ def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None):
             m = 0.5 * (a_ + b_)
             a_, b_ = (m, b_) if tensioner_push(a, m) <= 0.0 else (a_, m)
         q_min = b_
-    if q_min == q_lo and gap(q_lo, tension_at(q_lo)) < 0.0:
+    if q_min == q_lo and balance(q_lo) < 0.0:
         return on_stop(q_lo)                       # pushed out onto its stop
-    if gap(q_hi, tension_at(q_hi)) > 0.0:
+    if balance(q_hi) > 0.0:
         return on_stop(q_hi)                       # pushed in onto its stop
-    a_, b_ = q_min, q_hi
-    for _ in range(50):
-        m = 0.5 * (a_ + b_)
-        a_, b_ = (m, b_) if gap(m, tension_at(m)) > 0.0 else (a_, m)
-    q = 0.5 * (a_ + b_)
+    # To 1e-12 of the travel: the balance's own rounding (T's finite difference) leaves q
+    # uncertain by ~1e-10 m, so finer halvings (50 took three times the evaluations) only chose
+    # a point in that noise.
+    q = brentq(balance, q_min, q_hi, xtol=1e-12 * (q_hi - q_min), rtol=4.0 * np.finfo(float).eps)
     return tension_at(q), q
 
 
