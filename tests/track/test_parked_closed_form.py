@@ -23,8 +23,8 @@ def _last_round(monkeypatch, name, side):
     calls = []
     solve = seg.static_tension
 
-    def recorded(a_, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None):
-        out = solve(a_, kb, g, loop_of=loop_of, q0=q0, sinks=sinks, link=link)
+    def recorded(a_, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None, **kw):
+        out = solve(a_, kb, g, loop_of=loop_of, q0=q0, sinks=sinks, link=link, **kw)
         calls.append((dict(kb=kb, g=g, loop_of=loop_of, q0=q0, sinks=sinks, link=link), out))
         return out
 

@@ -644,7 +644,7 @@ def chain_on_wheels(a, lift, tension, g=9.81, wrap=None, ei=0.0):
     return out
 
 
-def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None):
+def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None, guess=None):
     """The chain's static tension T, N, and the idler's compression (tensioned_lift's units) where
     the chain's stretch balances the tensioner, parked: the state a segmented run settles in, in
     closed form, so the massless model can take its pre-tension from it without a simulation.
@@ -660,7 +660,8 @@ def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None):
     bisection inside the travel; on a stop, the tension that fills the loop there. Leaves out
     the friction along the chain (the spans' tensions differ a little from T) and the arms'
     deflection (the road wheels at their design positions) unless ``loop_of`` gives the
-    assembly whose wheels the chain wraps (static_geometry's)."""
+    assembly whose wheels the chain wraps (static_geometry's). ``guess``: a compression near the
+    answer (static_geometry's round before), where the search for the root starts."""
     lo, hi = a.idler.mount.travel
     q_lo, q_hi = -hi, -lo                          # compression limits of the link
     q0 = tensioned_lift(a) if q0 is None else q0
@@ -706,15 +707,44 @@ def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None):
             m = 0.5 * (a_ + b_)
             a_, b_ = (m, b_) if tensioner_push(a, m) <= 0.0 else (a_, m)
         q_min = b_
-    if q_min == q_lo and balance(q_lo) < 0.0:
-        return on_stop(q_lo)                       # pushed out onto its stop
-    if balance(q_hi) > 0.0:
-        return on_stop(q_hi)                       # pushed in onto its stop
-    # To 1e-12 of the travel: the balance's own rounding (T's finite difference) leaves q
-    # uncertain by ~1e-10 m, so finer halvings (50 took three times the evaluations) only chose
-    # a point in that noise.
-    q = brentq(balance, q_min, q_hi, xtol=1e-12 * (q_hi - q_min), rtol=4.0 * np.finfo(float).eps)
+    # To 1e-10 of the travel: the balance's own rounding (T's finite difference) leaves q
+    # uncertain by ~1e-10 m (its sign is random closer than that), so finer steps, as 50 halvings
+    # took, only choose a point in that noise (1e-12: twice the evaluations, T as far off).
+    tol = dict(xtol=1e-10 * (q_hi - q_min), rtol=4.0 * np.finfo(float).eps)
+    bracket = _bracket(balance, guess, q_min, q_hi) if guess is not None else None
+    if bracket is None:
+        if q_min == q_lo and balance(q_lo) < 0.0:
+            return on_stop(q_lo)                   # pushed out onto its stop
+        if balance(q_hi) > 0.0:
+            return on_stop(q_hi)                   # pushed in onto its stop
+        bracket = q_min, q_hi
+    q = brentq(balance, *bracket, **tol)
     return tension_at(q), q
+
+
+def _bracket(f, guess, lo, hi, step=1e-4):
+    """(a, b) inside (lo, hi) with f(a) > 0 > f(b), f falling, searched outward from ``guess`` in
+    steps from ``step`` of the interval doubling; None if the search reaches lo or hi. Inside the
+    interval the root is no stop's: f(lo) >= f(a) > 0 > f(b) >= f(hi)."""
+    if not lo < guess < hi:
+        return None
+    d = step * (hi - lo)
+    a = b = guess
+    if f(guess) > 0.0:
+        while True:
+            b = a + d
+            if b >= hi:
+                return None
+            if f(b) < 0.0:
+                return a, b
+            a, d = b, 2.0 * d
+    while True:
+        a = b - d
+        if a <= lo:
+            return None
+        if f(a) > 0.0:
+            return a, b
+        b, d = a, 2.0 * d
 
 
 def wheel_static_position(w, load):
@@ -800,7 +830,7 @@ def static_geometry(a, kb, weight, cg_x, g=9.81, iterations=5, kw=None, ei=0.0, 
     ``out``: a dict that receives chain_on_wheels' loads at the state returned ("on_wheels")."""
     wheels_at = a
     q0 = tensioned_lift(a)
-    tension, q, sinks = 0.0, q0, {}
+    tension, q, sinks, guess = 0.0, q0, {}, None
     unsprung = [_unsprung_mass(w) * g for w in a.roadwheels]
     for _ in range(iterations):
         g_ = belt_geometry(wheels_at)
@@ -819,7 +849,8 @@ def static_geometry(a, kb, weight, cg_x, g=9.81, iterations=5, kw=None, ei=0.0, 
         wheels_at = a.model_copy(update={"roadwheels": wheels})
         if kw:
             sinks = contact_sinks(a, tension, [f + m for f, m in zip(sprung, unsprung)], kw)
-        tension, q = static_tension(a, kb, g, loop_of=wheels_at, q0=q0, sinks=sinks, link=link)
+        tension, q = static_tension(a, kb, g, loop_of=wheels_at, q0=q0, sinks=sinks, link=link, guess=guess)
+        guess = q
     b = wheels_at.model_copy(update={"idler": a.idler.model_copy(update={"position": idler_at(a, q)})})
     if out is not None:
         # What the chain puts on each road wheel at the state returned (the massless model's).
