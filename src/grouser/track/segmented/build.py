@@ -552,8 +552,17 @@ def _beam_top_run(a, wrap, lift, tension, g, ei):
     A = H[np.ix_(free, free)]
     b = -w * h - H[np.ix_(free, fixed)] @ top[fixed]
     gf = top[free]
-    active = np.zeros(len(free), bool)
-    z = np.linalg.solve(A, b)
+    # Started from the resting nodes of the last run of as many nodes (static_geometry's rounds
+    # before, the other side): the answer is the one active set whatever the start, found in a
+    # solve or two where starting from none took some twenty.
+    active = _BEAM_ACTIVE.get(len(free), np.zeros(len(free), bool)).copy()
+    if active.any():
+        idle = ~active
+        z = gf.copy()
+        if idle.any():
+            z[idle] = np.linalg.solve(A[np.ix_(idle, idle)], b[idle] - A[np.ix_(idle, active)] @ gf[active])
+    else:
+        z = np.linalg.solve(A, b)
     for _ in range(4 * len(free)):
         low = z < gf - 1e-12
         if low.any():
@@ -567,12 +576,16 @@ def _beam_top_run(a, wrap, lift, tension, g, ei):
         z = gf.copy()
         if idle.any():
             z[idle] = np.linalg.solve(A[np.ix_(idle, idle)], b[idle] - A[np.ix_(idle, active)] @ gf[active])
+    _BEAM_ACTIVE[len(free)] = active
     f = np.where(active, A @ z - b, 0.0)
     zs = top.copy()
     zs[free] = z
     fs = np.zeros(m)
     fs[free] = f
     return x[1:-1], zs[1:-1], fs[1:-1], top[1:-1]
+
+
+_BEAM_ACTIVE: dict = {}
 
 
 def top_run_contacts(a, lift, tension, g=9.81, samples=801, wrap=None, ei=0.0):
@@ -769,8 +782,10 @@ def wheel_static_position(w, load):
     lift = 0.0
     for _ in range(30):                            # the lever shortens as the arm turns
         x, _ = at(lift)
-        lift = (load * abs(x - px) - sus.preload) / sus.stiffness if sus.stiffness else 0.0
+        last, lift = lift, (load * abs(x - px) - sus.preload) / sus.stiffness if sus.stiffness else 0.0
         lift = min(max(lift, sus.travel[0]), sus.travel[1])
+        if lift == last:                           # a fixed point: the rounds left repeat it
+            break
     return at(lift)
 
 
