@@ -735,29 +735,30 @@ def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None, 
     return tension_at(q), q
 
 
-def _bracket(f, guess, lo, hi, step=1e-4):
-    """(a, b) inside (lo, hi) with f(a) > 0 > f(b), f falling, searched outward from ``guess`` in
-    steps from ``step`` of the interval doubling; None if the search reaches lo or hi. Inside the
+def _bracket(f, guess, lo, hi, step=1e-4, tries=12):
+    """(a, b) inside (lo, hi) with f(a) > 0 > f(b), f falling, searched from ``guess``: a first
+    step of ``step`` of the interval downhill, then secant steps through the last two points
+    carried a fifth past the root they aim at (doubling the last step where the slope misleads);
+    None if the search leaves (lo, hi) or takes more than ``tries`` evaluations. Inside the
     interval the root is no stop's: f(lo) >= f(a) > 0 > f(b) >= f(hi)."""
     if not lo < guess < hi:
         return None
-    d = step * (hi - lo)
-    a = b = guess
-    if f(guess) > 0.0:
-        while True:
-            b = a + d
-            if b >= hi:
-                return None
-            if f(b) < 0.0:
-                return a, b
-            a, d = b, 2.0 * d
-    while True:
-        a = b - d
-        if a <= lo:
+    x0, f0 = guess, f(guess)
+    d = step * (hi - lo) * (1.0 if f0 > 0.0 else -1.0)
+    x1 = x0 + d
+    for _ in range(tries):
+        if not lo < x1 < hi:
             return None
-        if f(a) > 0.0:
-            return a, b
-        b, d = a, 2.0 * d
+        f1 = f(x1)
+        if (f1 > 0.0) != (f0 > 0.0):
+            return (x0, x1) if x0 < x1 else (x1, x0)
+        slope = (f1 - f0) / (x1 - x0)
+        jump = -1.2 * f1 / slope if slope < 0.0 else 0.0
+        # Onwards, away from x0: at least as far as the last step, at most 16 times it.
+        last = x1 - x0
+        jump = math.copysign(min(max(abs(jump), abs(last)), 16.0 * abs(last)), last)
+        x0, f0, x1 = x1, f1, x1 + jump
+    return None
 
 
 def wheel_static_position(w, load):
