@@ -715,11 +715,11 @@ def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None, 
     if tensioner_push(a, q_lo) <= 0.0:
         if tensioner_push(a, q_hi) <= 0.0:
             return 0.0, q_hi
-        a_, b_ = q_lo, q_hi
-        for _ in range(60):
-            m = 0.5 * (a_ + b_)
-            a_, b_ = (m, b_) if tensioner_push(a, m) <= 0.0 else (a_, m)
-        q_min = b_
+        # Its zero (the push is linear in q: a step or two), then as far on as it takes to push.
+        step = 1e-12 * (q_hi - q_lo)
+        q_min = brentq(lambda q: tensioner_push(a, q), q_lo, q_hi, xtol=step)
+        while tensioner_push(a, q_min) <= 0.0:
+            q_min += step
     # To 1e-10 of the travel: the balance's own rounding (T's finite difference) leaves q
     # uncertain by ~1e-10 m (its sign is random closer than that), so finer steps, as 50 halvings
     # took, only choose a point in that noise (1e-12: twice the evaluations, T as far off).
