@@ -892,8 +892,8 @@ def parked(a, weight, nsides, n_roadwheels, cg_x, g=9.81):
     assembly with the side's share of ``weight`` (the vehicle's, on ``nsides`` sides and
     ``n_roadwheels`` road wheels, cg at ``cg_x``), and the bushing's stretch stiffness and damping
     along the chain (defaults) it was computed with, as are the contacts' sink and the chain's
-    bending stiffness (bending_stiffness). Memoised: the closed form costs some 0.1 s a side
-    (a pin walk and five root finds of a hundred chain lengths and top-run sags each), and a
+    bending stiffness (bending_stiffness). Memoised: the closed form costs some 20 ms a side
+    (a pin walk and five root finds of some eight chain lengths and top-run sags each), and a
     process builds a vehicle again and again (studies' nominal runs, the tests, Simulation after
     simulate, the massless and band models)."""
     key = (a.model_dump_json(exclude={"y"}), weight, nsides, n_roadwheels, cg_x, g)
