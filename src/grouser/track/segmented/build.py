@@ -19,7 +19,10 @@ import math
 
 import numpy as np
 
-from ...spec.derived import belt_geometry, belt_pieces, loop_geometry, loop_length_moving
+from scipy.optimize import brentq
+
+from ...spec.derived import (Circle, _normals, _outward_normal, _span, _wrap_angle, belt_geometry, belt_pieces,
+                             loop_geometry, loop_length_moving)
 from ...model import layout as L, segmented as LS
 from ...compiler.bodies import Lump
 from .hull import upper_hull
@@ -358,12 +361,51 @@ class _FaceLoop(_PinLoop):
         self.k = self.names.index("idler") if "idler" in self.names else None
         self.sign = _arm_sign(a, g["centroid"]) if a.idler.mount.type != "slider" else None
         self._length, self._tops = None, {}
+        self._moving = self.k is not None and len(self.circles) >= 3
+        if self._moving:
+            # What the idler's moves leave alone, found once (as loop_length_moving does): all
+            # but its two spans and the three wraps on it and its neighbours.
+            n, loop = len(self.circles), [Circle(*c) for c in self.circles]
+            self._normals = _normals(loop)
+            wrap = [_wrap_angle(self._normals[i - 1], self._normals[i]) for i in range(n)]
+            self._pieces = []
+            for i in range(n):
+                self._pieces += [_span(loop[i], loop[(i + 1) % n], self._normals[i])[2],
+                                 loop[(i + 1) % n].r * wrap[(i + 1) % n]]
+            self._excess = [polygon_excess(c.r, phi, self.pitch) for c, phi in zip(loop, wrap)]
 
     def length(self, lift):
         """The chain's path round the faces, m, the idler at ``lift``."""
-        loop = self.loop(lift)
-        geo = loop_geometry(loop)
-        return geo["length"] + sum(polygon_excess(r, phi, self.pitch) for (_, _, r), phi in zip(loop, geo["wrap"]))
+        if not self._moving:
+            loop = self.loop(lift)
+            geo = loop_geometry(loop)
+            return geo["length"] + sum(polygon_excess(r, phi, self.pitch) for (_, _, r), phi in zip(loop, geo["wrap"]))
+        # loop_geometry's and polygon_excess's arithmetic on the pieces the idler moves, summed in
+        # their order, to the bit: static_tension's finite difference of the length sees its
+        # rounding.
+        n, k = len(self.circles), self.k
+        before, after = (k - 1) % n, (k + 1) % n
+        c = [Circle(*self.circles[before]), Circle(*idler_at(self.a, lift, self.sign), self.circles[k][2]),
+             Circle(*self.circles[after])]
+        nb, nk = _outward_normal(c[0], c[1], -1.0), _outward_normal(c[1], c[2], -1.0)
+        if nb is None or nk is None:
+            raise ValueError(f"circle {k} of the loop overlaps a neighbour one inside the other")
+        normals = {before: nb, k: nk}
+        pieces, excess = list(self._pieces), list(self._excess)
+        pieces[2 * before] = _span(c[0], c[1], nb)[2]
+        pieces[2 * k] = _span(c[1], c[2], nk)[2]
+        for j, circle in zip((before, k, after), c):
+            phi = _wrap_angle(normals.get((j - 1) % n, self._normals[(j - 1) % n]),
+                              normals.get(j, self._normals[j]))
+            pieces[2 * ((j - 1) % n) + 1] = circle.r * phi
+            excess[j] = polygon_excess(circle.r, phi, self.pitch)
+        total = 0.0
+        for piece in pieces:
+            total += piece
+        extra = 0
+        for e in excess:
+            extra += e
+        return total + extra
 
 
 def face_loop(b):
@@ -510,8 +552,17 @@ def _beam_top_run(a, wrap, lift, tension, g, ei):
     A = H[np.ix_(free, free)]
     b = -w * h - H[np.ix_(free, fixed)] @ top[fixed]
     gf = top[free]
-    active = np.zeros(len(free), bool)
-    z = np.linalg.solve(A, b)
+    # Started from the resting nodes of the last run of as many nodes (static_geometry's rounds
+    # before, the other side): the answer is the one active set whatever the start, found in a
+    # solve or two where starting from none took some twenty.
+    active = _BEAM_ACTIVE.get(len(free), np.zeros(len(free), bool)).copy()
+    if active.any():
+        idle = ~active
+        z = gf.copy()
+        if idle.any():
+            z[idle] = np.linalg.solve(A[np.ix_(idle, idle)], b[idle] - A[np.ix_(idle, active)] @ gf[active])
+    else:
+        z = np.linalg.solve(A, b)
     for _ in range(4 * len(free)):
         low = z < gf - 1e-12
         if low.any():
@@ -525,12 +576,16 @@ def _beam_top_run(a, wrap, lift, tension, g, ei):
         z = gf.copy()
         if idle.any():
             z[idle] = np.linalg.solve(A[np.ix_(idle, idle)], b[idle] - A[np.ix_(idle, active)] @ gf[active])
+    _BEAM_ACTIVE[len(free)] = active
     f = np.where(active, A @ z - b, 0.0)
     zs = top.copy()
     zs[free] = z
     fs = np.zeros(m)
     fs[free] = f
     return x[1:-1], zs[1:-1], fs[1:-1], top[1:-1]
+
+
+_BEAM_ACTIVE: dict = {}
 
 
 def top_run_contacts(a, lift, tension, g=9.81, samples=801, wrap=None, ei=0.0):
@@ -602,7 +657,7 @@ def chain_on_wheels(a, lift, tension, g=9.81, wrap=None, ei=0.0):
     return out
 
 
-def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None):
+def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None, guess=None):
     """The chain's static tension T, N, and the idler's compression (tensioned_lift's units) where
     the chain's stretch balances the tensioner, parked: the state a segmented run settles in, in
     closed form, so the massless model can take its pre-tension from it without a simulation.
@@ -618,7 +673,8 @@ def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None):
     bisection inside the travel; on a stop, the tension that fills the loop there. Leaves out
     the friction along the chain (the spans' tensions differ a little from T) and the arms'
     deflection (the road wheels at their design positions) unless ``loop_of`` gives the
-    assembly whose wheels the chain wraps (static_geometry's)."""
+    assembly whose wheels the chain wraps (static_geometry's). ``guess``: a compression near the
+    answer (static_geometry's round before), where the search for the root starts."""
     lo, hi = a.idler.mount.travel
     q_lo, q_hi = -hi, -lo                          # compression limits of the link
     q0 = tensioned_lift(a) if q0 is None else q0
@@ -639,33 +695,70 @@ def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None):
     def tension_at(q):
         return tensioner_push(a, q) * lever / -((length(q + h) - length(q - h)) / (2 * h))
 
+    balances = {}
+
+    def balance(q):
+        """gap at the tension the tensioner holds the idler at ``q`` with: falls with q."""
+        if q not in balances:
+            balances[q] = gap(q, tension_at(q))
+        return balances[q]
+
     def on_stop(q):
-        t0, t1 = 1e-6 * kb * c0, 1e3 * kb * c0      # gap falls with t: more stretch, less sag
-        for _ in range(100):
-            t = math.sqrt(t0 * t1)
-            t0, t1 = (t, t1) if gap(q, t) > 0.0 else (t0, t)
-        return math.sqrt(t0 * t1), q
+        # gap falls with t (more stretch, less sag); found in log t, to 1e-13 of t, as a
+        # superlinear bracketing solve (some 10 evaluations where halvings took 100).
+        u = brentq(lambda u: gap(q, math.exp(u)), math.log(1e-6 * kb * c0), math.log(1e3 * kb * c0),
+                   xtol=1e-13, rtol=4.0 * np.finfo(float).eps)
+        return math.exp(u), q
 
     # Where the adjuster pushes out at all (a spring may pull the idler in near its stop).
     q_min = q_lo
     if tensioner_push(a, q_lo) <= 0.0:
         if tensioner_push(a, q_hi) <= 0.0:
             return 0.0, q_hi
-        a_, b_ = q_lo, q_hi
-        for _ in range(60):
-            m = 0.5 * (a_ + b_)
-            a_, b_ = (m, b_) if tensioner_push(a, m) <= 0.0 else (a_, m)
-        q_min = b_
-    if q_min == q_lo and gap(q_lo, tension_at(q_lo)) < 0.0:
-        return on_stop(q_lo)                       # pushed out onto its stop
-    if gap(q_hi, tension_at(q_hi)) > 0.0:
-        return on_stop(q_hi)                       # pushed in onto its stop
-    a_, b_ = q_min, q_hi
-    for _ in range(50):
-        m = 0.5 * (a_ + b_)
-        a_, b_ = (m, b_) if gap(m, tension_at(m)) > 0.0 else (a_, m)
-    q = 0.5 * (a_ + b_)
+        # Its zero (the push is linear in q: a step or two), then as far on as it takes to push.
+        step = 1e-12 * (q_hi - q_lo)
+        q_min = brentq(lambda q: tensioner_push(a, q), q_lo, q_hi, xtol=step)
+        while tensioner_push(a, q_min) <= 0.0:
+            q_min += step
+    # To 1e-10 of the travel: the balance's own rounding (T's finite difference) leaves q
+    # uncertain by ~1e-10 m (its sign is random closer than that), so finer steps, as 50 halvings
+    # took, only choose a point in that noise (1e-12: twice the evaluations, T as far off).
+    tol = dict(xtol=1e-10 * (q_hi - q_min), rtol=4.0 * np.finfo(float).eps)
+    bracket = _bracket(balance, guess, q_min, q_hi) if guess is not None else None
+    if bracket is None:
+        if q_min == q_lo and balance(q_lo) < 0.0:
+            return on_stop(q_lo)                   # pushed out onto its stop
+        if balance(q_hi) > 0.0:
+            return on_stop(q_hi)                   # pushed in onto its stop
+        bracket = q_min, q_hi
+    q = brentq(balance, *bracket, **tol)
     return tension_at(q), q
+
+
+def _bracket(f, guess, lo, hi, step=1e-4, tries=12):
+    """(a, b) inside (lo, hi) with f(a) > 0 > f(b), f falling, searched from ``guess``: a first
+    step of ``step`` of the interval downhill, then secant steps through the last two points
+    carried a fifth past the root they aim at (doubling the last step where the slope misleads);
+    None if the search leaves (lo, hi) or takes more than ``tries`` evaluations. Inside the
+    interval the root is no stop's: f(lo) >= f(a) > 0 > f(b) >= f(hi)."""
+    if not lo < guess < hi:
+        return None
+    x0, f0 = guess, f(guess)
+    d = step * (hi - lo) * (1.0 if f0 > 0.0 else -1.0)
+    x1 = x0 + d
+    for _ in range(tries):
+        if not lo < x1 < hi:
+            return None
+        f1 = f(x1)
+        if (f1 > 0.0) != (f0 > 0.0):
+            return (x0, x1) if x0 < x1 else (x1, x0)
+        slope = (f1 - f0) / (x1 - x0)
+        jump = -1.2 * f1 / slope if slope < 0.0 else 0.0
+        # Onwards, away from x0: at least as far as the last step, at most 16 times it.
+        last = x1 - x0
+        jump = math.copysign(min(max(abs(jump), abs(last)), 16.0 * abs(last)), last)
+        x0, f0, x1 = x1, f1, x1 + jump
+    return None
 
 
 def wheel_static_position(w, load):
@@ -690,8 +783,10 @@ def wheel_static_position(w, load):
     lift = 0.0
     for _ in range(30):                            # the lever shortens as the arm turns
         x, _ = at(lift)
-        lift = (load * abs(x - px) - sus.preload) / sus.stiffness if sus.stiffness else 0.0
+        last, lift = lift, (load * abs(x - px) - sus.preload) / sus.stiffness if sus.stiffness else 0.0
         lift = min(max(lift, sus.travel[0]), sus.travel[1])
+        if lift == last:                           # a fixed point: the rounds left repeat it
+            break
     return at(lift)
 
 
@@ -751,7 +846,7 @@ def static_geometry(a, kb, weight, cg_x, g=9.81, iterations=5, kw=None, ei=0.0, 
     ``out``: a dict that receives chain_on_wheels' loads at the state returned ("on_wheels")."""
     wheels_at = a
     q0 = tensioned_lift(a)
-    tension, q, sinks = 0.0, q0, {}
+    tension, q, sinks, guess = 0.0, q0, {}, None
     unsprung = [_unsprung_mass(w) * g for w in a.roadwheels]
     for _ in range(iterations):
         g_ = belt_geometry(wheels_at)
@@ -770,7 +865,8 @@ def static_geometry(a, kb, weight, cg_x, g=9.81, iterations=5, kw=None, ei=0.0, 
         wheels_at = a.model_copy(update={"roadwheels": wheels})
         if kw:
             sinks = contact_sinks(a, tension, [f + m for f, m in zip(sprung, unsprung)], kw)
-        tension, q = static_tension(a, kb, g, loop_of=wheels_at, q0=q0, sinks=sinks, link=link)
+        tension, q = static_tension(a, kb, g, loop_of=wheels_at, q0=q0, sinks=sinks, link=link, guess=guess)
+        guess = q
     b = wheels_at.model_copy(update={"idler": a.idler.model_copy(update={"position": idler_at(a, q)})})
     if out is not None:
         # What the chain puts on each road wheel at the state returned (the massless model's).
@@ -796,8 +892,8 @@ def parked(a, weight, nsides, n_roadwheels, cg_x, g=9.81):
     assembly with the side's share of ``weight`` (the vehicle's, on ``nsides`` sides and
     ``n_roadwheels`` road wheels, cg at ``cg_x``), and the bushing's stretch stiffness and damping
     along the chain (defaults) it was computed with, as are the contacts' sink and the chain's
-    bending stiffness (bending_stiffness). Memoised: the closed form costs some 0.1 s a side
-    (a pin walk and five root finds of a hundred chain lengths and top-run sags each), and a
+    bending stiffness (bending_stiffness). Memoised: the closed form costs some 20 ms a side
+    (a pin walk and five root finds of some eight chain lengths and top-run sags each), and a
     process builds a vehicle again and again (studies' nominal runs, the tests, Simulation after
     simulate, the massless and band models)."""
     key = (a.model_dump_json(exclude={"y"}), weight, nsides, n_roadwheels, cg_x, g)
@@ -842,9 +938,12 @@ def chain_pins(a, offset=0.0, samples=20000, lift=0.0):
     belt = _SampledBelt(s, _belt_points(loop, s), length)
 
     def walk(c):
+        # How much longer than its chord the belt between two pins may be: on the tightest
+        # circle, twice over (the samples' polyline runs a little inside it), and 1e-3 more.
+        stretch = 2.0 * max(2.0 * r * math.asin(min(1.0, 0.5 * c / r)) / c - 1.0 for _, _, r in loop) + 1e-3
         si = [offset]
         for _ in range(n):
-            si.append(belt.next_pin(si[-1], c))
+            si.append(belt.pin_after(si[-1], c, stretch))
         return si
 
     c0, c1 = length / n * 0.99, length / n
@@ -934,6 +1033,32 @@ class _SampledBelt:
             if r is None and hi - lo < self.ds and measured[0] and measured[1]:
                 r = self._crossing(lo, hi, px, pz, c)
         return 0.5 * (lo + hi)
+
+    def pin_after(self, s0, c, stretch):
+        """next_pin's answer to within its last halving (c 2^-40, ~1e-13 m), the crossing r
+        itself: halvings of [s0 + c (1 - 1e-6), s0 + c (1 + stretch)] (a chord is no longer
+        than the belt between its ends, and ``stretch`` bounds how much shorter it is: on a
+        circle of radius R, 2 R asin(c / 2 R) / c - 1) until both ends lie on the sampled
+        segment r is on, where _crossing solves for it; next_pin where the ends do not straddle
+        the crossing or no segment holds both."""
+        at = self.at
+        px, pz = at(s0)
+        lo, hi = s0 + c * (1.0 - 1e-6), s0 + c * (1.0 + stretch)
+        (lx, lz), (hx, hz) = at(lo), at(hi)
+        if not (math.hypot(lx - px, lz - pz) < c <= math.hypot(hx - px, hz - pz)):
+            return self.next_pin(s0, c)
+        for _ in range(40):
+            if hi - lo < self.ds:
+                r = self._crossing(lo, hi, px, pz, c)
+                if r is not None:
+                    return r
+            mid = 0.5 * (lo + hi)
+            qx, qz = at(mid)
+            if math.hypot(qx - px, qz - pz) < c:
+                lo = mid
+            else:
+                hi = mid
+        return self.next_pin(s0, c)
 
     def _crossing(self, lo, hi, px, pz, c):
         """Where the segment holding ``lo`` and ``hi`` leaves the circle of radius ``c`` round
