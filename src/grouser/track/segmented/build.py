@@ -552,17 +552,8 @@ def _beam_top_run(a, wrap, lift, tension, g, ei):
     A = H[np.ix_(free, free)]
     b = -w * h - H[np.ix_(free, fixed)] @ top[fixed]
     gf = top[free]
-    # Started from the resting nodes of the last run of as many nodes (static_geometry's rounds
-    # before, the other side): the answer is the one active set whatever the start, found in a
-    # solve or two where starting from none took some twenty.
-    active = _BEAM_ACTIVE.get(len(free), np.zeros(len(free), bool)).copy()
-    if active.any():
-        idle = ~active
-        z = gf.copy()
-        if idle.any():
-            z[idle] = np.linalg.solve(A[np.ix_(idle, idle)], b[idle] - A[np.ix_(idle, active)] @ gf[active])
-    else:
-        z = np.linalg.solve(A, b)
+    active = np.zeros(len(free), bool)
+    z = np.linalg.solve(A, b)
     for _ in range(4 * len(free)):
         low = z < gf - 1e-12
         if low.any():
@@ -576,16 +567,12 @@ def _beam_top_run(a, wrap, lift, tension, g, ei):
         z = gf.copy()
         if idle.any():
             z[idle] = np.linalg.solve(A[np.ix_(idle, idle)], b[idle] - A[np.ix_(idle, active)] @ gf[active])
-    _BEAM_ACTIVE[len(free)] = active
     f = np.where(active, A @ z - b, 0.0)
     zs = top.copy()
     zs[free] = z
     fs = np.zeros(m)
     fs[free] = f
     return x[1:-1], zs[1:-1], fs[1:-1], top[1:-1]
-
-
-_BEAM_ACTIVE: dict = {}
 
 
 def top_run_contacts(a, lift, tension, g=9.81, samples=801, wrap=None, ei=0.0):
@@ -938,12 +925,9 @@ def chain_pins(a, offset=0.0, samples=20000, lift=0.0):
     belt = _SampledBelt(s, _belt_points(loop, s), length)
 
     def walk(c):
-        # How much longer than its chord the belt between two pins may be: on the tightest
-        # circle, twice over (the samples' polyline runs a little inside it), and 1e-3 more.
-        stretch = 2.0 * max(2.0 * r * math.asin(min(1.0, 0.5 * c / r)) / c - 1.0 for _, _, r in loop) + 1e-3
         si = [offset]
         for _ in range(n):
-            si.append(belt.pin_after(si[-1], c, stretch))
+            si.append(belt.next_pin(si[-1], c))
         return si
 
     c0, c1 = length / n * 0.99, length / n
@@ -1033,32 +1017,6 @@ class _SampledBelt:
             if r is None and hi - lo < self.ds and measured[0] and measured[1]:
                 r = self._crossing(lo, hi, px, pz, c)
         return 0.5 * (lo + hi)
-
-    def pin_after(self, s0, c, stretch):
-        """next_pin's answer to within its last halving (c 2^-40, ~1e-13 m), the crossing r
-        itself: halvings of [s0 + c (1 - 1e-6), s0 + c (1 + stretch)] (a chord is no longer
-        than the belt between its ends, and ``stretch`` bounds how much shorter it is: on a
-        circle of radius R, 2 R asin(c / 2 R) / c - 1) until both ends lie on the sampled
-        segment r is on, where _crossing solves for it; next_pin where the ends do not straddle
-        the crossing or no segment holds both."""
-        at = self.at
-        px, pz = at(s0)
-        lo, hi = s0 + c * (1.0 - 1e-6), s0 + c * (1.0 + stretch)
-        (lx, lz), (hx, hz) = at(lo), at(hi)
-        if not (math.hypot(lx - px, lz - pz) < c <= math.hypot(hx - px, hz - pz)):
-            return self.next_pin(s0, c)
-        for _ in range(40):
-            if hi - lo < self.ds:
-                r = self._crossing(lo, hi, px, pz, c)
-                if r is not None:
-                    return r
-            mid = 0.5 * (lo + hi)
-            qx, qz = at(mid)
-            if math.hypot(qx - px, qz - pz) < c:
-                lo = mid
-            else:
-                hi = mid
-        return self.next_pin(s0, c)
 
     def _crossing(self, lo, hi, px, pz, c):
         """Where the segment holding ``lo`` and ``hi`` leaves the circle of radius ``c`` round
