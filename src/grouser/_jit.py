@@ -10,6 +10,10 @@ tuples increments and decrements each of their arrays: ~6 us of a ~19 us step on
 Code that allocates uses ``njit(alloc=True)``, and so do the entry points Python calls
 (``run_steps_entry``, the terrain's ``height``): they own the arrays Python hands in and pass
 them on to the kernels.
+
+The other kernels are compiled without numba's CPython and C wrappers (``Kernel``), which only
+a call from Python needs; ``njit(python=True)`` keeps the wrapper of a kernel that the compiler
+or the reports call from Python.
 """
 from __future__ import annotations
 
@@ -66,15 +70,49 @@ if not os.environ.get("NUMBA_CACHE_DIR"):
     os.environ["NUMBA_CACHE_DIR"] = _cache_dir()
 
 import numba  # noqa: E402  (after NUMBA_CACHE_DIR is set)
+from numba.core.registry import CPUDispatcher  # noqa: E402
 
 OPTIONS = dict(cache=True, nogil=True, fastmath=False, error_model="numpy", boundscheck=False, _nrt=False)
 
 
-def njit(fn=None, alloc=False, **overrides):
+class Kernel(CPUDispatcher):
+    """A kernel compiled without numba's CPython and C wrappers, for other kernels to call.
+
+    A wrapper unboxes each array of each tuple argument (the Model, Terrain and Workspace hold
+    ~70 between them) and was a tenth of a first run's compile time. Called from Python (the
+    tests do), a Kernel goes through ``python_call``, an entry kernel with reference counting."""
+
+    def __call__(self, *args, **kwargs):
+        if kwargs:
+            raise TypeError(f"{self.py_func.__name__}: a kernel called from Python takes positional arguments")
+        return python_call(self, *args)
+
+
+def njit(fn=None, alloc=False, python=False, **overrides):
+    """numba.njit with grouser's options. ``alloc``: code that allocates, and the entry points
+    Python calls, with reference counting; ``python``: a kernel that Python code calls too (its
+    wrapper compiled with it); otherwise a Kernel, or numba's own inlining where asked."""
     opts = {**OPTIONS, **overrides}
-    if alloc:
-        opts["_nrt"] = True
-    if fn is None:
-        return lambda f: numba.njit(**opts)(f)
-    return numba.njit(**opts)(fn)
+    if alloc or python or opts.get("inline", "never") != "never":
+        if alloc:
+            opts["_nrt"] = True
+        return (lambda f: numba.njit(**opts)(f)) if fn is None else numba.njit(**opts)(fn)
+
+    def kernel(f):
+        options = dict(opts)
+        cache = options.pop("cache")
+        disp = Kernel(py_func=f, locals={}, targetoptions={**options, "nopython": True, "no_cpython_wrapper": True,
+                                                           "no_cfunc_wrapper": True})
+        if cache:
+            disp.enable_caching()
+        return disp
+
+    return kernel if fn is None else kernel(fn)
+
+
+@numba.njit(nogil=True, error_model="numpy")
+def python_call(kernel, *args):
+    """A Kernel called from Python (compiled per kernel and argument types, not cached: numba
+    keys its cache on the kernel's identity, new in every process)."""
+    return kernel(*args)
 

@@ -10,7 +10,7 @@ import math
 from .._jit import njit
 
 
-@njit
+@njit(python=True)
 def quat_to_matrix(q, out):
     w, x, y, z = q[0], q[1], q[2], q[3]
     out[0, 0] = 1.0 - 2.0 * (y * y + z * z)

@@ -54,7 +54,7 @@ def matvec6(A, x, out):
         out[i] = s
 
 
-@njit
+@njit(python=True)
 def spatial_inertia(mass, com, inertia_com, out):
     """6x6 spatial inertia about O of a body with ``mass``, centre ``com`` and 3x3 inertia about it."""
     cx, cy, cz = com[0], com[1], com[2]

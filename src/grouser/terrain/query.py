@@ -98,7 +98,7 @@ def _unit_up(dzdx, dzdy):
     return -dzdx * inv, -dzdy * inv, inv
 
 
-@njit
+@njit(python=True)
 def _mesh(t, x, y, z_hint):
     return mesh_hit(t.tree_box, t.tree_skip, t.tree_first, t.tree_count, t.mesh_geom, x, y,
                     z_hint + t.mesh_margin)

@@ -634,7 +634,7 @@ def ground_contacts(model, terrain, ws, x, dt):
         ws.side[s, WS_SIDE_NORMAL] = normal_sum
 
 
-@njit
+@njit(python=True)
 def wheel_loads(model, ws):
     """Shoe forces on the wheels into hull axes (WS_WHEEL_F) and their magnitudes (WS_WHEEL_LOAD)."""
     R = ws.m3[WS_M3_HULL]
