@@ -113,6 +113,9 @@ class Workspace(NamedTuple):
     chain_stick: np.ndarray = np.ones(1)
     # The wheels as the segmented chain's shoes meet them (model/segmented.py WS_CWHEEL_*).
     chain_wheel: np.ndarray = np.zeros((1, WS_CWHEEL_NCOL))       # (nwheel, WS_CWHEEL_NCOL)
+    # (nwheel,) the massless track on soft soil: the sinkage of the run under each wheel's centre
+    # (track/massless/soil.py), recorded for the road wheels.
+    wheel_sink: np.ndarray = np.zeros(1)
 
 
 # Columns of Workspace.live. LIVE_KIND overrides the driver kind (sim/drive.py NONE, SPEED,
@@ -135,7 +138,7 @@ def make_workspace(nlink: int, nwheel: int, max_samples: int, nshoe: int = 0, so
                      soil_nodes=z((WS_NODE_NROW, max(1, soil_nodes))), live=np.full(NLIVE, np.nan), drawbar=z(KDRAWBAR),
                      band=z((2, MAX_CIRCLES, WS_BAND_NCOL)), band_side=z((2, WS_BANDSIDE_NCOL)),
                      span=z((nwheel, WS_SPAN_NCOL)), chain_stick=np.ones(1),
-                     chain_wheel=z((nwheel, WS_CWHEEL_NCOL)))
+                     chain_wheel=z((nwheel, WS_CWHEEL_NCOL)), wheel_sink=z(nwheel))
 
 
 def no_chain() -> np.ndarray:

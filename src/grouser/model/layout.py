@@ -115,10 +115,9 @@ WS_WHEEL_V = 3               # 3: velocity (world, in hull axes)
 WS_WHEEL_F = 6               # 3: normal force from the ground, hull frame
 WS_WHEEL_LOAD = 9
 WS_WHEEL_DELTA = 10
-WS_WHEEL_SINK = 11           # soft soil: sinkage under the wheel (massless), m
-WS_WHEEL_KN = 12             # 3: (xx, xz, zz) the ground contact's stiffness, hull x-z, N/m (implicit step)
-WS_WHEEL_CN = 15             # 3: (xx, xz, zz) its damping, N s/m
-WS_WHEEL_NCOL = 18
+WS_WHEEL_KN = 11             # 3: (xx, xz, zz) the ground contact's stiffness, hull x-z, N/m (implicit step)
+WS_WHEEL_CN = 14             # 3: (xx, xz, zz) its damping, N s/m
+WS_WHEEL_NCOL = 17
 
 # Workspace.side (2, WS_SIDE_NCOL)
 WS_SIDE_VT = 0              # track speed

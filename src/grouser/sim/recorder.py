@@ -20,7 +20,7 @@ import math
 from .._jit import njit
 from ..chassis.rotation import matrix_to_euler
 from ..model.layout import (LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_V, WS_LINK_C, WS_LINK_QDD, WS_LINK_WHEEL, LINK_S, LINK_SIGN, WS_M3_HULL, SIDE_Y, WS_V6_AHULL, WS_V6_T1, WS_V6_T2, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_LOAD, WS_SIDE_NORMAL, WS_SIDE_TORQUE, WS_SIDE_VT)
-from ..model.layout import (KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_WHEEL_SINK, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION)
+from ..model.layout import (KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, ROLE_ROADWHEEL, WHEEL_ROLE, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION)
 from ..model.segmented import WS_SHOE_SINK
 from ..chassis.drawbar import ground_heading
 from ..model.layout import WB_FORCE, WB_POWER
@@ -222,5 +222,5 @@ def _record_soil(model, ws, row):
     else:
         for k in range(model.wheel.shape[0]):
             if model.wheel[k, WHEEL_ROLE] == ROLE_ROADWHEEL:
-                row[i] = ws.wheel[k, WS_WHEEL_SINK]
+                row[i] = ws.wheel_sink[k]
                 i += 1

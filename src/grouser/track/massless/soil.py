@@ -34,7 +34,7 @@ Per track plane (track/massless.py's planes: the track's width split in ``planes
 
 Channels (ws.side): tractive effort (the shear's forward part), motion resistance (the normal
 forces' backward part), mean sinkage and loaded area; per road wheel the sinkage under
-it (ws.wheel[:, WS_WHEEL_SINK], the sinkage of the run under its centre, the deeper plane's). Bekker's
+it (ws.wheel_sink, the sinkage of the run under its centre, the deeper plane's). Bekker's
 b is the track's width.
 """
 from __future__ import annotations
@@ -42,7 +42,7 @@ from __future__ import annotations
 import math
 
 from ..._jit import njit
-from ...model.layout import (LAYOUT_SOIL_J, LAYOUT_SOIL_NODES, LAYOUT_V, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_NPLANE, SIDE_START, SIDE_Y, WS_V6_FHULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_WHEEL_SINK, WS_SIDE_AREA, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION, WS_SIDE_VT)
+from ...model.layout import (LAYOUT_SOIL_J, LAYOUT_SOIL_NODES, LAYOUT_V, WS_M3_HULL, SIDE_COUNT, SIDE_HC, SIDE_NPLANE, SIDE_START, SIDE_Y, WS_V6_FHULL, WHEEL_RADIUS, WS_WHEEL_C, WS_WHEEL_DELTA, WS_WHEEL_F, WS_WHEEL_LOAD, WS_SIDE_AREA, WS_SIDE_NORMAL, WS_SIDE_PULL, WS_SIDE_RESIST, WS_SIDE_SINK, WS_SIDE_TRACTION, WS_SIDE_VT)
 from ...model.massless import (MASSLESS_MAXPLANES, MSIDE_SOIL_U0, MSIDE_WIDTH, WS_SPAN_LENGTH, WS_SPAN_LX, WS_SPAN_LZ, WS_SPAN_NX, WS_SPAN_NZ, WS_SPAN_T1X, WS_SPAN_T1Z, WS_NODE_A, WS_NODE_D, WS_NODE_F, WS_NODE_JL, WS_NODE_JT, WS_NODE_NX, WS_NODE_NZ, WS_NODE_QGX, WS_NODE_QGY, WS_NODE_QH, WS_NODE_QX, WS_NODE_QY, WS_NODE_QZ, WS_NODE_W, WS_NODE_WHEEL, WS_NODE_XI)
 from ...chassis.spatial import add_point_force
 from ...soil.params import SOIL_C, SOIL_K, SOIL_TANPHI
@@ -160,7 +160,7 @@ def massless_soil_forces(model, terrain, ws, x, dt):
     for k in range(ww.shape[0]):
         start_wheel_force(model, ww, k)
         ww[k, WS_WHEEL_DELTA] = 0.0
-        ww[k, WS_WHEEL_SINK] = 0.0
+        ws.wheel_sink[k] = 0.0
     # The heading: hull x on the horizontal. Nodes are h apart along hull x, hs horizontally.
     ex, ey = R[0, 0], R[1, 0]
     cu = math.sqrt(ex * ex + ey * ey)
@@ -210,8 +210,8 @@ def massless_soil_forces(model, terrain, ws, x, dt):
             # A wheel's sinkage: the run's under its centre (the node nearest below it), in contact.
             for kk in range(first, first + count):
                 k = int(math.floor((u0 - ww[kk, WS_WHEEL_C]) / h + 0.5))
-                if 0 <= k < nn and nd[WS_NODE_F, k] > 0.0 and nd[WS_NODE_D, k] > ww[kk, WS_WHEEL_SINK]:
-                    ww[kk, WS_WHEEL_SINK] = nd[WS_NODE_D, k]
+                if 0 <= k < nn and nd[WS_NODE_F, k] > 0.0 and nd[WS_NODE_D, k] > ws.wheel_sink[kk]:
+                    ws.wheel_sink[kk] = nd[WS_NODE_D, k]
             # Shear displacements of this plane's nodes: carried back with the material.
             oj = lay[LAYOUT_SOIL_J] + 2 * nn * (side * model.massless[MASSLESS_MAXPLANES] + plane)
             for k in range(nn):
