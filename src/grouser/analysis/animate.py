@@ -31,7 +31,9 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import LineCollection, PolyCollection
 from matplotlib.figure import Figure
 from matplotlib.font_manager import FontProperties, findfont
-from matplotlib.patches import Circle, FancyArrowPatch, Polygon
+from matplotlib.lines import Line2D
+from matplotlib.patches import Polygon
+from matplotlib.transforms import IdentityTransform
 from PIL import Image, ImageDraw, ImageFont
 
 from ..errors import SpecError
@@ -45,6 +47,9 @@ FORMATS = (".gif", ".mp4")
 _GRID = 1.0        # m between the world-fixed grid lines
 _MARGIN = 0.25     # m around the bodies in every view
 _CIRCLE = np.linspace(0.0, 2 * np.pi, 24, endpoint=False)
+_RIM = np.column_stack([np.cos(np.linspace(0.0, 2 * np.pi, 48, endpoint=False)),
+                        np.sin(np.linspace(0.0, 2 * np.pi, 48, endpoint=False))])   # a wheel's outline
+_HEAD = 7.0        # px: the world-x arrow's head, length and width
 _SPOKES = 3        # marks per wheel, so a turning wheel is seen to turn
 _NEAR = "right"    # the side facing a viewer of the x-z view (x right, z up: looking along +y)
 _NORTH = (1.07, 0.5)   # axes fraction of the top view's world-x arrow (right of the view)
@@ -106,8 +111,7 @@ def animate(result: Result, out, fps: int = 20, max_frames: int = 300, speed: fl
         canvas.restore_region(background)
         for a in _update(art, geo, k, times[k]):
             fig.draw_artist(a)
-        im = Image.frombuffer("RGBA", canvas.get_width_height(), bytes(canvas.buffer_rgba()),
-                              "raw", "RGBA", 0, 1).convert("RGB")
+        im = Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba(), "raw", "RGBA", 0, 1).convert("RGB")
         clock.draw(im, f"t = {times[k]:6.2f} s   x = {geo['world_x'][k]:7.2f} m   "
                        f"yaw = {np.degrees(geo['yaw'][k]):6.1f}°")
         return im
@@ -368,18 +372,20 @@ def _artists(side, top, geo: dict) -> dict:
         "side_hull": side.add_patch(Polygon(geo["side_hull"][0], **_HULL_STYLE)),
         "track_side": side.plot([], [], color="#222222", linewidth=2.5, animated=True)[0],
         "shoe_side": shoe(side),
-        "wheels": [side.add_patch(Circle((0.0, 0.0), w["radius"], fc="#b0b0b0", ec="#333333", animated=True))
-                   for w in geo["wheels"]],
+        # One collection for all the wheels, as 48-gons: a patch each cost as much as the rest.
+        "wheels": side.add_collection(PolyCollection([], facecolors="#b0b0b0", edgecolors="#333333", linewidths=1.0,
+                                                     animated=True)),
         "spokes": side.add_collection(LineCollection([], colors="#333333", linewidths=1.3, animated=True)),
         "path": top.plot([], [], color="C0", linewidth=1.2, animated=True)[0],
         "tracks": [top.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#444444", ec="#111111",
                                          animated=True)) for _ in geo["tracks"]],
         "shoe_top": shoe(top),
         "top_hull": top.add_patch(Polygon(geo["top_hull"][0], alpha=0.8, **_HULL_STYLE)),
-        # A patch, not an annotation: text costs most of a frame's drawing.
-        "north": top.add_patch(FancyArrowPatch((0, 0), (0, 0), transform=top.transAxes, arrowstyle="->",
-                                               mutation_scale=10, color="C3", lw=1.5, clip_on=False,
-                                               animated=True)),
+        # A line in pixels with an open head, not an annotation (text costs most of a frame's
+        # drawing) nor a FancyArrowPatch (a sixth of it).
+        "north": top.add_artist(Line2D([], [], transform=IdentityTransform(), color="C3", lw=1.5, clip_on=False,
+                                       solid_capstyle="butt", animated=True)),
+        "north_axes": top,
         "north_text": top.text(_NORTH[0], _NORTH[1] + 0.1, "world x", transform=top.transAxes, color="C3",
                                fontsize="x-small", ha="center", va="center"),
     }
@@ -401,13 +407,14 @@ def _update(art: dict, geo: dict, k: int, t: float) -> list:
     art["ground_fill"].set_xy(np.column_stack([np.r_[us, us[-1], us[0]], np.r_[gw, sb[2] - 5, sb[2] - 5]]))
     art["side_hull"].set_xy(geo["side_hull"][k])
     art["top_hull"].set_xy(geo["top_hull"][k])
-    spokes = []
-    for circle, w in zip(art["wheels"], geo["wheels"]):
+    spokes, rims = [], []
+    for w in geo["wheels"]:
         p = w["centre"][k]
-        circle.set_center(p)
+        rims.append(p + w["radius"] * _RIM)
         a = w["angle"][k] + np.arange(_SPOKES) * 2 * np.pi / _SPOKES
         tip = p + 0.85 * w["radius"] * np.column_stack([np.cos(a), np.sin(a)])
         spokes += [[tuple(p), tuple(q)] for q in tip]
+    art["wheels"].set_verts(rims)
     art["spokes"].set_segments(spokes)
     if geo["track_side"]:
         loop = geo["track_side"][k]
@@ -421,7 +428,12 @@ def _update(art: dict, geo: dict, k: int, t: float) -> list:
     art["path"].set_data(cy * d[:, 0] + sy * d[:, 1], -sy * d[:, 0] + cy * d[:, 1])
     # World x in the turning top view: an arrow in the corner.
     o, r = np.array(_NORTH), 0.05
-    art["north"].set_positions(tuple(o - r * np.array([cy, -sy])), tuple(o + r * np.array([cy, -sy])))
+    tail, tip = art["north_axes"].transAxes.transform([o - r * np.array([cy, -sy]), o + r * np.array([cy, -sy])])
+    u = (tip - tail) / max(float(np.hypot(*(tip - tail))), 1e-9)
+    n = np.array([-u[1], u[0]])
+    head = _HEAD * u
+    line = np.array([tail, tip, [np.nan, np.nan], tip - head + 0.5 * _HEAD * n, tip, tip - head - 0.5 * _HEAD * n])
+    art["north"].set_data(line[:, 0], line[:, 1])
     order = ["grid_side", "ground_fill", "ground", "side_hull", "track_side", "wheels", "spokes", "shoe_side",
              "grid_top", "path", "top_hull", "tracks", "shoe_top", "north"]
     return [a for name in order for a in (art[name] if isinstance(art[name], list) else [art[name]])]
