@@ -200,23 +200,33 @@ def loop_geometry(loop: list[Circle] | list[tuple[float, float, float]]) -> dict
             "wrap": wraps, "normals": normals}
 
 
-def loop_length_moving(loop, k: int):
+def loop_length_moving(loop, k: int, excess=None):
     """A function ``length(x, z)``: the length (m) of the belt round ``loop`` (circles in wrap
     order, as :func:`loop_geometry`) with circle ``k``'s centre moved to (x, z), equal to the bit
     to :func:`loop_geometry`'s. Only the two spans and three arcs that touch circle k change;
     the others are found once, and the pieces are summed in loop_geometry's order, so a root
     find's finite difference of the length (track/segmented/build.py static_tension) sees the
-    same rounding at a tenth of the cost."""
+    same rounding at a tenth of the cost. ``excess(r, phi)``: a length each circle adds for its
+    wrap phi (a chain's polygon excess, track/segmented/build.py), summed in circle order as
+    ``sum`` adds them and added to the belt's."""
     loop = [Circle(*c) for c in loop]
     n = len(loop)
     if n < 3:
-        return lambda x, z: loop_geometry(loop[:k] + [Circle(x, z, loop[k].r)] + loop[k + 1:])["length"]
+        def short(x, z):
+            moved = loop[:k] + [Circle(x, z, loop[k].r)] + loop[k + 1:]
+            geo = loop_geometry(moved)
+            if excess is None:
+                return geo["length"]
+            return geo["length"] + sum(excess(c.r, phi) for c, phi in zip(moved, geo["wrap"]))
+        return short
     normals = _normals(loop)
     # pieces[2 i] is span i, pieces[2 i + 1] the arc on loop[i + 1] after it.
     pieces = []
     for i in range(n):
         pieces += [_span(loop[i], loop[(i + 1) % n], normals[i])[2],
                    loop[(i + 1) % n].r * _wrap_angle(normals[i], normals[(i + 1) % n])]
+    extras = None if excess is None else [excess(c.r, _wrap_angle(normals[i - 1], normals[i]))
+                                          for i, c in enumerate(loop)]
     before, after = (k - 1) % n, (k + 1) % n
     arcs = [((i + 1) % n, i % n, (i + 1) % n) for i in (k - 2, k - 1, k)]   # (circle, normal in, normal out)
 
@@ -225,15 +235,20 @@ def loop_length_moving(loop, k: int):
         nrm = {before: _outward_normal(loop[before], moved, -1.0), k: _outward_normal(moved, loop[after], -1.0)}
         if None in nrm.values():
             raise ValueError(f"circle {k} of the loop overlaps a neighbour one inside the other")
+        circles = {before: loop[before], k: moved, after: loop[after]}
         p = pieces.copy()
         p[2 * before] = _span(loop[before], moved, nrm[before])[2]
         p[2 * k] = _span(moved, loop[after], nrm[k])[2]
+        e = None if extras is None else extras.copy()
         for c, i, j in arcs:
-            p[2 * i + 1] = loop[c].r * _wrap_angle(nrm.get(i, normals[i]), nrm.get(j, normals[j]))
+            phi = _wrap_angle(nrm.get(i, normals[i]), nrm.get(j, normals[j]))
+            p[2 * i + 1] = circles[c].r * phi
+            if e is not None:
+                e[c] = excess(circles[c].r, phi)
         total = 0.0
         for piece in p:          # in order, as loop_geometry adds them (not sum(): rounding)
             total += piece
-        return total
+        return total if e is None else total + sum(e)
 
     return length
 

@@ -21,8 +21,7 @@ import numpy as np
 
 from scipy.optimize import brentq
 
-from ...spec.derived import (Circle, _normals, _outward_normal, _span, _wrap_angle, belt_geometry, belt_pieces,
-                             loop_geometry, loop_length_moving)
+from ...spec.derived import belt_geometry, belt_pieces, loop_geometry, loop_length_moving
 from ...model import layout as L, segmented as LS
 from ...compiler.bodies import Lump
 from .hull import upper_hull
@@ -293,6 +292,9 @@ class _PinLoop:
         self.sign = _arm_sign(a, g["centroid"]) if a.idler.mount.type != "slider" else None
         self._length, self._tops = None, {}
 
+    #: A length each circle adds for its wrap, (r, phi) -> m, or None (_FaceLoop's polygon excess).
+    excess = None
+
     def loop(self, lift):
         """The circles (x, z, r), m, in wrap order, the idler at ``lift``."""
         out = list(self.circles)
@@ -303,9 +305,12 @@ class _PinLoop:
     def length(self, lift):
         """The belt's length round the circles, m, the idler at ``lift``."""
         if self.k is None:
-            return loop_geometry(self.circles)["length"]
+            geo = loop_geometry(self.circles)
+            if self.excess is None:
+                return geo["length"]
+            return geo["length"] + sum(self.excess(r, phi) for (_, _, r), phi in zip(self.circles, geo["wrap"]))
         if self._length is None:
-            self._length = loop_length_moving(self.circles, self.k)
+            self._length = loop_length_moving(self.circles, self.k, self.excess)
         return self._length(*idler_at(self.a, lift, self.sign))
 
     def top_run(self, lift, samples):
@@ -361,51 +366,11 @@ class _FaceLoop(_PinLoop):
         self.k = self.names.index("idler") if "idler" in self.names else None
         self.sign = _arm_sign(a, g["centroid"]) if a.idler.mount.type != "slider" else None
         self._length, self._tops = None, {}
-        self._moving = self.k is not None and len(self.circles) >= 3
-        if self._moving:
-            # What the idler's moves leave alone, found once (as loop_length_moving does): all
-            # but its two spans and the three wraps on it and its neighbours.
-            n, loop = len(self.circles), [Circle(*c) for c in self.circles]
-            self._normals = _normals(loop)
-            wrap = [_wrap_angle(self._normals[i - 1], self._normals[i]) for i in range(n)]
-            self._pieces = []
-            for i in range(n):
-                self._pieces += [_span(loop[i], loop[(i + 1) % n], self._normals[i])[2],
-                                 loop[(i + 1) % n].r * wrap[(i + 1) % n]]
-            self._excess = [polygon_excess(c.r, phi, self.pitch) for c, phi in zip(loop, wrap)]
 
-    def length(self, lift):
-        """The chain's path round the faces, m, the idler at ``lift``."""
-        if not self._moving:
-            loop = self.loop(lift)
-            geo = loop_geometry(loop)
-            return geo["length"] + sum(polygon_excess(r, phi, self.pitch) for (_, _, r), phi in zip(loop, geo["wrap"]))
-        # loop_geometry's and polygon_excess's arithmetic on the pieces the idler moves, summed in
-        # their order, to the bit: static_tension's finite difference of the length sees its
-        # rounding.
-        n, k = len(self.circles), self.k
-        before, after = (k - 1) % n, (k + 1) % n
-        c = [Circle(*self.circles[before]), Circle(*idler_at(self.a, lift, self.sign), self.circles[k][2]),
-             Circle(*self.circles[after])]
-        nb, nk = _outward_normal(c[0], c[1], -1.0), _outward_normal(c[1], c[2], -1.0)
-        if nb is None or nk is None:
-            raise ValueError(f"circle {k} of the loop overlaps a neighbour one inside the other")
-        normals = {before: nb, k: nk}
-        pieces, excess = list(self._pieces), list(self._excess)
-        pieces[2 * before] = _span(c[0], c[1], nb)[2]
-        pieces[2 * k] = _span(c[1], c[2], nk)[2]
-        for j, circle in zip((before, k, after), c):
-            phi = _wrap_angle(normals.get((j - 1) % n, self._normals[(j - 1) % n]),
-                              normals.get(j, self._normals[j]))
-            pieces[2 * ((j - 1) % n) + 1] = circle.r * phi
-            excess[j] = polygon_excess(circle.r, phi, self.pitch)
-        total = 0.0
-        for piece in pieces:
-            total += piece
-        extra = 0
-        for e in excess:
-            extra += e
-        return total + extra
+    def excess(self, rho, phi):
+        """The chain's path round the faces: the belt's round the face circles plus, per wheel,
+        its corners' polygon_excess."""
+        return polygon_excess(rho, phi, self.pitch)
 
 
 def face_loop(b):
@@ -657,7 +622,7 @@ def static_tension(a, kb, g=9.81, loop_of=None, q0=None, sinks=None, link=None, 
     long between pins: stretched, c0 + T / kb at the T of static_geometry's last round). The N
     bushings (``kb`` N/m along the chain, in series) are then N (c0 + T / kb) long and must fill
     L(q) plus the top run's sag at T (top_run_sag). One equation in q, monotone, solved by
-    bisection inside the travel; on a stop, the tension that fills the loop there. Leaves out
+    brentq inside the travel; on a stop, the tension that fills the loop there. Leaves out
     the friction along the chain (the spans' tensions differ a little from T) and the arms'
     deflection (the road wheels at their design positions) unless ``loop_of`` gives the
     assembly whose wheels the chain wraps (static_geometry's). ``guess``: a compression near the
@@ -879,7 +844,7 @@ def parked(a, weight, nsides, n_roadwheels, cg_x, g=9.81):
     assembly with the side's share of ``weight`` (the vehicle's, on ``nsides`` sides and
     ``n_roadwheels`` road wheels, cg at ``cg_x``), and the bushing's stretch stiffness and damping
     along the chain (defaults) it was computed with, as are the contacts' sink and the chain's
-    bending stiffness (bending_stiffness). Memoised: the closed form costs some 20 ms a side
+    bending stiffness (bending_stiffness). Memoised: the closed form costs some 50 ms a side
     (a pin walk and five root finds of some eight chain lengths and top-run sags each), and a
     process builds a vehicle again and again (studies' nominal runs, the tests, Simulation after
     simulate, the massless and band models)."""
