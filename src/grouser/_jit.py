@@ -79,7 +79,7 @@ class Kernel(CPUDispatcher):
     """A kernel compiled without numba's CPython and C wrappers, for other kernels to call.
 
     A wrapper unboxes each array of each tuple argument (the Model, Terrain and Workspace hold
-    ~70 between them) and was a tenth of a first run's compile time. Called from Python (the
+    ~70 between them) and was about a quarter of a first run's compile time. Called from Python (the
     tests do), a Kernel goes through ``python_call``, an entry kernel with reference counting."""
 
     def __call__(self, *args, **kwargs):

@@ -47,8 +47,8 @@ FORMATS = (".gif", ".mp4")
 _GRID = 1.0        # m between the world-fixed grid lines
 _MARGIN = 0.25     # m around the bodies in every view
 _CIRCLE = np.linspace(0.0, 2 * np.pi, 24, endpoint=False)
-_RIM = np.column_stack([np.cos(np.linspace(0.0, 2 * np.pi, 48, endpoint=False)),
-                        np.sin(np.linspace(0.0, 2 * np.pi, 48, endpoint=False))])   # a wheel's outline
+_RIM_ANGLE = np.linspace(0.0, 2 * np.pi, 48, endpoint=False)
+_RIM = np.column_stack([np.cos(_RIM_ANGLE), np.sin(_RIM_ANGLE)])   # a wheel's outline, unit radius
 _HEAD = 7.0        # px: the world-x arrow's head, length and width
 _SPOKES = 3        # marks per wheel, so a turning wheel is seen to turn
 _NEAR = "right"    # the side facing a viewer of the x-z view (x right, z up: looking along +y)
@@ -372,7 +372,8 @@ def _artists(side, top, geo: dict) -> dict:
         "side_hull": side.add_patch(Polygon(geo["side_hull"][0], **_HULL_STYLE)),
         "track_side": side.plot([], [], color="#222222", linewidth=2.5, animated=True)[0],
         "shoe_side": shoe(side),
-        # One collection for all the wheels, as 48-gons: a patch each cost as much as the rest.
+        # One collection for all the wheels, as 48-gons: a Circle patch each was a fifth of a
+        # frame's drawing.
         "wheels": side.add_collection(PolyCollection([], facecolors="#b0b0b0", edgecolors="#333333", linewidths=1.0,
                                                      animated=True)),
         "spokes": side.add_collection(LineCollection([], colors="#333333", linewidths=1.3, animated=True)),
@@ -385,7 +386,6 @@ def _artists(side, top, geo: dict) -> dict:
         # drawing) nor a FancyArrowPatch (a sixth of it).
         "north": top.add_artist(Line2D([], [], transform=IdentityTransform(), color="C3", lw=1.5, clip_on=False,
                                        solid_capstyle="butt", animated=True)),
-        "north_axes": top,
         "north_text": top.text(_NORTH[0], _NORTH[1] + 0.1, "world x", transform=top.transAxes, color="C3",
                                fontsize="x-small", ha="center", va="center"),
     }
@@ -428,7 +428,7 @@ def _update(art: dict, geo: dict, k: int, t: float) -> list:
     art["path"].set_data(cy * d[:, 0] + sy * d[:, 1], -sy * d[:, 0] + cy * d[:, 1])
     # World x in the turning top view: an arrow in the corner.
     o, r = np.array(_NORTH), 0.05
-    tail, tip = art["north_axes"].transAxes.transform([o - r * np.array([cy, -sy]), o + r * np.array([cy, -sy])])
+    tail, tip = art["north"].axes.transAxes.transform([o - r * np.array([cy, -sy]), o + r * np.array([cy, -sy])])
     u = (tip - tail) / max(float(np.hypot(*(tip - tail))), 1e-9)
     n = np.array([-u[1], u[0]])
     head = _HEAD * u

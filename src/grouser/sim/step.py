@@ -15,14 +15,13 @@ from __future__ import annotations
 import math
 
 from .._jit import njit
-from ..model.layout import (KIND_RIGID, KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, DOF_DAMP, LAYOUT_IMPLICIT, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F, WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WS_V6_T1, WHEEL_C0, WHEEL_LINK, WHEEL_SIDE, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING,
+from ..model.layout import (DB_ON, KIND_RIGID, KIND_SEGMENTED, KIND_SEGMENTED_SOIL, KIND_SOIL, DOF_DAMP, LAYOUT_IMPLICIT, DOF_RUN, DOF_SETTLE, LAYOUT_DRIVE, LAYOUT_NLINK, LAYOUT_NSHOE, LAYOUT_Q, LAYOUT_QD, LAYOUT_TIME, LAYOUT_V, WS_LINK_F, WS_LINK_COM, WS_LINK_QDD, WS_LINK_TAU, WS_LINK_WHEEL, LINK_MASS, LINK_S, LINK_SETTLE, WS_M3_HULL, WS_V6_AHULL, WS_V6_FHULL, WS_V6_T1, WHEEL_C0, WHEEL_LINK, WHEEL_SIDE, WS_WHEEL_C, WS_WHEEL_F, WS_WHEEL_V, LAYOUT_SOIL, LAYOUT_SOIL_MOVING,
                             DRIVE_MARGIN, LIMIT_CAP, LIMIT_E0, LIMIT_HULL_SPEED, LIMIT_LINK_RATE, LIMIT_MASS_RATIO, LIMIT_POS0,
                             LIMIT_SLACK, LIMIT_SPIN, LIMIT_TORQUE, LIMIT_TRACK_SPEED, LIMIT_UNDRIVEN, SIDE_REFF,
                             WS_SIDE_FED, WS_SIDE_TORQUE, RUNAWAY_ENERGY, RUNAWAY_HULL_SPEED, RUNAWAY_LINK,
                             RUNAWAY_SHOE, RUNAWAY_SPIN, RUNAWAY_TORQUE, RUNAWAY_TRACK_SPEED, RUNAWAY_VELOCITY)
 from ..model.arrays import LIVE_SIDE, LIVE_TARGET
 from ..model.band import BAND_N
-from ..model.layout import DB_ON
 from ..chassis.drawbar import drawbar_force
 from ..chassis.dynamics import articulated_accelerations, update_link_inertias
 from ..chassis.implicit import THETA, implicit_accelerations
@@ -235,7 +234,7 @@ def run_steps(model, terrain, inputs, ws, x, dt, nsteps, rec_every, rec_index, o
     ``kind`` (model/layout.py KIND_*) and ``full`` are constants of each entry kernel below, so
     the branches they do not take are pruned and their kernels never compiled: ``full`` False
     leaves out the band, the drawbar and the implicit step, which a model without them skips at
-    run time anyway (``needs_full``), and a third of a first run's compile time with them.
+    run time anyway (``needs_full``), and about a fifth of a first run's compile time with them.
 
     Returns (status, steps_done, next_rec_index, body): status 0, or what ran away
     (model/layout.py RUNAWAY_*); body -1 for the hull, a link index, nlink + a shoe index, or
